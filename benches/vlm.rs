@@ -25,6 +25,7 @@ fn main() {
         chord_panels: 10,
         chord_spacing: Spacing::Cosine,
         mirror: true,
+        camber: vec![],
     };
     let lattice = Lattice::new(&[wing]).unwrap();
     let r = avl_wing::reference();

@@ -97,35 +97,8 @@ pub fn parse_dat(text: &str) -> Result<Airfoil, String> {
 /// y_c = m/p^2 (2 p x - x^2) ahead of p and m/(1-p)^2 (1 - 2p + 2 p x - x^2) behind, the
 /// thickness laid off normal to the camber line.
 pub fn naca4(digits: &str, n: usize) -> Result<Airfoil, String> {
-    let d: Vec<u32> = digits.chars().filter_map(|c| c.to_digit(10)).collect();
-    if d.len() != 4 || digits.trim().len() != 4 || n < 3 {
-        return Err(format!("'{digits}' is not a NACA 4-digit designation"));
-    }
-    let (m, p, t) = (
-        d[0] as f64 / 100.0,
-        d[1] as f64 / 10.0,
-        (d[2] * 10 + d[3]) as f64 / 100.0,
-    );
-    if t == 0.0 || (m > 0.0 && p == 0.0) {
-        return Err(format!(
-            "NACA {digits}: no thickness, or camber without its position"
-        ));
-    }
-    let camber = |x: f64| -> (f64, f64) {
-        if m == 0.0 {
-            (0.0, 0.0)
-        } else if x < p {
-            (
-                m / (p * p) * (2.0 * p * x - x * x),
-                2.0 * m / (p * p) * (p - x),
-            )
-        } else {
-            (
-                m / ((1.0 - p) * (1.0 - p)) * (1.0 - 2.0 * p + 2.0 * p * x - x * x),
-                2.0 * m / ((1.0 - p) * (1.0 - p)) * (p - x),
-            )
-        }
-    };
+    let section = Naca4::parse(digits, n)?;
+    let (t, camber) = (section.t, |x| section.camber(x));
     let half_t = |x: f64| {
         5.0 * t
             * (0.2969 * x.sqrt() - 0.1260 * x - 0.3516 * x * x + 0.2843 * x.powi(3)
@@ -146,6 +119,63 @@ pub fn naca4(digits: &str, n: usize) -> Result<Airfoil, String> {
         name: format!("NACA {digits}"),
         points,
     })
+}
+
+/// A NACA 4-digit section's own mean line (the formula, not the mean of its surfaces), at
+/// `n` + 1 cosine-spaced stations: what thin-airfoil theory takes.
+pub fn naca4_mean_line(digits: &str, n: usize) -> Result<CamberLine, String> {
+    let c = Naca4::parse(digits, n)?;
+    let x: Vec<f64> = (0..=n)
+        .map(|k| 0.5 * (1.0 - (std::f64::consts::PI * k as f64 / n as f64).cos()))
+        .collect();
+    let z = x.iter().map(|&x| c.camber(x).0).collect();
+    Ok(CamberLine { x, z })
+}
+
+/// A NACA 4-digit designation: maximum camber m and its position p, thickness t, all as
+/// fractions of the chord.
+struct Naca4 {
+    m: f64,
+    p: f64,
+    t: f64,
+}
+
+impl Naca4 {
+    fn parse(digits: &str, n: usize) -> Result<Naca4, String> {
+        let d: Vec<u32> = digits.chars().filter_map(|c| c.to_digit(10)).collect();
+        if d.len() != 4 || digits.trim().len() != 4 || n < 3 {
+            return Err(format!("'{digits}' is not a NACA 4-digit designation"));
+        }
+        let (m, p, t) = (
+            d[0] as f64 / 100.0,
+            d[1] as f64 / 10.0,
+            (d[2] * 10 + d[3]) as f64 / 100.0,
+        );
+        if t == 0.0 || (m > 0.0 && p == 0.0) {
+            return Err(format!(
+                "NACA {digits}: no thickness, or camber without its position"
+            ));
+        }
+        Ok(Naca4 { m, p, t })
+    }
+
+    /// The mean line's height and slope at x.
+    fn camber(&self, x: f64) -> (f64, f64) {
+        let (m, p) = (self.m, self.p);
+        if m == 0.0 {
+            (0.0, 0.0)
+        } else if x < p {
+            (
+                m / (p * p) * (2.0 * p * x - x * x),
+                2.0 * m / (p * p) * (p - x),
+            )
+        } else {
+            (
+                m / ((1.0 - p) * (1.0 - p)) * (1.0 - 2.0 * p + 2.0 * p * x - x * x),
+                2.0 * m / ((1.0 - p) * (1.0 - p)) * (p - x),
+            )
+        }
+    }
 }
 
 impl Airfoil {
@@ -218,6 +248,16 @@ impl Airfoil {
             .collect()
     }
 
+    /// The mean line sampled at `n` + 1 cosine-spaced stations (finer at both edges), for a
+    /// lattice's camber.
+    pub fn camber_line(&self, n: usize) -> CamberLine {
+        let x: Vec<f64> = (0..=n)
+            .map(|k| 0.5 * (1.0 - (std::f64::consts::PI * k as f64 / n as f64).cos()))
+            .collect();
+        let z = self.thickness_camber(&x).iter().map(|tc| tc.1).collect();
+        CamberLine { x, z }
+    }
+
     /// The largest thickness (fraction of the chord) and where it is, over 1000 stations.
     pub fn max_thickness(&self) -> (f64, f64) {
         let xs: Vec<f64> = (1..1000).map(|k| k as f64 / 1000.0).collect();
@@ -235,6 +275,31 @@ impl Airfoil {
             s += &format!("{:.8} {:.8}\n", p[0], p[1]);
         }
         s
+    }
+}
+
+/// A mean line on a unit chord: z at stations x from the leading edge (0) to the trailing
+/// edge (1), both as fractions of the chord.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CamberLine {
+    pub x: Vec<f64>,
+    pub z: Vec<f64>,
+}
+
+impl CamberLine {
+    /// The flat mean line of a symmetric section.
+    pub fn flat() -> CamberLine {
+        CamberLine {
+            x: vec![0.0, 1.0],
+            z: vec![0.0, 0.0],
+        }
+    }
+
+    /// dz/dx at x: the slope of the sampled segment that holds x.
+    pub fn slope(&self, x: f64) -> f64 {
+        let n = self.x.len();
+        let k = self.x.partition_point(|&xi| xi < x).clamp(1, n - 1);
+        (self.z[k] - self.z[k - 1]) / (self.x[k] - self.x[k - 1])
     }
 }
 

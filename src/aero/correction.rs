@@ -74,7 +74,7 @@ pub fn regional_correction(
             ));
         }
         let g: Vec<f64> = l.iter().map(|x| x / load[a]).collect(); // eq. 2.7
-                                                                   // eq. 2.8: the increment per unit span at node n is k g_n, its integral the increment.
+                                                                   // Eq. 2.8: the increment per unit span at node n is k g_n, its integral the increment.
         let k = increment / trapezoid(s, &g);
         for (j, node) in (a..=b).enumerate() {
             out[node] = coefficient[node] + k * g[j] / weight[node];

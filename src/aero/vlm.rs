@@ -11,6 +11,8 @@
 
 use nalgebra::Vector3;
 
+use super::airfoil::CamberLine;
+
 /// How panels are spaced along a span or a chord.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Spacing {
@@ -43,6 +45,11 @@ pub struct Surface {
     pub chord_spacing: Spacing,
     /// Mirrored about y = 0, as AVL's YDUPLICATE 0.
     pub mirror: bool,
+    /// Each section's mean line, or none for flat sections. As in AVL, the panels stay on
+    /// the chord plane and the camber tilts each control point's normal by the mean line's
+    /// slope there (interpolated linearly between sections): thin-airfoil theory's boundary
+    /// condition.
+    pub camber: Vec<CamberLine>,
 }
 
 /// Reference area, chord, span and moment point of the coefficients.
@@ -76,13 +83,15 @@ pub struct Panel {
     pub primary: bool,
 }
 
-/// A spanwise strip of panels: its midpoint on the leading edge, chord and width.
+/// A spanwise strip of panels: its midpoint on the leading edge, chord, width and the
+/// chord plane's unit normal (upward on a wing, nose-up incidence included).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Strip {
     pub surface: usize,
     pub leading_edge: Vector3<f64>,
     pub chord: f64,
     pub width: f64,
+    pub normal: Vector3<f64>,
 }
 
 /// The lattice of every surface (mirrored halves included).
@@ -104,6 +113,9 @@ pub struct Solution {
     pub cm: f64,
     pub gamma: Vec<f64>,
     pub strip_cl: Vec<f64>,
+    /// Each strip's force (Kutta-Joukowski on its bound legs), at unit speed and density:
+    /// over (chord x width / 2) it is a coefficient.
+    pub strip_force: Vec<Vector3<f64>>,
 }
 
 /// Points 0..=1 at n intervals.
@@ -132,11 +144,19 @@ impl Lattice {
                     s.name
                 ));
             }
+            if !s.camber.is_empty() && s.camber.len() != s.sections.len() {
+                return Err(format!(
+                    "surface {}: {} mean lines for {} sections",
+                    s.name,
+                    s.camber.len(),
+                    s.sections.len()
+                ));
+            }
             let first = panels.len();
             let sides: &[f64] = if s.mirror { &[1.0, -1.0] } else { &[1.0] };
             for &side in sides {
-                for w in s.sections.windows(2) {
-                    add_region(&mut panels, &mut strips, si, s, &w[0], &w[1], side)?;
+                for k in 0..s.sections.len() - 1 {
+                    add_region(&mut panels, &mut strips, si, s, k, side)?;
                 }
             }
             if s.mirror {
@@ -153,17 +173,22 @@ impl Lattice {
     }
 }
 
-/// The panels between two sections; `side` -1 mirrors them to negative y. Bound legs run
-/// toward +y on both halves, so that a positive circulation lifts.
+/// The panels between sections `k` and `k + 1`; `side` -1 mirrors them to negative y.
+/// Bound legs run toward +y on both halves, so that a positive circulation lifts.
 fn add_region(
     panels: &mut Vec<Panel>,
     strips: &mut Vec<Strip>,
     si: usize,
     s: &Surface,
-    r: &Section,
-    t: &Section,
+    k: usize,
     side: f64,
 ) -> Result<(), String> {
+    let (r, t) = (&s.sections[k], &s.sections[k + 1]);
+    // The mean line's slope at chord fraction v, fraction u of the way from r to t.
+    let slope = |u: f64, v: f64| match s.camber.as_slice() {
+        [] => 0.0,
+        c => (1.0 - u) * c[k].slope(v) + u * c[k + 1].slope(v),
+    };
     let mirror = |p: Vector3<f64>| Vector3::new(p.x, side * p.y, p.z);
     let (le0, le1) = (Vector3::from(r.leading_edge), Vector3::from(t.leading_edge));
     // The section at fraction u of the way from r to t: leading edge, chord direction
@@ -176,12 +201,14 @@ fn add_region(
         let c = r.chord + (t.chord - r.chord) * u;
         (le, c)
     };
-    // The strip's normal: the plane through the span and x, tilted nose up by the incidence.
-    let normal_at = |u: f64| {
-        let inc = (r.incidence_deg + (t.incidence_deg - r.incidence_deg) * u).to_radians();
+    // The normal to the plane through the span and x, tilted nose up by the incidence and
+    // by a mean line descending at `slope` (dz/dx).
+    let normal_at = |u: f64, slope: f64| {
+        let inc =
+            (r.incidence_deg + (t.incidence_deg - r.incidence_deg) * u).to_radians() - slope.atan();
         let x = Vector3::x();
-        let up = x.cross(&span_dir).normalize(); // +z for a surface along +y
-                                                 // Nose up: the trailing edge lower.
+        // +z for a surface along +y; nose up puts the trailing edge lower.
+        let up = x.cross(&span_dir).normalize();
         let chord_dir = x * inc.cos() - up * inc.sin();
         chord_dir.cross(&span_dir).normalize()
     };
@@ -195,13 +222,13 @@ fn add_region(
         };
         let um = 0.5 * (u0 + u1);
         let ((la, ca), (lb, cb), (lm, cm)) = (at(u0), at(u1), at(um));
-        let n = mirror(normal_at(um));
         let strip = strips.len();
         strips.push(Strip {
             surface: si,
             leading_edge: mirror(lm),
             chord: cm,
             width: (mirror(lb) - mirror(la)).norm(),
+            normal: mirror(normal_at(um, 0.0)),
         });
         for i in 0..s.chord_panels {
             let (v0, v1) = (vs[i], vs[i + 1]);
@@ -212,7 +239,7 @@ fn add_region(
                 a: mirror(pt(la, ca, quarter)),
                 b: mirror(pt(lb, cb, quarter)),
                 control: mirror(pt(lm, cm, three)),
-                normal: n,
+                normal: mirror(normal_at(um, slope(um, three))),
                 strip,
                 twin: None,
                 primary: true,
@@ -384,7 +411,7 @@ pub fn solve(
             for (j, pj) in panels.iter().enumerate() {
                 w += horseshoe(&p, pj, false) * gamma[j];
             }
-            let share = 0.5 * strip_gamma[si] * (-w.dot(&pk.normal)) * s.width;
+            let share = 0.5 * strip_gamma[si] * (-w.dot(&s.normal)) * s.width;
             if symmetric {
                 2.0 * share
             } else {
@@ -405,5 +432,6 @@ pub fn solve(
         cm,
         gamma,
         strip_cl,
+        strip_force,
     })
 }
