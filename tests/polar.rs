@@ -138,3 +138,37 @@ proptest::proptest! {
         let _ = parse_polar(&s);
     }
 }
+
+/// Interpolation across Reynolds numbers: the blended polar is each end's at its own Re,
+/// linear in ln Re between them (at Re = sqrt(Re1 Re2) the mean, to round-off), covers the
+/// angles both polars do, and outside the set's range gives the nearest polar and says so.
+#[test]
+fn polars_interpolate_in_the_logarithm_of_reynolds_number() {
+    use fem2beam::aero::polar::PolarSet;
+    let low = parse_polar(&XFOIL_699.replace("0.200 e 6", "0.100 e 6")).unwrap();
+    let mut high = parse_polar(&XFOIL_699.replace("0.200 e 6", "0.400 e 6")).unwrap();
+    for c in &mut high.cl {
+        *c *= 1.1;
+    }
+    high.cd = high.cd.iter().map(|d| d * 0.8).collect();
+    let set = PolarSet::new(vec![high.clone(), low.clone()]).unwrap();
+    assert_eq!(set.polars[0].reynolds, Some(1e5));
+    let (mid, outside) = set.at_reynolds(2e5);
+    assert!(!outside);
+    assert_eq!(mid.alpha_deg, low.alpha_deg);
+    for k in 0..mid.alpha_deg.len() {
+        let want = 0.5 * (low.cl[k] + high.cl[k]);
+        assert!((mid.cl[k] - want).abs() < 1e-15, "{} {want}", mid.cl[k]);
+        let want = 0.5 * (low.cd[k] + high.cd[k]);
+        assert!((mid.cd[k] - want).abs() < 1e-15);
+    }
+    let (end, _) = set.at_reynolds(1e5);
+    assert_eq!(end.cl, low.cl);
+    let (beyond, outside) = set.at_reynolds(1e6);
+    assert!(outside && beyond.cl == high.cl);
+    // A polar with no Re among several is refused; so are two at one Re.
+    let mut bare = low.clone();
+    bare.reynolds = None;
+    assert!(PolarSet::new(vec![bare, high]).is_err());
+    assert!(PolarSet::new(vec![low.clone(), low]).is_err());
+}

@@ -304,3 +304,99 @@ impl Polar {
         self.alpha_deg.iter().map(|a| a / s).collect()
     }
 }
+
+/// One airfoil's polars at several Reynolds numbers, in increasing order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PolarSet {
+    pub polars: Vec<Polar>,
+}
+
+impl PolarSet {
+    /// Orders the polars by Reynolds number; with more than one, each must state a
+    /// distinct one.
+    pub fn new(mut polars: Vec<Polar>) -> Result<PolarSet, String> {
+        if polars.is_empty() {
+            return Err("no polar".into());
+        }
+        if polars.len() > 1 {
+            if let Some(p) = polars.iter().find(|p| p.reynolds.is_none()) {
+                return Err(format!(
+                    "the polar of {} states no Reynolds number, and there are several to choose from",
+                    p.airfoil
+                ));
+            }
+            polars.sort_by(|a, b| a.reynolds.unwrap().total_cmp(&b.reynolds.unwrap()));
+            if let Some(w) = polars.windows(2).find(|w| w[0].reynolds == w[1].reynolds) {
+                return Err(format!(
+                    "two polars at Re = {}",
+                    w[0].reynolds.unwrap_or_default()
+                ));
+            }
+        }
+        Ok(PolarSet { polars })
+    }
+
+    /// The polar at Reynolds number `re`: between the two polars that bracket it, each
+    /// coefficient linear in ln Re at every angle both cover (the union of their angles);
+    /// outside the set's range, the nearest polar. The second value says whether `re` lay
+    /// outside.
+    pub fn at_reynolds(&self, re: f64) -> (Polar, bool) {
+        let p = &self.polars;
+        let res: Vec<f64> = p.iter().map(|q| q.reynolds.unwrap_or(re)).collect();
+        if p.len() == 1 || re <= res[0] || re >= res[p.len() - 1] {
+            let k = if p.len() == 1 || re <= res[0] {
+                0
+            } else {
+                p.len() - 1
+            };
+            let outside = p.len() > 1 && (re < res[0] || re > res[p.len() - 1]);
+            return (p[k].clone(), outside);
+        }
+        let k = res.partition_point(|&r| r <= re);
+        let (a, b) = (&p[k - 1], &p[k]);
+        let t = (re.ln() - res[k - 1].ln()) / (res[k].ln() - res[k - 1].ln());
+        let lo = a.alpha_deg[0].max(b.alpha_deg[0]);
+        let hi = a.alpha_deg[a.alpha_deg.len() - 1].min(b.alpha_deg[b.alpha_deg.len() - 1]);
+        let mut alpha: Vec<f64> = a
+            .alpha_deg
+            .iter()
+            .chain(&b.alpha_deg)
+            .copied()
+            .filter(|x| (lo..=hi).contains(x))
+            .collect();
+        alpha.sort_by(f64::total_cmp);
+        alpha.dedup();
+        let blend = |f: fn(&Polar, f64) -> Option<f64>| -> Vec<f64> {
+            alpha
+                .iter()
+                .map(|&x| {
+                    let (u, v) = (f(a, x).unwrap_or(0.0), f(b, x).unwrap_or(0.0));
+                    u + t * (v - u)
+                })
+                .collect()
+        };
+        let (cl, cd, cm) = (
+            blend(Polar::cl_at),
+            blend(Polar::cd_at),
+            blend(Polar::cm_at),
+        );
+        let columns = vec![
+            ("alpha".to_string(), alpha.clone()),
+            ("CL".to_string(), cl.clone()),
+            ("CD".to_string(), cd.clone()),
+            ("CM".to_string(), cm.clone()),
+        ];
+        let polar = Polar {
+            airfoil: a.airfoil.clone(),
+            reynolds: Some(re),
+            mach: a.mach,
+            ncrit: a.ncrit,
+            alpha_deg: alpha,
+            cl,
+            cd,
+            cm,
+            columns,
+        };
+        (polar, false)
+    }
+}
