@@ -598,3 +598,115 @@ fn trim_a_beam_model_file_and_refuse_an_unknown_control() {
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stdout).contains("control elevator"));
 }
+
+/// `fem2beam aero` on the swept_wing sample's recipe (its 30-node beam model reduced
+/// first): exit 0, the report, plots and JSON written, and the aero file it writes read by
+/// `fem2beam flutter`. The lattice's lift slopes (a swept wing of aspect ratio 6, its tip
+/// unloaded) all lie below the 2 pi of the hand-written aero.toml, so the same strips
+/// flutter later with them (measured: 5.51e5 against 4.42e5 mm/s). An unreadable recipe is
+/// refused with its name, exit 1, and nothing written.
+#[test]
+fn aero_writes_the_aero_file_that_flutter_reads() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let out = fem2beam()
+        .arg("reduce")
+        .arg(common::sample("swept_wing/fem2beam.toml"))
+        .arg("--out")
+        .arg(d)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let model = d.join("beam_30-6.json");
+    let airfoils = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("airfoils");
+    let recipe = std::fs::read_to_string(common::sample("swept_wing/aero_recipe.toml"))
+        .unwrap()
+        .replace(
+            "model = \"reduced/beam_30-6.json\"",
+            &format!("model = \"{}\"", model.display()),
+        )
+        .replace("../../airfoils", &airfoils.display().to_string());
+    let recipe_path = d.join("aero_recipe.toml");
+    std::fs::write(&recipe_path, recipe).unwrap();
+    let json = d.join("aero.json");
+    let out = fem2beam()
+        .arg("aero")
+        .arg(&recipe_path)
+        .arg("--out")
+        .arg(d.join("aero"))
+        .arg("--json")
+        .arg(&json)
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stdout}");
+    for f in [
+        "aero.toml",
+        "aero.md",
+        "lift.svg",
+        "drag.svg",
+        "moment.svg",
+        "cl.svg",
+        "cd.svg",
+        "cm.svg",
+    ] {
+        assert!(d.join("aero").join(f).is_file(), "{f}");
+    }
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(v["schema"], "fem2beam-aero/1");
+    assert_eq!(v["nodes"].as_array().unwrap().len(), 36);
+    let onset = |aero: &std::path::Path| {
+        let j = d.join("f.json");
+        let out = fem2beam()
+            .arg("flutter")
+            .arg(&model)
+            .arg("--aero")
+            .arg(aero)
+            .args([
+                "--speeds",
+                "3e5:6e5:31",
+                "--density",
+                "1.225e-12",
+                "--modes",
+                "8",
+            ])
+            .arg("--json")
+            .arg(&j)
+            .arg("--out")
+            .arg(d.join("flutter"))
+            .output()
+            .unwrap();
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stdout)
+        );
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&j).unwrap()).unwrap();
+        v["flutter"]["speed"].as_f64().expect("a flutter onset")
+    };
+    let (ours, hand) = (
+        onset(&d.join("aero").join("aero.toml")),
+        onset(&common::sample("swept_wing/aero.toml")),
+    );
+    eprintln!("flutter: {ours:.4e} with the written aero file, {hand:.4e} with aero.toml");
+    let slopes = v["laws"].as_array().unwrap();
+    assert!(slopes
+        .iter()
+        .all(|l| l["lift_slope"].as_f64().unwrap() < 2.0 * std::f64::consts::PI));
+    assert!(ours > hand * 1.05, "{ours} against {hand}");
+    // A recipe that is not one.
+    std::fs::write(&recipe_path, "model = 3\n").unwrap();
+    let out = fem2beam()
+        .arg("aero")
+        .arg(&recipe_path)
+        .arg("--out")
+        .arg(d.join("bad"))
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("aero_recipe.toml"));
+    assert!(!d.join("bad").exists());
+}

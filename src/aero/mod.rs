@@ -1,9 +1,15 @@
-//! Aerodynamics of the beam model (issue 6; dissertation Section 2.5): so far the steady
-//! vortex-lattice method that gives the 3-D lift distribution, and airfoil polars.
+//! Aerodynamics of the beam model (issue 6; dissertation Section 2.5): airfoils and their
+//! polars, the steady vortex-lattice method that gives the 3-D lift distribution, the
+//! regional corrections to whole-aircraft data, and the recipe that turns them into the
+//! coefficients at a beam model's nodes (`fem2beam aero`).
 
+pub mod aero_file;
 pub mod airfoil;
+pub mod beam_lattice;
 pub mod correction;
+pub mod distribution;
 pub mod polar;
+pub mod recipe;
 pub mod section_cut;
 pub mod strip;
 pub mod vlm;

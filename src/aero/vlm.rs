@@ -84,10 +84,16 @@ pub struct Panel {
 }
 
 /// A spanwise strip of panels: its midpoint on the leading edge, chord, width and the
-/// chord plane's unit normal (upward on a wing, nose-up incidence included).
+/// chord plane's unit normal (upward on a wing, nose-up incidence included), and where it
+/// lies: between sections `section` and `section + 1` of its surface, its middle a
+/// fraction `u` of the way.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Strip {
     pub surface: usize,
+    pub section: usize,
+    pub u: f64,
+    /// On the half at positive y (or on a surface that is not mirrored).
+    pub primary: bool,
     pub leading_edge: Vector3<f64>,
     pub chord: f64,
     pub width: f64,
@@ -225,6 +231,9 @@ fn add_region(
         let strip = strips.len();
         strips.push(Strip {
             surface: si,
+            section: k,
+            u: um,
+            primary: side > 0.0,
             leading_edge: mirror(lm),
             chord: cm,
             width: (mirror(lb) - mirror(la)).norm(),

@@ -70,7 +70,7 @@ impl Spanwise {
         }
     }
 
-    fn check(&self, what: &str, member: &str) -> Result<(), String> {
+    pub(crate) fn check(&self, what: &str, member: &str) -> Result<(), String> {
         let bad = |m: String| Err(format!("surface {member}: {what}: {m}"));
         match self {
             Spanwise::Constant(v) if !v.is_finite() => bad(format!("{v} is not a number")),

@@ -4,6 +4,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod aero;
 mod beam;
 mod check;
 mod flutter;
@@ -42,6 +43,9 @@ pub enum Command {
     Flutter(flutter::FlutterArgs),
     /// Trim a beam-model file in level flight: angle of attack, thrust, control deflection.
     Trim(trim::TrimArgs),
+    /// Spanwise aerodynamic coefficients of a beam model: polars, vortex lattice, and the
+    /// corrections to whole-aircraft data; writes the aero file.
+    Aero(aero::AeroArgs),
 }
 
 pub fn run(cli: Cli) -> Result<ExitCode, String> {
@@ -54,6 +58,7 @@ pub fn run(cli: Cli) -> Result<ExitCode, String> {
         Command::Beam(a) => beam::run(a),
         Command::Flutter(a) => flutter::run(a),
         Command::Trim(a) => trim::run(a),
+        Command::Aero(a) => aero::run(a),
     }
 }
 
