@@ -2,7 +2,9 @@
 //! tests/vlm.rs at 10,000 panels (500 strips per half, 10 chordwise), influence matrix,
 //! dense solve, forces and Trefftz drag, on every core and on one. Issue 6's goal: under 5 s.
 //!
-//! `cargo bench --bench vlm`
+//! `cargo bench --bench vlm`; `VLM_STRIPS=100 cargo bench --bench vlm` for another strip
+//! count per half (aerosandbox's lattice, which the note compares, runs out of memory on
+//! this 24 GB machine at 10,000 panels).
 
 use std::time::Instant;
 
@@ -20,7 +22,10 @@ fn main() {
     let wing = Surface {
         name: "wing".into(),
         sections: avl_wing::sections(),
-        span_panels: 500,
+        span_panels: std::env::var("VLM_STRIPS")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(500),
         span_spacing: Spacing::Cosine,
         chord_panels: 10,
         chord_spacing: Spacing::Cosine,

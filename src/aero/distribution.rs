@@ -28,6 +28,9 @@ use fem2beam_converters::BeamModel;
 /// Dynamic pressure of the unit stream (rho = V = 1), as the lattice's forces have it.
 const Q: f64 = 0.5;
 
+/// The largest lattice solved: its dense influence matrix is 3.2 GB.
+const MAX_PANELS: usize = 20_000;
+
 /// A node's fixed data.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct NodeSection {
@@ -352,6 +355,17 @@ pub fn distribute(loaded: &Loaded, model: &BeamModel) -> Result<Distribution, St
     let axes = LatticeAxes::new(&ac.forward, &ac.up);
     let lattice = if r.lift == LiftSource::Vlm {
         let members = member_sections(loaded, &strips, &nodes, &frames, &runs);
+        let panels: usize = members
+            .iter()
+            .map(|m| m.span_panels * (m.strips.len() - 1) * r.vlm.chord_panels)
+            .sum::<usize>()
+            * if r.symmetric { 2 } else { 1 };
+        if panels > MAX_PANELS {
+            return Err(format!(
+                "the lattice would have {panels} panels, more than the {MAX_PANELS} a dense \
+                 solve here takes: fewer span_panels or chord_panels"
+            ));
+        }
         let l = beam_lattice::lattice(
             &members,
             &axes,
