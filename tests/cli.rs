@@ -158,6 +158,10 @@ fn solve_the_sample_deck() {
         );
     }
     assert_eq!(v["modes"].as_array().unwrap().len(), 6, "EIGRL 20: ND = 6");
+    // The Sturm check just above the sixth mode: six eigenvalues below, none missed.
+    assert_eq!(v["sturm"]["below"], 6);
+    assert_eq!(v["sturm"]["complete"], true);
+    assert!(stdout.contains("Sturm check: 6 eigenvalue(s) below"));
     assert!(csv.join("subcase_1_displacements.csv").exists() && csv.join("modes.csv").exists());
 }
 

@@ -121,3 +121,68 @@ fn sparse_and_dense_eigensolvers_agree() {
         );
     }
 }
+
+/// The Sturm count (issue 3's check that no mode was missed) against the eigenvalues
+/// themselves: on the 24 x 3 strip (dense path, every eigenvalue known), the negative
+/// pivots of faer's sparse LDL^T of K - sigma M number the eigenvalues below sigma at
+/// shifts between each pair of the first 30, as the dense count does; on a 60 x 20 plate
+/// strip (7,000 unknowns, the sparse path and a supernodal factor) the count just above
+/// the 12th mode is 12, and half-way between the 8th and 9th it is 8.
+#[test]
+fn the_sturm_count_numbers_the_eigenvalues_below_the_shift() {
+    use fem2beam::fem::sturm::{dense_below, sparse_below};
+    let r = fem2beam::bdf::read_deck_text(
+        &strip_deck(24, 3),
+        "strip.bdf",
+        std::path::Path::new("."),
+        &ReadOptions::default(),
+    );
+    let a = assemble(&r.deck, 1).unwrap();
+    let nf = a.reduction.n_f();
+    let (kt, mt) = (a.reduction.reduce(&a.k), a.reduction.reduce(&a.m));
+    let dense = |t: &[(usize, usize, f64)]| {
+        let mut m = nalgebra::DMatrix::zeros(nf, nf);
+        for &(i, j, v) in t {
+            m[(i, j)] += v;
+        }
+        m
+    };
+    let (kd, md) = (dense(&kt), dense(&mt));
+    let all = dense_modes(&kd, &md, 31).unwrap();
+    let (ks, ms) = (
+        SymSparse::from_triplets(nf, &kt),
+        SymSparse::from_triplets(nf, &mt),
+    );
+    for k in 0..30 {
+        let sigma = 0.5 * (all[k].eigenvalue + all[k + 1].eigenvalue);
+        if all[k + 1].eigenvalue - all[k].eigenvalue < 1e-9 * all[k].eigenvalue {
+            continue;
+        }
+        assert_eq!(
+            sparse_below(&ks, &ms, sigma).unwrap(),
+            k + 1,
+            "shift {sigma}"
+        );
+        assert_eq!(dense_below(&kd, &md, sigma), k + 1);
+    }
+    // The sparse path through the solver, and its check.
+    let r = fem2beam::bdf::read_deck_text(
+        &strip_deck(60, 20),
+        "plate.bdf",
+        std::path::Path::new("."),
+        &ReadOptions::default(),
+    );
+    let a = assemble(&r.deck, 1).unwrap();
+    assert!(a.reduction.n_f() > fem2beam::fem::solve::DENSE_LIMIT);
+    let s = modes(&a, 12).unwrap();
+    let c = s.sturm.unwrap();
+    assert_eq!((c.below, c.found), (12, 12));
+    assert!(c.complete());
+    let nf = a.reduction.n_f();
+    let (ks, ms) = (
+        SymSparse::from_triplets(nf, &a.reduction.reduce(&a.k)),
+        SymSparse::from_triplets(nf, &a.reduction.reduce(&a.m)),
+    );
+    let sigma = 0.5 * (s.modes[7].eigenvalue + s.modes[8].eigenvalue);
+    assert_eq!(sparse_below(&ks, &ms, sigma).unwrap(), 8);
+}

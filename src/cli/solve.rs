@@ -12,7 +12,8 @@
 //!                   "applied_load": [fx, fy, fz, mx, my, mz],       about the basic origin
 //!                   "spc_force": [fx, fy, fz, mx, my, mz] } ],      resultant of reactions
 //!   "autospc": ["GRID 12 component 6", ...],
-//!   "modes": [ { "mode": 1, "eigenvalue": l, "frequency_hz": f, "generalized_mass": 1.0 } ] }
+//!   "modes": [ { "mode": 1, "eigenvalue": l, "frequency_hz": f, "generalized_mass": 1.0 } ],
+//!   "sturm": { "shift": s, "below": n, "found": n, "complete": true } }
 //! ```
 //! Displacements are in each grid's CD frame, as NASTRAN prints them.
 
@@ -130,6 +131,7 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
     let mut subcases = Vec::new();
     let mut autospc: Vec<String> = Vec::new();
     let mut all_modes = Vec::new();
+    let mut sturm = None;
     let bar = fem2beam::report::progress::Progress::new(2 * cases.len() as u64);
     for &sc in &cases {
         bar.step(&format!("subcase {sc}: assemble"));
@@ -187,6 +189,19 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
                     println!("warning: {n} modes found, all below V2 = {v2} Hz: the band may hold more (use --modes)");
                 }
             }
+            match &sol.sturm {
+                Ok(c) if c.complete() => println!(
+                    "Sturm check: {} eigenvalue(s) below {:.6e}, as many modes found",
+                    c.below, c.shift
+                ),
+                Ok(c) => println!(
+                    "warning: Sturm check: {} eigenvalue(s) below {:.6e} but {} mode(s) found: \
+                     a mode was missed",
+                    c.below, c.shift, c.found
+                ),
+                Err(e) => println!("warning: no Sturm check: {e}"),
+            }
+            sturm = sol.sturm.clone().ok();
             let mut csv = String::from("mode,eigenvalue,frequency_hz,generalized_mass\n");
             for (k, m) in sol.modes.iter().enumerate() {
                 if v1.is_some_and(|f| m.frequency_hz < f) || v2.is_some_and(|f| m.frequency_hz > f)
@@ -225,6 +240,10 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
     out["autospc"] = json!(autospc);
     bar.finish();
     out["modes"] = json!(all_modes);
+    if let Some(c) = sturm {
+        out["sturm"] = json!({ "shift": c.shift, "below": c.below, "found": c.found,
+            "complete": c.complete() });
+    }
     if let Some(path) = &a.json {
         let text = serde_json::to_string(&out).map_err(|e| e.to_string())?;
         write_atomic(path, text.as_bytes())

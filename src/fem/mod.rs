@@ -19,6 +19,7 @@ pub mod rigid;
 pub mod section;
 pub mod solve;
 pub mod statics;
+pub mod sturm;
 
 pub use error::FemError;
 

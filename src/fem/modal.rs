@@ -134,7 +134,7 @@ impl SymSparse {
             .sum()
     }
     /// The lower triangle of self + s other as faer triplets.
-    fn lower_plus(
+    pub(crate) fn lower_plus(
         &self,
         other: &SymSparse,
         s: f64,

@@ -8,6 +8,7 @@ use super::constraints::{self, Reduction};
 use super::dofs::{dof, GridFrames};
 use super::mass::lumped_mass;
 use super::modal::{dense_modes, sparse_modes, Mode, SymSparse};
+use super::sturm::{self, SturmCheck};
 use super::{rigid, FemError};
 use crate::bdf::cards::Components;
 use crate::bdf::Deck;
@@ -99,20 +100,36 @@ pub struct ModalSolution {
     pub modes: Vec<Mode>,
     /// Mass-normalised shapes over the g-set (CD components), one per mode.
     pub shapes_g: Vec<Vec<f64>>,
+    /// The Sturm count just above the highest mode ([`super::sturm`]), or why it failed.
+    pub sturm: Result<SturmCheck, String>,
 }
 
 /// The lowest `n` modes of the assembled model.
 pub fn modes(a: &Assembled, n: usize) -> Result<ModalSolution, FemError> {
     let nf = a.reduction.n_f();
-    let modes = if nf > DENSE_LIMIT {
+    let highest = |modes: &[Mode]| modes.last().map_or(0.0, |m| m.eigenvalue);
+    let (modes, sturm) = if nf > DENSE_LIMIT {
         let k = SymSparse::from_triplets(nf, &a.reduction.reduce(&a.k));
         let m = SymSparse::from_triplets(nf, &a.reduction.reduce(&a.m));
-        super::with_factor_parallelism(nf, || sparse_modes(&k, &m, n))?
+        super::with_factor_parallelism(nf, || {
+            let modes = sparse_modes(&k, &m, n)?;
+            let shift = sturm::shift_above(highest(&modes));
+            let below = sturm::sparse_below(&k, &m, shift).map_err(|e| e.to_string());
+            Ok::<_, FemError>((modes, below.map(|b| (shift, b))))
+        })?
     } else {
         let k = dense(nf, &a.reduction.reduce(&a.k));
         let m = dense(nf, &a.reduction.reduce(&a.m));
-        dense_modes(&k, &m, n)?
+        let modes = dense_modes(&k, &m, n)?;
+        let shift = sturm::shift_above(highest(&modes));
+        let below = sturm::dense_below(&k, &m, shift);
+        (modes, Ok((shift, below)))
     };
+    let sturm = sturm.map(|(shift, below)| SturmCheck {
+        shift,
+        below,
+        found: modes.len(),
+    });
     let shapes_g = modes
         .iter()
         .map(|md| {
@@ -129,5 +146,9 @@ pub fn modes(a: &Assembled, n: usize) -> Result<ModalSolution, FemError> {
                 .collect()
         })
         .collect();
-    Ok(ModalSolution { modes, shapes_g })
+    Ok(ModalSolution {
+        modes,
+        shapes_g,
+        sturm,
+    })
 }
