@@ -93,6 +93,7 @@ fn main() {
     );
     assert!(r.is_usable());
     let (mut ta, mut ts, mut tm) = (Vec::new(), Vec::new(), Vec::new());
+    let mut tsturm = 0.0;
     let mut nf = 0;
     for k in 0..runs {
         let t0 = Instant::now();
@@ -107,13 +108,26 @@ fn main() {
             let m = modes(&a, 20).unwrap();
             tm.push(t2.elapsed().as_secs_f64());
             assert_eq!(m.modes.len(), 20);
+            assert!(m.sturm.as_ref().is_ok_and(|c| c.complete()));
+            // The Sturm check's own share: one more LDL^T of K - sigma M.
+            let sym =
+                |t: &[(usize, usize, f64)]| fem2beam::fem::modal::SymSparse::from_triplets(nf, t);
+            let (k, mm) = (
+                sym(&a.reduction.reduce(&a.k)),
+                sym(&a.reduction.reduce(&a.m)),
+            );
+            let t3 = Instant::now();
+            let shift = m.sturm.as_ref().unwrap().shift;
+            fem2beam::fem::sturm::sparse_below(&k, &mm, shift).unwrap();
+            tsturm = t3.elapsed().as_secs_f64();
         }
     }
     let (a, s) = (median(ta), median(ts));
     println!("plate {n}x{n} CQUAD4, {nf} free DOFs: assembly {a:.2} s, factorisation + static solve {s:.2} s; static total {:.2} s, goal 5 s: {:.2} x the goal", a + s, (a + s) / 5.0);
     let m = tm[0];
     println!(
-        "20 modes (after assembly): {m:.2} s; with assembly {:.2} s, goal 30 s: {:.2} x the goal",
+        "20 modes (after assembly): {m:.2} s, of which the Sturm check's LDL^T about {tsturm:.2} s; \
+         with assembly {:.2} s, goal 30 s: {:.2} x the goal",
         m + a,
         (m + a) / 30.0
     );
