@@ -3,7 +3,9 @@
 //!
 //! Shells lump by rows of the consistent mass matrix (m_i = integral of N_i mu dA), which
 //! keeps each element's first moment exact; line elements put half their mass at each end
-//! (at the offset points); CONM1, CONM2 and CMASS2 enter as given, with offsets and frames.
+//! (at the offset points). With PARAM COUPMASS > 0 shells and line elements take their
+//! coupled (consistent) mass instead ([`add_shell`], [`add_line_coupled`]). CONM1, CONM2
+//! and CMASS2 enter as given, with offsets and frames.
 
 use nalgebra::{Matrix3, Matrix6, Vector3};
 
@@ -21,6 +23,12 @@ pub struct LumpedMass {
     /// (grid a, grid b, block): the a-b block (the b-a block is its transpose).
     pub couplings: Vec<(usize, usize, Matrix6<f64>)>,
 }
+
+/// An a-b block of the mass between two grids.
+type Coupling = (usize, usize, Matrix6<f64>);
+
+/// The grid blocks and couplings an element adds to.
+type MassParts<'a> = (&'a mut [Matrix6<f64>], &'a mut Vec<Coupling>);
 
 /// The skew matrix of `v`: skew(v) w = v x w.
 pub fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
@@ -152,15 +160,16 @@ fn corner_t<const N: usize>(t: f64, corners: &Option<Box<Corners<N>>>) -> [f64; 
     }
 }
 
-/// Row-sum lumped masses of a bilinear quadrilateral with corner thicknesses (2x2 Gauss).
-fn quad_lumped(
+/// The consistent mass of a bilinear quad, M_ij = integral of N_i N_j mu dA with mu =
+/// rho t + NSM (2 x 2 Gauss), and its unit normal.
+fn quad_consistent(
     x: &[Vector3<f64>; 4],
     rho: f64,
     t: &[f64; 4],
     nsm: f64,
-) -> ([f64; 4], Vector3<f64>) {
+) -> ([[f64; 4]; 4], Vector3<f64>) {
     let g = 1.0 / 3f64.sqrt();
-    let mut m = [0.0; 4];
+    let mut m = [[0.0; 4]; 4];
     let mut normal = Vector3::zeros();
     for (xi, eta) in [(-g, -g), (g, -g), (g, g), (-g, g)] {
         let n = [
@@ -179,38 +188,151 @@ fn quad_lumped(
         normal += c;
         let th: f64 = (0..4).map(|k| n[k] * t[k]).sum();
         let mu = rho * th + nsm;
-        for k in 0..4 {
-            m[k] += n[k] * mu * da;
+        for i in 0..4 {
+            for j in 0..4 {
+                m[i][j] += n[i] * n[j] * mu * da;
+            }
         }
     }
     (m, normal.normalize())
 }
 
-/// Row-sum lumped masses of a linear triangle (3-point rule, exact for linear thickness).
-fn tria_lumped(
+/// The consistent mass of a linear triangle with linear thickness, exactly: integral of
+/// N_i N_j N_k dA = A/10, A/30, A/60 for three, two, no equal indices, and of N_i N_j =
+/// A (1 + delta_ij) / 12.
+fn tria_consistent(
     x: &[Vector3<f64>; 3],
     rho: f64,
     t: &[f64; 3],
     nsm: f64,
-) -> ([f64; 3], Vector3<f64>) {
+) -> ([[f64; 3]; 3], Vector3<f64>) {
     let c = (x[1] - x[0]).cross(&(x[2] - x[0]));
     let area = 0.5 * c.norm();
-    // integral of N_i N_j over the triangle = A (1 + delta_ij) / 12
+    let triple = |i: usize, j: usize, k: usize| {
+        area * match (i == j, j == k, i == k) {
+            (true, true, _) => 1.0 / 10.0,
+            (false, false, false) => 1.0 / 60.0,
+            _ => 1.0 / 30.0,
+        }
+    };
     let m = std::array::from_fn(|i| {
-        let nt: f64 = (0..3)
-            .map(|j| t[j] * if i == j { 2.0 } else { 1.0 })
-            .sum::<f64>()
-            * area
-            / 12.0;
-        rho * nt + nsm * area / 3.0
+        std::array::from_fn(|j| {
+            let thick: f64 = (0..3).map(|k| t[k] * triple(i, j, k)).sum();
+            rho * thick + nsm * area * if i == j { 2.0 } else { 1.0 } / 12.0
+        })
     });
     (m, c.normalize())
+}
+
+/// A shell's mass at its grids, `m` its consistent (coupled) matrix of translational mass
+/// at the points offset by `off` from them: lumped by rows, or with COUPMASS as it is. The
+/// corners share the offset, so each i-j block is [`offset_mass`] of m_ij.
+fn add_shell<const N: usize>(
+    mass: MassParts,
+    g: &[usize; N],
+    m: &[[f64; N]; N],
+    off: &Vector3<f64>,
+    coupled: bool,
+) {
+    let (blocks, couplings) = mass;
+    for i in 0..N {
+        if !coupled {
+            add_point(blocks, g[i], m[i].iter().sum(), off);
+            continue;
+        }
+        blocks[g[i]] += offset_mass(m[i][i], off, &Matrix3::zeros());
+        for j in i + 1..N {
+            couplings.push((g[i], g[j], offset_mass(m[i][j], off, &Matrix3::zeros())));
+        }
+    }
 }
 
 fn add_point(blocks: &mut [Matrix6<f64>], g: usize, m: f64, e: &Vector3<f64>) {
     if m != 0.0 {
         blocks[g] += offset_mass(m, e, &Matrix3::zeros());
     }
+}
+
+/// A line element's coupled mass (PARAM COUPMASS > 0), the consistent mass of its
+/// interpolation: `m` over the segment from the offset point a = xa + wa to b = xb + wb;
+/// axially linear, m/6 [2 1; 1 2]; laterally, for a bar or a beam (`bending`), the cubic
+/// Hermite shapes of Euler-Bernoulli bending, m/420 [156 22L 54 -13L; 22L 4L^2 13L -3L^2;
+/// 54 13L 156 -22L; -13L -3L^2 -22L 4L^2] over (v_a, rz_a, v_b, rz_b) and likewise in the
+/// other plane (w' = -ry), for a rod linear as axially (Przemieniecki, Theory of Matrix
+/// Structural Analysis, sections 11.3-11.4). No torsional inertia, as the lumped mass has
+/// none. Each end's rigid offset moves it to its grid.
+#[allow(clippy::too_many_arguments)]
+fn add_line_coupled(
+    mass: MassParts,
+    ga: usize,
+    gb: usize,
+    a: &Vector3<f64>,
+    b: &Vector3<f64>,
+    wa: &Vector3<f64>,
+    wb: &Vector3<f64>,
+    m: f64,
+    bending: bool,
+) {
+    let (blocks, couplings) = mass;
+    let d = b - a;
+    let l = d.norm();
+    if m == 0.0 || l == 0.0 {
+        return;
+    }
+    let e1 = d / l;
+    let seed = if e1.x.abs() < 0.9 {
+        Vector3::x()
+    } else {
+        Vector3::y()
+    };
+    let e2 = (seed - e1 * seed.dot(&e1)).normalize();
+    let e3 = e1.cross(&e2);
+    // Local order per end: translations along e1, e2, e3, then rotations about them.
+    let mut local = nalgebra::SMatrix::<f64, 12, 12>::zeros();
+    let linear = |local: &mut nalgebra::SMatrix<f64, 12, 12>, i: usize| {
+        local[(i, i)] += m / 3.0;
+        local[(i + 6, i + 6)] += m / 3.0;
+        local[(i, i + 6)] += m / 6.0;
+        local[(i + 6, i)] += m / 6.0;
+    };
+    linear(&mut local, 0);
+    if bending {
+        let c = m / 420.0;
+        let h = [
+            [156.0, 22.0 * l, 54.0, -13.0 * l],
+            [22.0 * l, 4.0 * l * l, 13.0 * l, -3.0 * l * l],
+            [54.0, 13.0 * l, 156.0, -22.0 * l],
+            [-13.0 * l, -3.0 * l * l, -22.0 * l, 4.0 * l * l],
+        ];
+        // (translation, rotation, sign of the rotation): v with rz, w with -ry.
+        for (t, r, sign) in [(1usize, 5usize, 1.0), (2, 4, -1.0)] {
+            let dof = [t, r, t + 6, r + 6];
+            let sg = [1.0, sign, 1.0, sign];
+            for i in 0..4 {
+                for j in 0..4 {
+                    local[(dof[i], dof[j])] += c * h[i][j] * sg[i] * sg[j];
+                }
+            }
+        }
+    } else {
+        linear(&mut local, 1);
+        linear(&mut local, 2);
+    }
+    let q = Matrix3::from_columns(&[e1, e2, e3]);
+    let mut t = nalgebra::SMatrix::<f64, 12, 12>::zeros();
+    for k in 0..4 {
+        t.fixed_view_mut::<3, 3>(3 * k, 3 * k)
+            .copy_from(&q.transpose());
+    }
+    // Local from grid motions: rotate to local, after moving each end by its offset.
+    t.fixed_view_mut::<3, 3>(0, 3)
+        .copy_from(&(-q.transpose() * skew(wa)));
+    t.fixed_view_mut::<3, 3>(6, 9)
+        .copy_from(&(-q.transpose() * skew(wb)));
+    let g = t.transpose() * local * t;
+    blocks[ga] += g.fixed_view::<6, 6>(0, 0).into_owned();
+    blocks[gb] += g.fixed_view::<6, 6>(6, 6).into_owned();
+    couplings.push((ga, gb, g.fixed_view::<6, 6>(0, 6).into_owned()));
 }
 
 /// The offset of a bar end in basic components, per OFFT (G: the grid's CD frame, B: basic).
@@ -298,6 +420,11 @@ pub fn lumped_mass(deck: &Deck) -> Result<LumpedMass, FemError> {
     let n = deck.grids.len();
     let mut blocks = vec![Matrix6::zeros(); n];
     let mut couplings = Vec::new();
+    // PARAM COUPMASS > 0: line elements take their coupled (consistent) mass.
+    let coupled = deck
+        .param("COUPMASS")
+        .and_then(crate::bdf::cards::param::Param::real)
+        .is_some_and(|v| v > 0.0);
 
     for e in &deck.cquad4.items {
         let (rho, t, nsm) = shell_areal(&ctx, e.pid, "CQUAD4", e.eid)?;
@@ -308,11 +435,9 @@ pub fn lumped_mass(deck: &Deck) -> Result<LumpedMass, FemError> {
             ctx.grid(e.nodes[3], "CQUAD4", e.eid)?,
         ];
         let x = g.map(|k| ctx.pos(k));
-        let (m, normal) = quad_lumped(&x, rho, &corner_t(t, &e.corners), nsm);
+        let (m, normal) = quad_consistent(&x, rho, &corner_t(t, &e.corners), nsm);
         let off = normal * e.zoffs;
-        for k in 0..4 {
-            add_point(&mut blocks, g[k], m[k], &off);
-        }
+        add_shell((&mut blocks, &mut couplings), &g, &m, &off, coupled);
     }
     for e in &deck.ctria3.items {
         let (rho, t, nsm) = shell_areal(&ctx, e.pid, "CTRIA3", e.eid)?;
@@ -322,11 +447,9 @@ pub fn lumped_mass(deck: &Deck) -> Result<LumpedMass, FemError> {
             ctx.grid(e.nodes[2], "CTRIA3", e.eid)?,
         ];
         let x = g.map(|k| ctx.pos(k));
-        let (m, normal) = tria_lumped(&x, rho, &corner_t(t, &e.corners), nsm);
+        let (m, normal) = tria_consistent(&x, rho, &corner_t(t, &e.corners), nsm);
         let off = normal * e.zoffs;
-        for k in 0..3 {
-            add_point(&mut blocks, g[k], m[k], &off);
-        }
+        add_shell((&mut blocks, &mut couplings), &g, &m, &off, coupled);
     }
     for e in &deck.cshear.items {
         let i = deck.pshear.find(e.pid, |p| p.pid).ok_or_else(|| {
@@ -344,10 +467,14 @@ pub fn lumped_mass(deck: &Deck) -> Result<LumpedMass, FemError> {
             ctx.grid(e.nodes[2], "CSHEAR", e.eid)?,
             ctx.grid(e.nodes[3], "CSHEAR", e.eid)?,
         ];
-        let (m, _) = quad_lumped(&g.map(|k| ctx.pos(k)), rho, &[p.t; 4], p.nsm);
-        for k in 0..4 {
-            add_point(&mut blocks, g[k], m[k], &Vector3::zeros());
-        }
+        let (m, _) = quad_consistent(&g.map(|k| ctx.pos(k)), rho, &[p.t; 4], p.nsm);
+        add_shell(
+            (&mut blocks, &mut couplings),
+            &g,
+            &m,
+            &Vector3::zeros(),
+            coupled,
+        );
     }
     let bar_pid = deck.baror.as_ref().and_then(|b| b.pid);
     let bar_offt = deck.baror.as_ref().and_then(|b| b.offt.clone());
@@ -375,8 +502,14 @@ pub fn lumped_mass(deck: &Deck) -> Result<LumpedMass, FemError> {
         let wa = bar_offset(&ctx, ga, &e.wa, fa, e.eid, "CBAR")?;
         let wb = bar_offset(&ctx, gb, &e.wb, fb, e.eid, "CBAR")?;
         let length = ((ctx.pos(gb) + wb) - (ctx.pos(ga) + wa)).norm();
-        add_point(&mut blocks, ga, 0.5 * mu * length, &wa);
-        add_point(&mut blocks, gb, 0.5 * mu * length, &wb);
+        if coupled {
+            let (a, b) = (ctx.pos(ga) + wa, ctx.pos(gb) + wb);
+            let mass = (blocks.as_mut_slice(), &mut couplings);
+            add_line_coupled(mass, ga, gb, &a, &b, &wa, &wb, mu * length, true);
+        } else {
+            add_point(&mut blocks, ga, 0.5 * mu * length, &wa);
+            add_point(&mut blocks, gb, 0.5 * mu * length, &wb);
+        }
     }
     let beam_pid = deck.beamor.as_ref().and_then(|b| b.pid);
     for e in &deck.cbeam.items {
@@ -409,8 +542,15 @@ pub fn lumped_mass(deck: &Deck) -> Result<LumpedMass, FemError> {
         let wb = bar_offset(&ctx, gb, &e.wb, fb, e.eid, "CBEAM")?;
         let length = ((ctx.pos(gb) + wb) - (ctx.pos(ga) + wa)).norm();
         let (ma, mb) = line_end_masses(&stations, length);
-        add_point(&mut blocks, ga, ma, &wa);
-        add_point(&mut blocks, gb, mb, &wb);
+        if coupled {
+            // A tapered beam's coupled mass is taken as a uniform one of the same total.
+            let (a, b) = (ctx.pos(ga) + wa, ctx.pos(gb) + wb);
+            let mass = (blocks.as_mut_slice(), &mut couplings);
+            add_line_coupled(mass, ga, gb, &a, &b, &wa, &wb, ma + mb, true);
+        } else {
+            add_point(&mut blocks, ga, ma, &wa);
+            add_point(&mut blocks, gb, mb, &wb);
+        }
     }
     for e in &deck.crod.items {
         let i = deck.prod.find(e.pid, |p| p.pid).ok_or_else(|| {
@@ -423,8 +563,14 @@ pub fn lumped_mass(deck: &Deck) -> Result<LumpedMass, FemError> {
             ctx.grid(e.nodes[1], "CROD", e.eid)?,
         );
         let length = (ctx.pos(gb) - ctx.pos(ga)).norm();
-        add_point(&mut blocks, ga, 0.5 * mu * length, &Vector3::zeros());
-        add_point(&mut blocks, gb, 0.5 * mu * length, &Vector3::zeros());
+        if coupled {
+            let (a, b, z) = (ctx.pos(ga), ctx.pos(gb), Vector3::zeros());
+            let mass = (blocks.as_mut_slice(), &mut couplings);
+            add_line_coupled(mass, ga, gb, &a, &b, &z, &z, mu * length, false);
+        } else {
+            add_point(&mut blocks, ga, 0.5 * mu * length, &Vector3::zeros());
+            add_point(&mut blocks, gb, 0.5 * mu * length, &Vector3::zeros());
+        }
     }
     for e in &deck.conrod.items {
         let mu = ctx.rho(e.mid, "CONROD", e.eid)? * e.a + e.nsm;
@@ -433,8 +579,14 @@ pub fn lumped_mass(deck: &Deck) -> Result<LumpedMass, FemError> {
             ctx.grid(e.nodes[1], "CONROD", e.eid)?,
         );
         let length = (ctx.pos(gb) - ctx.pos(ga)).norm();
-        add_point(&mut blocks, ga, 0.5 * mu * length, &Vector3::zeros());
-        add_point(&mut blocks, gb, 0.5 * mu * length, &Vector3::zeros());
+        if coupled {
+            let (a, b, z) = (ctx.pos(ga), ctx.pos(gb), Vector3::zeros());
+            let mass = (blocks.as_mut_slice(), &mut couplings);
+            add_line_coupled(mass, ga, gb, &a, &b, &z, &z, mu * length, false);
+        } else {
+            add_point(&mut blocks, ga, 0.5 * mu * length, &Vector3::zeros());
+            add_point(&mut blocks, gb, 0.5 * mu * length, &Vector3::zeros());
+        }
     }
     for c in &deck.conm2.items {
         let g = ctx.grid(c.g, "CONM2", c.eid)?;
@@ -504,12 +656,30 @@ mod tests {
             Vector3::new(3.0, 2.0, 0.0),
             Vector3::new(1.0, 2.0, 0.0),
         ];
-        let (m, _) = quad_lumped(&x, 1.0, &[1.0; 4], 0.0);
+        let (c, _) = quad_consistent(&x, 1.0, &[1.0; 4], 0.0);
+        let m: [f64; 4] = std::array::from_fn(|i| c[i].iter().sum());
         let total: f64 = m.iter().sum();
         assert!((total - 6.0).abs() < 1e-12); // area (4 + 2) / 2 x 2
         let cy: f64 = (0..4).map(|k| m[k] * x[k].y).sum::<f64>() / total;
         // trapezoid centroid height: h (b1 + 2 b2) / 3 (b1 + b2) = 2 (4 + 4) / 18 = 8/9
         assert!((cy - 8.0 / 9.0).abs() < 1e-12, "{cy}");
+    }
+
+    #[test]
+    fn the_triangle_consistent_mass_sums_to_the_lumped_rows() {
+        // Thickness 1, 2, 3 at the corners of a unit right triangle (area 1/2), NSM 0.3:
+        // row i of the lumped mass is rho (A/12) sum_j t_j (1 + delta_ij) + NSM A / 3.
+        let x = [Vector3::zeros(), Vector3::x(), Vector3::y()];
+        let t = [1.0, 2.0, 3.0];
+        let (c, _) = tria_consistent(&x, 2.0, &t, 0.3);
+        for i in 0..3 {
+            let row: f64 = c[i].iter().sum();
+            let want = 2.0 * 0.5 / 12.0 * (6.0 + t[i]) + 0.3 * 0.5 / 3.0;
+            assert!((row - want).abs() < 1e-14, "{row} {want}");
+            for (j, row) in c.iter().enumerate() {
+                assert_eq!(c[i][j], row[i]);
+            }
+        }
     }
 
     #[test]
