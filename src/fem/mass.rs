@@ -414,17 +414,28 @@ fn line_end_masses(stations: &[(f64, f64)], length: f64) -> (f64, f64) {
     (ma * length, mb * length)
 }
 
-/// The lumped mass of every element and concentrated mass of `deck`.
+/// The mass of every element and concentrated mass of `deck`: lumped, or coupled where
+/// PARAM COUPMASS > 0 asks, as NASTRAN forms it.
 pub fn lumped_mass(deck: &Deck) -> Result<LumpedMass, FemError> {
-    let ctx = Ctx { deck };
-    let n = deck.grids.len();
-    let mut blocks = vec![Matrix6::zeros(); n];
-    let mut couplings = Vec::new();
-    // PARAM COUPMASS > 0: line elements take their coupled (consistent) mass.
     let coupled = deck
         .param("COUPMASS")
         .and_then(crate::bdf::cards::param::Param::real)
         .is_some_and(|v| v > 0.0);
+    element_mass(deck, coupled)
+}
+
+/// The mass of `deck`, lumped whatever PARAM COUPMASS says: every element's mass at its
+/// grids, as the reduction's span slices need it (a coupled block would tie grids of two
+/// slices).
+pub fn lumped_only(deck: &Deck) -> Result<LumpedMass, FemError> {
+    element_mass(deck, false)
+}
+
+fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
+    let ctx = Ctx { deck };
+    let n = deck.grids.len();
+    let mut blocks = vec![Matrix6::zeros(); n];
+    let mut couplings = Vec::new();
 
     for e in &deck.cquad4.items {
         let (rho, t, nsm) = shell_areal(&ctx, e.pid, "CQUAD4", e.eid)?;

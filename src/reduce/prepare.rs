@@ -13,7 +13,7 @@ use super::treatment::{apply as apply_treatments, Treated};
 use super::ReferenceAxis;
 use crate::bdf::reader::read_deck_with;
 use crate::bdf::{ReadOptions, Reading};
-use crate::fem::mass::{lumped_mass, LumpedMass};
+use crate::fem::mass::{lumped_only, LumpedMass};
 use crate::fem::solve::{assemble, Assembled};
 use crate::fem::FemError;
 
@@ -22,6 +22,7 @@ pub struct Prepared {
     pub recipe: Recipe,
     pub reading: Reading,
     pub assembled: Assembled,
+    /// The deck's mass lumped at its grids (under PARAM COUPMASS too), for the slices.
     pub mass: LumpedMass,
     /// Each member's axis (root and tip only) and the grids it owns.
     pub axes: Vec<ReferenceAxis>,
@@ -50,7 +51,8 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
         .map_err(|e| PrepareError::Recipe(format!("{}: {e}", recipe_path.display())))?;
     let deck = &reading.deck;
     let assembled = assemble(deck, recipe.subcase).map_err(PrepareError::Model)?;
-    let mass = lumped_mass(deck).map_err(PrepareError::Model)?;
+    // Lumped even under PARAM COUPMASS: the slices take each grid's own mass.
+    let mass = lumped_only(deck).map_err(PrepareError::Model)?;
     // Members on the deck's own RBE3 axis: their ends, stations and readings.
     let mut recipe = recipe;
     for m in recipe.members.iter_mut() {
