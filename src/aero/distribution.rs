@@ -66,6 +66,9 @@ pub struct Totals {
 pub struct AngleLoads {
     pub alpha_deg: f64,
     pub local_alpha_deg: Vec<f64>,
+    /// Each strip's share r of the free stream (its part normal to the span): the loads
+    /// per unit span are q r^2 c cl, q r^2 c cd, q r^2 c^2 cm.
+    pub speed_ratio: Vec<f64>,
     /// The airfoils' own (2-D) coefficients.
     pub polar: Coefficients,
     pub polar_totals: Totals,
@@ -382,9 +385,11 @@ pub fn distribute(loaded: &Loaded, model: &BeamModel) -> Result<Distribution, St
         let alpha = alpha_deg.to_radians();
         let v = ac.stream(alpha);
         let mut local = Vec::new();
+        let mut speed_ratio = Vec::new();
         let mut polar = Coefficients::default();
         for (i, n) in nodes.iter().enumerate() {
-            let (a, ..) = flow(&frames[i], &v);
+            let (a, r, ..) = flow(&frames[i], &v);
+            speed_ratio.push(r);
             let a_local = a.to_degrees() + n.twist_deg;
             let c = airfoils[i].coefficients(a_local, n.node)?;
             local.push(a_local);
@@ -483,6 +488,7 @@ pub fn distribute(loaded: &Loaded, model: &BeamModel) -> Result<Distribution, St
         angles.push(AngleLoads {
             alpha_deg,
             local_alpha_deg: local,
+            speed_ratio,
             polar,
             polar_totals,
             vlm_cl,

@@ -6,7 +6,8 @@
 //! - aero.md: the totals against the reference before and after correction at every angle,
 //!   and every node's coefficients at the design angle;
 //! - lift.svg, drag.svg, moment.svg: the corrected loads along the span (per unit span, on
-//!   unit dynamic pressure) at every angle, members one after another;
+//!   unit dynamic pressure; the moment about the quarter chord) at every angle, members one
+//!   after another;
 //! - cl.svg, cd.svg, cm.svg: the totals against the angle of attack.
 //!
 //! JSON schema (version 1): `{ "schema": "fem2beam-aero/1", "recipe": "...",
@@ -120,7 +121,8 @@ fn path(d: &Distribution) -> Vec<f64> {
     out
 }
 
-/// Per unit span on unit dynamic pressure: c cl, c cd, c^2 cm (quarter chord).
+/// Per unit span on unit dynamic pressure: r^2 c cl, r^2 c cd, r^2 c^2 cm (quarter chord),
+/// r the strip's share of the free stream.
 fn spanwise_plot(d: &Distribution, what: &str, of: fn(&AngleLoads, usize, f64) -> f64) -> String {
     let x = path(d);
     let series: Vec<Series> = d
@@ -129,7 +131,7 @@ fn spanwise_plot(d: &Distribution, what: &str, of: fn(&AngleLoads, usize, f64) -
         .map(|a| Series {
             name: format!("alpha {}", a.alpha_deg),
             points: (0..d.nodes.len())
-                .map(|i| (x[i], of(a, i, d.nodes[i].chord)))
+                .map(|i| (x[i], a.speed_ratio[i].powi(2) * of(a, i, d.nodes[i].chord)))
                 .collect(),
         })
         .collect();
@@ -158,9 +160,9 @@ fn totals_plot(d: &Distribution, what: &str, of: fn(&Totals) -> f64) -> String {
         name: name.into(),
         points: d.angles.iter().map(|a| (a.alpha_deg, of(&f(a)))).collect(),
     };
-    series.push(curve("polars", &|a| a.polar_totals));
-    series.push(curve("before", &|a| a.before_totals));
-    series.push(curve("after", &|a| a.after_totals));
+    series.push(curve("2-D polars", &|a| a.polar_totals));
+    series.push(curve("before correction", &|a| a.before_totals));
+    series.push(curve("after correction", &|a| a.after_totals));
     line_plot(
         &format!("{what} of the aircraft"),
         "angle of attack (deg)",
