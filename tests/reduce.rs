@@ -184,9 +184,11 @@ fn slice_inertias_add_up_on_the_corpus_decks() {
 }
 
 /// The slices of `axis` hold every grid once, and their masses, CGs and inertias (moved by the
-/// parallel-axis theorem) give the whole deck's to 1e-9.
+/// parallel-axis theorem) give the whole deck's to 1e-9. The slices take the lumped mass
+/// (as the reduction does, [`fem2beam::fem::mass::lumped_only`]) also where the deck asks
+/// for coupled mass (bwb's PARAM COUPMASS).
 fn slices_add_up(d: &fem2beam::bdf::Deck, axis: &ReferenceAxis) {
-    let m = lumped_mass(d).unwrap();
+    let m = fem2beam::fem::mass::lumped_only(d).unwrap();
     let total = grid_point_weight(d, &m);
     let slices = grid_slices(d, axis, &vec![true; d.grids.len()]);
     let weight: f64 = slices.iter().flatten().map(|&(_, w)| w).sum();
