@@ -14,6 +14,10 @@ use fem2beam::aeroelastic::system::{AeroelasticSystem, Wake};
 use fem2beam::aeroelastic::trim::{trim, Flight, TrimSetup};
 use proptest::prelude::*;
 
+#[path = "common/fuzz.rs"]
+mod fuzz;
+use fuzz::numbers;
+
 const SAMPLE: &str = include_str!("../nastran_samples/swept_wing/aero.toml");
 
 /// The sample retargeted at the Goland model's one member.
@@ -49,26 +53,6 @@ fn exercise(text: &str) {
         wtmass: 1.0,
     };
     let _ = trim(&model, &aero, &fl, &setup);
-}
-
-fn numbers(text: &str) -> Vec<(usize, usize)> {
-    let b = text.as_bytes();
-    let mut out = Vec::new();
-    let mut i = 0;
-    while i < b.len() {
-        if b[i].is_ascii_digit() && (i == 0 || !b[i - 1].is_ascii_alphanumeric()) {
-            let start = if i > 0 && b[i - 1] == b'-' { i - 1 } else { i };
-            let mut j = i;
-            while j < b.len() && (b[j].is_ascii_digit() || b[j] == b'.' || b[j] == b'e') {
-                j += 1;
-            }
-            out.push((start, j));
-            i = j;
-        } else {
-            i += 1;
-        }
-    }
-    out
 }
 
 #[test]

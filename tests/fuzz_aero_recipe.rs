@@ -14,6 +14,10 @@ use fem2beam::aero::distribution::distribute;
 use fem2beam::aero::recipe;
 use proptest::prelude::*;
 
+#[path = "common/fuzz.rs"]
+mod fuzz;
+use fuzz::numbers;
+
 fn valid() -> String {
     let polar = Path::new(env!("CARGO_MANIFEST_DIR")).join("airfoils/xhale/naca0012_re150k.tsv");
     format!(
@@ -74,26 +78,6 @@ fn exercise(text: &str) {
             let _ = fem2beam::aero::aero_file::aero_file(&loaded.recipe, &d, "fuzz");
         }
     }
-}
-
-fn numbers(text: &str) -> Vec<(usize, usize)> {
-    let b = text.as_bytes();
-    let mut out = Vec::new();
-    let mut i = 0;
-    while i < b.len() {
-        if b[i].is_ascii_digit() && (i == 0 || !b[i - 1].is_ascii_alphanumeric()) {
-            let start = if i > 0 && b[i - 1] == b'-' { i - 1 } else { i };
-            let mut j = i;
-            while j < b.len() && (b[j].is_ascii_digit() || b[j] == b'.' || b[j] == b'e') {
-                j += 1;
-            }
-            out.push((start, j));
-            i = j;
-        } else {
-            i += 1;
-        }
-    }
-    out
 }
 
 #[test]

@@ -47,6 +47,15 @@ fn bah_stick_eigenvalues_match_the_f06() {
 
 use fem2beam::fem::modal::{dense_modes, sparse_modes, SymSparse};
 
+/// Triplets summed into a dense n x n matrix.
+fn dense(n: usize, t: &[(usize, usize, f64)]) -> nalgebra::DMatrix<f64> {
+    let mut m = nalgebra::DMatrix::zeros(n, n);
+    for &(i, j, v) in t {
+        m[(i, j)] += v;
+    }
+    m
+}
+
 /// A cantilevered plate strip: L = 10, w = 1, t = 0.05, E = 1e7, nu = 0, rho = 0.1.
 fn strip_deck(nx: usize, ny: usize) -> String {
     let mut d = String::from("SOL 103\nCEND\nSPC = 1\nMETHOD = 1\nBEGIN BULK\nMAT1,1,1.e7,,0.,0.1\nPSHELL,1,1,0.05,1,,1\nEIGRL,1,,,6\n");
@@ -96,14 +105,7 @@ fn sparse_and_dense_eigensolvers_agree() {
     let nf = a.reduction.n_f();
     let kt = a.reduction.reduce(&a.k);
     let mt = a.reduction.reduce(&a.m);
-    let dense = |t: &[(usize, usize, f64)]| {
-        let mut m = nalgebra::DMatrix::zeros(nf, nf);
-        for &(i, j, v) in t {
-            m[(i, j)] += v;
-        }
-        m
-    };
-    let d = dense_modes(&dense(&kt), &dense(&mt), 10).unwrap();
+    let d = dense_modes(&dense(nf, &kt), &dense(nf, &mt), 10).unwrap();
     let s = sparse_modes(
         &SymSparse::from_triplets(nf, &kt),
         &SymSparse::from_triplets(nf, &mt),
@@ -140,14 +142,7 @@ fn the_sturm_count_numbers_the_eigenvalues_below_the_shift() {
     let a = assemble(&r.deck, 1).unwrap();
     let nf = a.reduction.n_f();
     let (kt, mt) = (a.reduction.reduce(&a.k), a.reduction.reduce(&a.m));
-    let dense = |t: &[(usize, usize, f64)]| {
-        let mut m = nalgebra::DMatrix::zeros(nf, nf);
-        for &(i, j, v) in t {
-            m[(i, j)] += v;
-        }
-        m
-    };
-    let (kd, md) = (dense(&kt), dense(&mt));
+    let (kd, md) = (dense(nf, &kt), dense(nf, &mt));
     let all = dense_modes(&kd, &md, 31).unwrap();
     let (ks, ms) = (
         SymSparse::from_triplets(nf, &kt),

@@ -53,6 +53,17 @@ pub struct Coefficients {
     pub cm: Vec<f64>,
 }
 
+impl Coefficients {
+    /// The lift `cl` alone, no drag or moment.
+    fn lift_only(cl: &[f64]) -> Coefficients {
+        Coefficients {
+            cl: cl.to_vec(),
+            cd: vec![0.0; cl.len()],
+            cm: vec![0.0; cl.len()],
+        }
+    }
+}
+
 /// Whole-aircraft coefficients.
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
 pub struct Totals {
@@ -188,39 +199,137 @@ impl Aircraft {
     }
 }
 
-/// The totals of coefficients `c` at body angle `alpha` (rad): lift, drag, moment, in
-/// coefficients, and the lever part of the moment (the forces' about the point).
-fn totals(
-    nodes: &[NodeSection],
-    frames: &[StripFrame],
-    ac: &Aircraft,
-    alpha: f64,
-    c: &Coefficients,
-) -> (Totals, f64) {
-    let v = ac.stream(alpha);
-    let (lift_dir, pitch) = (ac.lift_dir(alpha), ac.pitch());
-    let (mut l, mut d, mut m, mut lever) = (0.0, 0.0, 0.0, 0.0);
-    for (i, (n, f)) in nodes.iter().zip(frames).enumerate() {
-        let (_, r, ld, dd) = flow(f, &v);
-        let q = Q * r * r;
-        let cm_axis = c.cm[i] + (n.axis - 0.25) * c.cl[i];
-        let force = (ld * c.cl[i] + dd * c.cd[i]) * (q * n.chord * n.width);
-        let e1 = f.axes.column(0).into_owned();
-        let arm = (f.position - ac.point).cross(&force).dot(&pitch);
-        l += force.dot(&lift_dir);
-        d += force.dot(&v);
-        lever += arm;
-        m += q * n.chord * n.chord * n.width * cm_axis * e1.dot(&pitch) + arm;
+/// The span as the totals and the corrections see it: the nodes, their strips' frames,
+/// the aircraft, and each member's run of nodes and correction regions.
+struct Span<'a> {
+    nodes: &'a [NodeSection],
+    frames: &'a [StripFrame],
+    ac: &'a Aircraft,
+    runs: &'a [(usize, usize)],
+    regions: &'a [Vec<[usize; 2]>],
+}
+
+impl Span<'_> {
+    /// The totals of coefficients `c` at body angle `alpha` (rad): lift, drag, moment, in
+    /// coefficients, and the lever part of the moment (the forces' about the point).
+    fn totals(&self, alpha: f64, c: &Coefficients) -> (Totals, f64) {
+        let ac = self.ac;
+        let v = ac.stream(alpha);
+        let (lift_dir, pitch) = (ac.lift_dir(alpha), ac.pitch());
+        let (mut l, mut d, mut m, mut lever) = (0.0, 0.0, 0.0, 0.0);
+        for (i, (n, f)) in self.nodes.iter().zip(self.frames).enumerate() {
+            let (_, r, ld, dd) = flow(f, &v);
+            let q = Q * r * r;
+            let cm_axis = c.cm[i] + (n.axis - 0.25) * c.cl[i];
+            let force = (ld * c.cl[i] + dd * c.cd[i]) * (q * n.chord * n.width);
+            let e1 = f.axes.column(0).into_owned();
+            let arm = (f.position - ac.point).cross(&force).dot(&pitch);
+            l += force.dot(&lift_dir);
+            d += force.dot(&v);
+            lever += arm;
+            m += q * n.chord * n.chord * n.width * cm_axis * e1.dot(&pitch) + arm;
+        }
+        let (qs, k) = (Q * ac.area, ac.factor);
+        (
+            Totals {
+                cl: k * l / qs,
+                cd: k * d / qs,
+                cm: k * m / (qs * ac.chord),
+            },
+            k * lever / (qs * ac.chord),
+        )
     }
-    let (qs, k) = (Q * ac.area, ac.factor);
-    (
-        Totals {
-            cl: k * l / qs,
-            cd: k * d / qs,
-            cm: k * m / (qs * ac.chord),
-        },
-        k * lever / (qs * ac.chord),
-    )
+
+    /// Per node, `of(node, frame, r)` at body angle `alpha`, with r the strip's share of
+    /// the stream.
+    fn per_node(&self, alpha: f64, of: impl Fn(&NodeSection, &StripFrame, f64) -> f64) -> Vec<f64> {
+        let v = self.ac.stream(alpha);
+        self.nodes
+            .iter()
+            .zip(self.frames)
+            .map(|(n, f)| of(n, f, flow(f, &v).1))
+            .collect()
+    }
+
+    /// The drag corrected to the reference (eqs. 2.5-2.8): each member's share of the
+    /// delta in proportion to its drag (eq. 2.6), then region by region within it. Drag per
+    /// unit span along the stream is q r^2 c cd times r (the strip's drag lies along the
+    /// stream's normal part); lift has none.
+    fn correct_drag(&self, alpha: f64, target: f64, c: &mut Coefficients) -> Result<(), String> {
+        let ac = self.ac;
+        let weight = self.per_node(alpha, |n, _, r| {
+            ac.factor * Q * r * r * r * n.chord / (Q * ac.area)
+        });
+        self.share(&weight, 0.0, target, &mut c.cd)
+    }
+
+    /// The moment corrected to the reference: the sections' moments about the reference
+    /// axis take the delta (the lift's and drag's lever about the point is left as it is).
+    fn correct_moment(&self, alpha: f64, target: f64, c: &mut Coefficients) -> Result<(), String> {
+        let ac = self.ac;
+        let (_, lever) = self.totals(alpha, c);
+        let pitch = ac.pitch();
+        let weight = self.per_node(alpha, |n, f, r| {
+            let e1 = f.axes.column(0).into_owned();
+            ac.factor * Q * r * r * n.chord * n.chord * e1.dot(&pitch) / (Q * ac.area * ac.chord)
+        });
+        let nodes = self.nodes;
+        let mut axis: Vec<f64> = (0..nodes.len())
+            .map(|i| c.cm[i] + (nodes[i].axis - 0.25) * c.cl[i])
+            .collect();
+        self.share(&weight, lever, target, &mut axis)?;
+        for (i, m) in c.cm.iter_mut().enumerate() {
+            *m = axis[i] - (nodes[i].axis - 0.25) * c.cl[i];
+        }
+        Ok(())
+    }
+
+    /// Scales `coefficient` so that `fixed` + sum over members of trapezoid(weight x
+    /// coefficient) = `target`: the delta shared among members as their loads are (eq.
+    /// 2.6), then within each by [`regional_correction`] (eqs. 2.6-2.8).
+    fn share(
+        &self,
+        weight: &[f64],
+        fixed: f64,
+        target: f64,
+        coefficient: &mut [f64],
+    ) -> Result<(), String> {
+        let nodes = self.nodes;
+        let stations =
+            |a: usize, b: usize| nodes[a..b].iter().map(|n| n.station).collect::<Vec<_>>();
+        let load = |a: usize, b: usize, c: &[f64]| {
+            trapezoid(
+                &stations(a, b),
+                &(a..b).map(|i| weight[i] * c[i]).collect::<Vec<_>>(),
+            )
+        };
+        let member_loads: Vec<f64> = self
+            .runs
+            .iter()
+            .map(|&(a, b)| load(a, b, coefficient))
+            .collect();
+        let model: f64 = member_loads.iter().sum();
+        if model.abs() < 1e-12 * (target - fixed).abs().max(1e-12) || !model.is_finite() {
+            return Err(format!(
+                "the sections carry none ({model:.3e}) to scale to the reference"
+            ));
+        }
+        let scale = (target - fixed) / model; // eqs. 2.5-2.6: D_ref / D_model per member
+        for (k, &(a, b)) in self.runs.iter().enumerate() {
+            if member_loads[k] == 0.0 {
+                continue;
+            }
+            let corrected = regional_correction(
+                &stations(a, b),
+                &weight[a..b],
+                &coefficient[a..b],
+                &self.regions[k],
+                member_loads[k] * scale,
+            )?;
+            coefficient[a..b].copy_from_slice(&corrected);
+        }
+        Ok(())
+    }
 }
 
 /// The reference row at `alpha` (deg), linear in the table; none outside it.
@@ -380,6 +489,13 @@ pub fn distribute(loaded: &Loaded, model: &BeamModel) -> Result<Distribution, St
     } else {
         None
     };
+    let span = Span {
+        nodes: &nodes,
+        frames: &frames,
+        ac: &ac,
+        runs: &runs,
+        regions: &regions,
+    };
     let mut angles = Vec::new();
     for &alpha_deg in &r.alpha {
         let alpha = alpha_deg.to_radians();
@@ -397,7 +513,7 @@ pub fn distribute(loaded: &Loaded, model: &BeamModel) -> Result<Distribution, St
             polar.cd.push(c[1]);
             polar.cm.push(c[2]);
         }
-        let (polar_totals, _) = totals(&nodes, &frames, &ac, alpha, &polar);
+        let (polar_totals, _) = span.totals(alpha, &polar);
         let mut before = polar.clone();
         let (mut vlm_cl, mut vlm_totals) = (None, None);
         if let Some((members, l)) = &lattice {
@@ -431,15 +547,10 @@ pub fn distribute(loaded: &Loaded, model: &BeamModel) -> Result<Distribution, St
                 })
                 .collect();
             before.cl = cl.clone();
-            let no_drag = Coefficients {
-                cl: cl.clone(),
-                cd: vec![0.0; cl.len()],
-                cm: vec![0.0; cl.len()],
-            };
-            vlm_totals = Some(totals(&nodes, &frames, &ac, alpha, &no_drag).0);
+            vlm_totals = Some(span.totals(alpha, &Coefficients::lift_only(&cl)).0);
             vlm_cl = Some(cl);
         }
-        let (before_totals, _) = totals(&nodes, &frames, &ac, alpha, &before);
+        let (before_totals, _) = span.totals(alpha, &before);
         let reference = loaded
             .reference
             .as_ref()
@@ -451,19 +562,10 @@ pub fn distribute(loaded: &Loaded, model: &BeamModel) -> Result<Distribution, St
             if r.lift == LiftSource::Vlm {
                 // Eq. 2.9: eta on the lift the sections carry; the drag's share of the
                 // aircraft's lift (a swept strip's drag is not along the stream) stays.
-                let lift_only = totals(
-                    &nodes,
-                    &frames,
-                    &ac,
-                    alpha,
-                    &Coefficients {
-                        cl: before.cl.clone(),
-                        cd: vec![0.0; nodes.len()],
-                        cm: vec![0.0; nodes.len()],
-                    },
-                )
-                .0
-                .cl;
+                let lift_only = span
+                    .totals(alpha, &Coefficients::lift_only(&before.cl))
+                    .0
+                    .cl;
                 let from_drag = before_totals.cl - lift_only;
                 if lift_only.abs() > 1e-12 {
                     let e = (target.cl - from_drag) / lift_only;
@@ -475,16 +577,12 @@ pub fn distribute(loaded: &Loaded, model: &BeamModel) -> Result<Distribution, St
                     ));
                 }
             }
-            correct_drag(
-                &nodes, &frames, &ac, alpha, &regions, &runs, target.cd, &mut after,
-            )
-            .unwrap_or_else(|e| warnings.push(format!("alpha {alpha_deg}: drag: {e}")));
-            correct_moment(
-                &nodes, &frames, &ac, alpha, &regions, &runs, target.cm, &mut after,
-            )
-            .unwrap_or_else(|e| warnings.push(format!("alpha {alpha_deg}: moment: {e}")));
+            span.correct_drag(alpha, target.cd, &mut after)
+                .unwrap_or_else(|e| warnings.push(format!("alpha {alpha_deg}: drag: {e}")));
+            span.correct_moment(alpha, target.cm, &mut after)
+                .unwrap_or_else(|e| warnings.push(format!("alpha {alpha_deg}: moment: {e}")));
         }
-        let (after_totals, _) = totals(&nodes, &frames, &ac, alpha, &after);
+        let (after_totals, _) = span.totals(alpha, &after);
         angles.push(AngleLoads {
             alpha_deg,
             local_alpha_deg: local,
@@ -631,111 +729,6 @@ fn member_regions(
         out.push(ranges);
     }
     Ok(out)
-}
-
-/// The drag corrected to the reference (eqs. 2.5-2.8): each member's share of the delta in
-/// proportion to its drag (eq. 2.6), then region by region within it.
-#[allow(clippy::too_many_arguments)]
-fn correct_drag(
-    nodes: &[NodeSection],
-    frames: &[StripFrame],
-    ac: &Aircraft,
-    alpha: f64,
-    regions: &[Vec<[usize; 2]>],
-    runs: &[(usize, usize)],
-    target: f64,
-    c: &mut Coefficients,
-) -> Result<(), String> {
-    let v = ac.stream(alpha);
-    // Drag per unit span along the stream: q r^2 c cd times r (the strip's drag lies along
-    // the stream's normal part); lift has none.
-    let weight: Vec<f64> = nodes
-        .iter()
-        .zip(frames)
-        .map(|(n, f)| {
-            let r = flow(f, &v).1;
-            ac.factor * Q * r * r * r * n.chord / (Q * ac.area)
-        })
-        .collect();
-    share(nodes, regions, runs, &weight, 0.0, target, &mut c.cd)
-}
-
-/// The moment corrected to the reference: the sections' moments about the reference axis
-/// take the delta (the lift's and drag's lever about the point is left as it is).
-#[allow(clippy::too_many_arguments)]
-fn correct_moment(
-    nodes: &[NodeSection],
-    frames: &[StripFrame],
-    ac: &Aircraft,
-    alpha: f64,
-    regions: &[Vec<[usize; 2]>],
-    runs: &[(usize, usize)],
-    target: f64,
-    c: &mut Coefficients,
-) -> Result<(), String> {
-    let v = ac.stream(alpha);
-    let (_, lever) = totals(nodes, frames, ac, alpha, c);
-    let pitch = ac.pitch();
-    let weight: Vec<f64> = nodes
-        .iter()
-        .zip(frames)
-        .map(|(n, f)| {
-            let r = flow(f, &v).1;
-            let e1 = f.axes.column(0).into_owned();
-            ac.factor * Q * r * r * n.chord * n.chord * e1.dot(&pitch) / (Q * ac.area * ac.chord)
-        })
-        .collect();
-    let mut axis: Vec<f64> = (0..nodes.len())
-        .map(|i| c.cm[i] + (nodes[i].axis - 0.25) * c.cl[i])
-        .collect();
-    share(nodes, regions, runs, &weight, lever, target, &mut axis)?;
-    for (i, m) in c.cm.iter_mut().enumerate() {
-        *m = axis[i] - (nodes[i].axis - 0.25) * c.cl[i];
-    }
-    Ok(())
-}
-
-/// Scales `coefficient` so that `fixed` + sum over members of trapezoid(weight x
-/// coefficient) = `target`: the delta shared among members as their loads are (eq. 2.6),
-/// then within each by [`regional_correction`] (eqs. 2.6-2.8).
-fn share(
-    nodes: &[NodeSection],
-    regions: &[Vec<[usize; 2]>],
-    runs: &[(usize, usize)],
-    weight: &[f64],
-    fixed: f64,
-    target: f64,
-    coefficient: &mut [f64],
-) -> Result<(), String> {
-    let stations = |a: usize, b: usize| nodes[a..b].iter().map(|n| n.station).collect::<Vec<_>>();
-    let load = |a: usize, b: usize, c: &[f64]| {
-        trapezoid(
-            &stations(a, b),
-            &(a..b).map(|i| weight[i] * c[i]).collect::<Vec<_>>(),
-        )
-    };
-    let member_loads: Vec<f64> = runs.iter().map(|&(a, b)| load(a, b, coefficient)).collect();
-    let model: f64 = member_loads.iter().sum();
-    if model.abs() < 1e-12 * (target - fixed).abs().max(1e-12) || !model.is_finite() {
-        return Err(format!(
-            "the sections carry none ({model:.3e}) to scale to the reference"
-        ));
-    }
-    let scale = (target - fixed) / model; // eqs. 2.5-2.6: D_ref / D_model per member
-    for (k, &(a, b)) in runs.iter().enumerate() {
-        if member_loads[k] == 0.0 {
-            continue;
-        }
-        let corrected = regional_correction(
-            &stations(a, b),
-            &weight[a..b],
-            &coefficient[a..b],
-            &regions[k],
-            member_loads[k] * scale,
-        )?;
-        coefficient[a..b].copy_from_slice(&corrected);
-    }
-    Ok(())
 }
 
 /// Each node's lift law fitted (least squares) over the angles in `fit`, and its drag and

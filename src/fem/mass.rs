@@ -335,6 +335,20 @@ fn add_line_coupled(
     couplings.push((ga, gb, g.fixed_view::<6, 6>(0, 6).into_owned()));
 }
 
+/// A rod's mass (`mu` per length between grids `ga` and `gb`): half at each end, or with
+/// COUPMASS its coupled mass.
+fn add_rod(ctx: &Ctx, mass: MassParts, ga: usize, gb: usize, mu: f64, coupled: bool) {
+    let (blocks, couplings) = mass;
+    let (a, b, z) = (ctx.pos(ga), ctx.pos(gb), Vector3::zeros());
+    let m = mu * (b - a).norm();
+    if coupled {
+        add_line_coupled((blocks, couplings), ga, gb, &a, &b, &z, &z, m, false);
+    } else {
+        add_point(blocks, ga, 0.5 * m, &z);
+        add_point(blocks, gb, 0.5 * m, &z);
+    }
+}
+
 /// The offset of a bar end in basic components, per OFFT (G: the grid's CD frame, B: basic).
 fn bar_offset(
     ctx: &Ctx,
@@ -573,15 +587,7 @@ fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
             ctx.grid(e.nodes[0], "CROD", e.eid)?,
             ctx.grid(e.nodes[1], "CROD", e.eid)?,
         );
-        let length = (ctx.pos(gb) - ctx.pos(ga)).norm();
-        if coupled {
-            let (a, b, z) = (ctx.pos(ga), ctx.pos(gb), Vector3::zeros());
-            let mass = (blocks.as_mut_slice(), &mut couplings);
-            add_line_coupled(mass, ga, gb, &a, &b, &z, &z, mu * length, false);
-        } else {
-            add_point(&mut blocks, ga, 0.5 * mu * length, &Vector3::zeros());
-            add_point(&mut blocks, gb, 0.5 * mu * length, &Vector3::zeros());
-        }
+        add_rod(&ctx, (&mut blocks, &mut couplings), ga, gb, mu, coupled);
     }
     for e in &deck.conrod.items {
         let mu = ctx.rho(e.mid, "CONROD", e.eid)? * e.a + e.nsm;
@@ -589,15 +595,7 @@ fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
             ctx.grid(e.nodes[0], "CONROD", e.eid)?,
             ctx.grid(e.nodes[1], "CONROD", e.eid)?,
         );
-        let length = (ctx.pos(gb) - ctx.pos(ga)).norm();
-        if coupled {
-            let (a, b, z) = (ctx.pos(ga), ctx.pos(gb), Vector3::zeros());
-            let mass = (blocks.as_mut_slice(), &mut couplings);
-            add_line_coupled(mass, ga, gb, &a, &b, &z, &z, mu * length, false);
-        } else {
-            add_point(&mut blocks, ga, 0.5 * mu * length, &Vector3::zeros());
-            add_point(&mut blocks, gb, 0.5 * mu * length, &Vector3::zeros());
-        }
+        add_rod(&ctx, (&mut blocks, &mut couplings), ga, gb, mu, coupled);
     }
     for c in &deck.conm2.items {
         let g = ctx.grid(c.g, "CONM2", c.eid)?;
