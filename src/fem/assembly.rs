@@ -68,7 +68,8 @@ impl Lookup<'_> {
     }
 }
 
-/// Section constants of a PBAR, or of a PBARL of the shapes whose constants are known.
+/// Section constants of a PBAR, a PBEAM, or a PBARL or constant PBEAML of the shapes whose
+/// constants are known ([`section::constants`]).
 fn bar_section(l: &Lookup, pid: u32, eid: u32, card: &'static str) -> Result<BarSection, FemError> {
     let d = l.deck;
     if let Some(i) = d.pbar.find(pid, |p| p.pid) {
@@ -97,6 +98,46 @@ fn bar_section(l: &Lookup, pid: u32, eid: u32, card: &'static str) -> Result<Bar
         let (e, g, _) = l.mat1(p.mid, "PBARL", pid)?;
         let c =
             section::constants(&p.kind, &p.dims).map_err(|m| FemError::card("PBARL", pid, m))?;
+        return Ok(BarSection {
+            e,
+            g,
+            a: c.a,
+            i1: c.i1,
+            i2: c.i2,
+            j: c.j,
+            k1: None,
+            k2: None,
+        });
+    }
+    if let Some(i) = d.pbeaml.find(pid, |p| p.pid) {
+        let p = &d.pbeaml.items[i];
+        let first = &p.stations[0].dims;
+        if p.stations.iter().any(|s| &s.dims != first) {
+            return Err(FemError::card(
+                "PBEAML",
+                pid,
+                "tapered beams are not supported yet",
+            ));
+        }
+        // PBEAML places the section's origin at its shear centre and accounts for the
+        // neutral axis lying elsewhere; only sections where both coincide are taken.
+        let symmetric = match p.kind.as_str() {
+            "BAR" | "ROD" | "TUBE" | "TUBE2" | "BOX" => true,
+            "I" => first.len() >= 6 && first[1] == first[2] && first[4] == first[5],
+            _ => false,
+        };
+        if !symmetric {
+            return Err(FemError::card(
+                "PBEAML",
+                pid,
+                format!(
+                    "section {}: its neutral axis or shear centre lies off the element axis, which is not supported yet",
+                    p.kind
+                ),
+            ));
+        }
+        let (e, g, _) = l.mat1(p.mid, "PBEAML", pid)?;
+        let c = section::constants(&p.kind, first).map_err(|m| FemError::card("PBEAML", pid, m))?;
         return Ok(BarSection {
             e,
             g,
@@ -264,13 +305,6 @@ pub fn element_matrices(deck: &Deck, frames: &GridFrames) -> Result<Vec<ElementM
             .pid
             .or(deck.beamor.as_ref().and_then(|b| b.pid))
             .unwrap_or(e.eid);
-        if deck.pbeaml.find(pid, |p| p.pid).is_some() {
-            return Err(FemError::card(
-                "CBEAM",
-                e.eid,
-                "PBEAML stiffness is not supported yet",
-            ));
-        }
         let offt = match &e.offt_bit {
             Some(crate::bdf::cards::line::OfftOrBit::Offt(s)) => Some(s.as_str()),
             _ => None,

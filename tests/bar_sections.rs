@@ -1,0 +1,83 @@
+//! PBARL and PBEAML sections in the solver (issue 3): a cantilever of CBARs on PBARL BOX
+//! (the QRG's PBARL example, 10 wide, 6 high, walls 0.5) and the same of CBEAMs on PBEAML
+//! BOX, under tip forces along the element y and z axes and a tip torque, against
+//! Euler-Bernoulli bending with I1 = (10 x 6^3 - 9 x 5^3) / 12 = 86.25 (the height, along
+//! y_elem, as the QRG figures draw it), I2 = (6 x 10^3 - 5 x 9^3) / 12 = 196.25, and Bredt's
+//! thin-walled torsion constant. The beam is exact for these loads, so to 1e-9.
+
+use fem2beam::bdf::{read_deck_text, ReadOptions};
+use fem2beam::fem::solve::assemble;
+use fem2beam::fem::statics::solve;
+
+fn tip(card: &str, prop: &str) -> [f64; 3] {
+    let mut d = String::from(
+        "SOL 101\nCEND\nSPC = 1\nSUBCASE 1\nLOAD = 1\nSUBCASE 2\nLOAD = 2\nSUBCASE 3\nLOAD = 3\nBEGIN BULK\nMAT1,1,1.e7,,0.3\n",
+    );
+    d.push_str(prop);
+    for i in 0..=4 {
+        d.push_str(&format!("GRID,{},,{:e},0.,0.\n", i + 1, 25.0 * i as f64));
+    }
+    for i in 0..4 {
+        d.push_str(&format!(
+            "{card},{},1,{},{},0.,1.,0.\n",
+            i + 1,
+            i + 1,
+            i + 2
+        ));
+    }
+    d.push_str("SPC1,1,123456,1\nFORCE,1,5,,1.,0.,1.,0.\nFORCE,2,5,,1.,0.,0.,1.\nMOMENT,3,5,,1.,1.,0.,0.\nENDDATA\n");
+    let r = read_deck_text(
+        &d,
+        "beam.bdf",
+        std::path::Path::new("."),
+        &ReadOptions::default(),
+    );
+    assert!(r.is_usable(), "{:?}", r.diagnostics);
+    let a = assemble(&r.deck, 1).unwrap();
+    let s = solve(&r.deck, &a, &[1, 2, 3]).unwrap();
+    let g = r.deck.grid_index(5).unwrap();
+    [s[0].u[6 * g + 1], s[1].u[6 * g + 2], s[2].u[6 * g + 3]]
+}
+
+#[test]
+fn box_sections_bend_and_twist_as_beam_theory() {
+    let (e, g, l) = (1e7f64, 1e7 / 2.6, 100.0f64);
+    let (i1, i2) = (86.25, 196.25);
+    // Bredt: 2 t1 t2 (b - t2)^2 (h - t1)^2 / (b t2 + h t1 - t1^2 - t2^2).
+    let j = 2.0 * 0.25 * 9.5f64.powi(2) * 5.5f64.powi(2) / (5.0 + 3.0 - 0.5);
+    let want = [
+        l.powi(3) / (3.0 * e * i1),
+        l.powi(3) / (3.0 * e * i2),
+        l / (g * j),
+    ];
+    for (card, prop) in [
+        ("CBAR", "PBARL,1,1,,BOX\n,10.,6.,.5,.5\n"),
+        ("CBEAM", "PBEAML,1,1,,BOX\n,10.,6.,.5,.5\n"),
+    ] {
+        let got = tip(card, prop);
+        eprintln!("{card}: {got:?} against {want:?}");
+        for k in 0..3 {
+            assert!(
+                (got[k] / want[k] - 1.0).abs() < 1e-9,
+                "{card} case {}: {} against {}",
+                k + 1,
+                got[k],
+                want[k]
+            );
+        }
+    }
+}
+
+/// A PBEAML whose neutral axis lies off the shear centre (a T) is refused with its card.
+#[test]
+fn an_offset_pbeaml_section_is_refused_by_name() {
+    let d = "SOL 101\nCEND\nBEGIN BULK\nMAT1,1,1.e7,,0.3\nPBEAML,7,1,,T\n,4.,5.,1.,.5\nGRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nCBEAM,1,7,1,2,0.,1.,0.\nENDDATA\n";
+    let r = read_deck_text(
+        d,
+        "t.bdf",
+        std::path::Path::new("."),
+        &ReadOptions::default(),
+    );
+    let e = assemble(&r.deck, 1).err().expect("refused").to_string();
+    assert!(e.contains("PBEAML 7") && e.contains("neutral axis"), "{e}");
+}
