@@ -33,23 +33,24 @@ pub struct ReducedMember {
     pub warnings: Vec<String>,
 }
 
-/// The shear stiffness for element `k`, which measured none: linear in station between the
+/// The shear stiffness along direction `d` (0: e2, 1: e3) for element `k`, which measured none
+/// there: linear in station between the
 /// nearest elements either side that did (the nearest one beyond the last). Where bending
 /// dominates, the shear strain is a fraction of a percent of the chord slope and the section
 /// rotation it is the difference of (swept_wing, inboard: 0.8%), and comes out of either sign;
 /// the section's shear stiffness varies smoothly along the span, so its neighbours' is the
 /// better estimate than a shear-rigid element, which stiffens the in-plane bending modes.
-fn filled_shear(stiffness: &[ElementStiffness], k: usize) -> Option<[f64; 2]> {
-    let before = stiffness[..k].iter().rev().find(|e| e.shear.is_some());
-    let after = stiffness[k + 1..].iter().find(|e| e.shear.is_some());
+fn filled_shear(stiffness: &[ElementStiffness], k: usize, d: usize) -> Option<f64> {
+    let before = stiffness[..k].iter().rev().find(|e| e.shear[d].is_some());
+    let after = stiffness[k + 1..].iter().find(|e| e.shear[d].is_some());
     let at = stiffness[k].station;
     match (before, after) {
         (Some(a), Some(b)) => {
-            let (ga, gb) = (a.shear?, b.shear?);
+            let (ga, gb) = (a.shear[d]?, b.shear[d]?);
             let t = (at - a.station) / (b.station - a.station);
-            Some(std::array::from_fn(|i| ga[i] + t * (gb[i] - ga[i])))
+            Some(ga + t * (gb - ga))
         }
-        (Some(e), None) | (None, Some(e)) => e.shear,
+        (Some(e), None) | (None, Some(e)) => e.shear[d],
         (None, None) => None,
     }
 }
@@ -176,27 +177,32 @@ pub fn reduce_member(
             ));
         }
         let shear = if m.shear {
-            match (el.shear, filled_shear(&stiffness, k)) {
-                (Some(ga), _) => Some(ga),
-                (None, Some(ga)) => {
-                    warnings.push(format!(
-                        "member {}: element {} (station {:.4}): no positive shear strain measured; its shear stiffness is interpolated from the nearest elements that measured one",
-                        m.name,
-                        k + 1,
-                        el.station
-                    ));
-                    Some(ga)
-                }
-                (None, None) => {
-                    warnings.push(format!(
-                        "member {}: element {} (station {:.4}): no positive shear strain measured on any element; the member is shear-rigid",
-                        m.name,
-                        k + 1,
-                        el.station
-                    ));
-                    None
+            let mut ga = [0.0; 2];
+            let mut rigid = false;
+            for (d, name) in ["e2", "e3"].iter().enumerate() {
+                match (el.shear[d], filled_shear(&stiffness, k, d)) {
+                    (Some(g), _) => ga[d] = g,
+                    (None, Some(g)) => {
+                        warnings.push(format!(
+                            "member {}: element {} (station {:.4}): no positive shear strain measured along {name}; its shear stiffness there is interpolated from the nearest elements that measured one",
+                            m.name,
+                            k + 1,
+                            el.station
+                        ));
+                        ga[d] = g;
+                    }
+                    (None, None) => {
+                        warnings.push(format!(
+                            "member {}: element {} (station {:.4}): no positive shear strain measured along {name} on any element; the member is shear-rigid",
+                            m.name,
+                            k + 1,
+                            el.station
+                        ));
+                        rigid = true;
+                    }
                 }
             }
+            (!rigid).then_some(ga)
         } else {
             None
         };

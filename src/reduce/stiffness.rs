@@ -25,9 +25,9 @@ pub struct ElementStiffness {
     pub k: Matrix4<f64>,
     /// |K - K^T| / |K| of the matrix as solved: a quality figure of the section.
     pub asymmetry: f64,
-    /// Transverse shear stiffness (GA along e2, GA along e3), when the tip shear cases
-    /// measure a positive shear strain in both directions.
-    pub shear: Option<[f64; 2]>,
+    /// Transverse shear stiffness (GA along e2, GA along e3), each where its tip shear case
+    /// measures a positive shear strain.
+    pub shear: [Option<f64>; 2],
 }
 
 /// The tip section: the grids in the plane normal to the axis at the member's largest
@@ -283,7 +283,7 @@ pub fn section_stiffness(
 /// mean(phi) = (phi_a + phi_b)/2 - (l/12)(k_b - k_a), so
 /// g2 = v_chord' - mean(phi3) + (l/12)(k3b - k3a), g3 = w_chord' + mean(phi2) - (l/12)(k2b - k2a),
 /// with the curvatures at the ends from the section's own K and the statics there.
-/// GA = V / g in each direction; none unless both come out positive and finite.
+/// GA = V / g in each direction; none in a direction whose g is not positive and finite.
 #[allow(clippy::type_complexity)]
 fn shear_stiffness(
     k4: &Matrix4<f64>,
@@ -293,8 +293,10 @@ fn shear_stiffness(
     (p2, p3): (&Vector6<f64>, &Vector6<f64>),
     xt: Vector3<f64>,
     (e1, e2, e3): (Vector3<f64>, Vector3<f64>, Vector3<f64>),
-) -> Option<[f64; 2]> {
-    let compliance = k4.try_inverse()?;
+) -> [Option<f64>; 2] {
+    let Some(compliance) = k4.try_inverse() else {
+        return [None, None];
+    };
     let l = (xb - xa).norm();
     let curvature = |p: &Vector6<f64>, at: Vector3<f64>| {
         let f: Vector3<f64> = p.fixed_rows::<3>(0).into_owned();
@@ -313,6 +315,5 @@ fn shear_stiffness(
     let v3 = p3.fixed_rows::<3>(0).dot(&e3);
     let (g2, _) = strain(m2, p2);
     let (_, g3) = strain(m3, p3);
-    let (ga2, ga3) = (v2 / g2, v3 / g3);
-    (ga2.is_finite() && ga3.is_finite() && ga2 > 0.0 && ga3 > 0.0).then_some([ga2, ga3])
+    [v2 / g2, v3 / g3].map(|ga| (ga.is_finite() && ga > 0.0).then_some(ga))
 }
