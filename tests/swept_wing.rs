@@ -60,7 +60,7 @@ fn swept_wing_beam_models_match_the_built_up_model() {
     for s in sets {
         let set = s["set"].as_str().unwrap();
         // Tip displacement and twist: issue 5 asks under 1% for the 20- and 30-node sets;
-        // measured at most 0.31% and 0.24% (every member, every load), and 0.57% and 0.46%
+        // measured at most 0.27% and 0.23% (every member, every load), and 0.48% and 0.44%
         // at 10 and 40 nodes.
         for m in s["members"].as_array().unwrap() {
             for t in m["tip"].as_array().unwrap() {
@@ -84,10 +84,12 @@ fn swept_wing_beam_models_match_the_built_up_model() {
             assert!((a - b).abs() < 1e-6 * 1000.0, "{mass}");
         }
         // The first four modes pair one to one with MAC above 0.99. Issue 5 asks frequency
-        // errors under 2%: measured at most 1.98%, 1.44% and 1.78% at 10, 20 and 40 nodes;
-        // the 30-node set's fourth mode is +2.10%, and its bound says so. That mode moves the
-        // aileron on its hinges and actuator rods, which the beam carries as lumped mass:
-        // with the aileron excluded (tests/element_sets.rs) the same mode is +0.51%.
+        // errors under 2% for the 20- and 30-node sets: measured at most 1.49% and 1.96%
+        // (the fourth mode, torsion with the aileron, which the beam carries as lumped mass:
+        // with the aileron excluded, tests/element_sets.rs, that mode is +0.51%); 1.77% at
+        // 40 nodes, and 2.19% at 10 (its third mode), whose bound says so. Before the
+        // shear stiffness's outliers were set aside the 30-node set's fourth mode was
+        // +2.10% and its third +1.61%.
         for (k, p) in s["modes"].as_array().unwrap().iter().enumerate() {
             assert_eq!(
                 p["beam_mode"].as_u64().unwrap(),
@@ -95,7 +97,7 @@ fn swept_wing_beam_models_match_the_built_up_model() {
                 "set {set}: {p}"
             );
             assert!(p["mac"].as_f64().unwrap() > 0.99, "set {set}: {p}");
-            let bound = if set == "30-6" { 0.025 } else { 0.02 };
+            let bound = if set == "10-4" { 0.025 } else { 0.02 };
             assert!(p["error"].as_f64().unwrap().abs() < bound, "set {set}: {p}");
         }
     }

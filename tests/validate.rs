@@ -143,16 +143,14 @@ fn box_beam_modes_pair_with_the_built_up_modes() {
         );
     }
     // Issue 5: the first four frequency errors under 2% with MAC above 0.95. All four pair
-    // one to one with MAC above 0.99. With the measured shear stiffness (Timoshenko) modes
-    // 1, 2 and 4 are within 0.5%. Mode 3, the second out-of-plane bending, is +2.12% at 20
-    // nodes (+1.9% at 11, +0.6% at 41; +5.8% without shear): the goal is missed by 0.12%,
-    // and its bound says so. Leaving the rib interiors out of the fits does not move it. A
-    // likely cause, not confirmed: the shear stiffness measured per element alternates with
-    // the rib positions, which the static tip cases average and a two-wave mode may not.
+    // one to one with MAC above 0.99, with the measured shear stiffness (Timoshenko): +0.14%,
+    // +0.12%, +1.06% and +0.48%. Mode 3, the second out-of-plane bending, was +2.12% (and
+    // +5.8% without shear) while the shear stiffness took every element's measurement as
+    // it came: measured per element it alternated with the rib positions, and the outliers
+    // the reduction now sets aside (beyond three times the member's median) stiffened it.
     for p in &pairs {
         assert_eq!(p.beam_mode, p.mode, "{p:?}");
         assert!(p.mac > 0.99, "{p:?}");
-        let bound = if p.mode == 3 { 0.025 } else { 0.02 };
-        assert!(p.error.abs() < bound, "{p:?}");
+        assert!(p.error.abs() < 0.02, "{p:?}");
     }
 }

@@ -33,6 +33,35 @@ pub struct ReducedMember {
     pub warnings: Vec<String>,
 }
 
+/// How far from the member's median a measured shear stiffness may lie before it is taken
+/// for noise.
+const SHEAR_SPREAD: f64 = 3.0;
+
+/// Sets aside each direction's measured shear stiffnesses that lie beyond [`SHEAR_SPREAD`]
+/// times the member's median of that direction, as noise of the small difference they are
+/// (a section's shear stiffness varies smoothly: the webs' area, G A, follows the depth).
+/// Returns (element, direction, value, median) for each one set aside.
+fn reject_shear_outliers(stiffness: &mut [ElementStiffness]) -> Vec<(usize, usize, f64, f64)> {
+    let mut out = Vec::new();
+    for d in 0..2 {
+        let mut measured: Vec<f64> = stiffness.iter().filter_map(|e| e.shear[d]).collect();
+        if measured.len() < 3 {
+            continue;
+        }
+        measured.sort_by(f64::total_cmp);
+        let median = measured[measured.len() / 2];
+        for (k, e) in stiffness.iter_mut().enumerate() {
+            if let Some(ga) = e.shear[d] {
+                if ga > SHEAR_SPREAD * median || ga < median / SHEAR_SPREAD {
+                    e.shear[d] = None;
+                    out.push((k, d, ga, median));
+                }
+            }
+        }
+    }
+    out
+}
+
 /// The shear stiffness along direction `d` (0: e2, 1: e3) for element `k`, which measured none
 /// there: linear in station between the
 /// nearest elements either side that did (the nearest one beyond the last). Where bending
@@ -152,8 +181,17 @@ pub fn reduce_member(
             ));
         }
     }
-    let stiffness = section_stiffness(a, &axis, &fits, tips)
+    let mut stiffness = section_stiffness(a, &axis, &fits, tips)
         .map_err(|e| with_crowding(format!("member {}: {e}", m.name)))?;
+    for (k, d, ga, median) in reject_shear_outliers(&mut stiffness) {
+        warnings.push(format!(
+            "member {}: element {} (station {:.4}): the shear stiffness measured along {} ({ga:.4e}) lies beyond {SHEAR_SPREAD} times the member's median ({median:.4e}); it is set aside and filled from its neighbours",
+            m.name,
+            k + 1,
+            stiffness[k].station,
+            ["e2", "e3"][d]
+        ));
+    }
     let nodes: Vec<Node> = axis
         .nodes
         .iter()
