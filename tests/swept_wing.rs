@@ -84,12 +84,12 @@ fn swept_wing_beam_models_match_the_built_up_model() {
             assert!((a - b).abs() < 1e-6 * 1000.0, "{mass}");
         }
         // The first four modes pair one to one with MAC above 0.99. Issue 5 asks frequency
-        // errors under 2% for the 20- and 30-node sets: measured at most 1.49% and 1.96%
-        // (the fourth mode, torsion with the aileron, which the beam carries as lumped mass:
-        // with the aileron excluded (its pids 4 and 7, `as = "exclude"`) that mode is +0.19%); 1.77% at
-        // 40 nodes, and 2.19% at 10 (its third mode), whose bound says so. Before the
-        // shear stiffness's outliers were set aside the 30-node set's fourth mode was
-        // +2.10% and its third +1.61%.
+        // errors under 2% for the 20- and 30-node sets: measured at most 1.49% and 1.96%.
+        // The 30-node worst is the fourth mode, torsion with the aileron, which the beam
+        // carries as lumped mass: with the aileron excluded (pids 4 and 7, `as = "exclude"`)
+        // that mode is +0.19%. 1.77% at 40 nodes, and 2.19% at 10 (its third mode), whose
+        // bound says so. Before the shear stiffness's outliers were set aside the 30-node
+        // set's fourth mode was +2.10% and its third +1.61%.
         for (k, p) in s["modes"].as_array().unwrap().iter().enumerate() {
             assert_eq!(
                 p["beam_mode"].as_u64().unwrap(),
