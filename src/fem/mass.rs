@@ -4,7 +4,7 @@
 //! Shells lump by rows of the consistent mass matrix (m_i = integral of N_i mu dA), which
 //! keeps each element's first moment exact; line elements put half their mass at each end
 //! (at the offset points). With PARAM COUPMASS > 0 shells and line elements take their
-//! coupled (consistent) mass instead ([`add_shell`], [`add_line_coupled`]). CONM1, CONM2
+//! coupled (consistent) mass instead (`add_shell`, `add_line_coupled`). CONM1, CONM2
 //! and CMASS2 enter as given, with offsets and frames.
 
 use nalgebra::{Matrix3, Matrix6, Vector3};
