@@ -49,6 +49,12 @@ pub fn area(kind: &str, d: &[f64]) -> Result<f64, String> {
             need(6)?;
             d[1] * d[4] + d[2] * d[5] + (d[0] - d[4] - d[5]) * d[3]
         }
+        // DIM1 = flange width, DIM2 = total depth, DIM3 = web thickness, DIM4 = flange
+        // thickness: two flanges and the web between them.
+        "CHAN" => {
+            need(4)?;
+            2.0 * d[0] * d[3] + (d[1] - 2.0 * d[3]) * d[2]
+        }
         // DIM1 wide, DIM2 high, walls DIM3 (top, bottom) and DIM4 (sides).
         "BOX" => {
             need(4)?;
@@ -109,6 +115,7 @@ fn rectangles(r: &[Rect]) -> (f64, f64, f64) {
 /// b t^3 / 3 with the web running to the flanges' mid-planes. BOX (DIM1 wide, DIM2 high,
 /// walls DIM3 top and bottom, DIM4 at the sides): J of the thin-walled closed section,
 /// 2 t1 t2 (b - t2)^2 (h - t1)^2 / (b t2 + h t1 - t1^2 - t2^2) (Roark, table 10.7 case 16).
+/// CHAN (flanges DIM1 x DIM4, depth DIM2, web DIM3): centroidal I1 and I2, open-section J.
 /// NASTRAN's own J formulas are not published in the QRG; these are the textbook ones.
 pub fn constants(kind: &str, d: &[f64]) -> Result<SectionConstants, String> {
     use std::f64::consts::PI;
@@ -205,6 +212,27 @@ pub fn constants(kind: &str, d: &[f64]) -> Result<SectionConstants, String> {
             let j = (b1 * t1.powi(3) + b2 * t2.powi(3) + (h - 0.5 * (t1 + t2)) * tw.powi(3)) / 3.0;
             Ok(open(&r, j))
         }
+        "CHAN" => {
+            // The web upright (along y), the flanges reaching along z from it: symmetric
+            // about z, so I1 needs no centroid; I2 about the centroid along z. PBARL puts
+            // the element axis at the shear centre without the offset to the centroid
+            // (QRG remark), so, like NASTRAN's, these are the centroidal constants.
+            let (bf, h, tw, tf) = (d[0], d[1], d[2], d[3]);
+            if 2.0 * tf >= h || tw >= bf {
+                return Err(format!(
+                    "section CHAN {d:?}: the flanges fill the depth, or the web is wider than a flange"
+                ));
+            }
+            let hw = h - 2.0 * tf;
+            let a = 2.0 * bf * tf + hw * tw;
+            let zc = (2.0 * bf * tf * 0.5 * bf + hw * tw * 0.5 * tw) / a;
+            let i1 = (bf * h.powi(3) - (bf - tw) * hw.powi(3)) / 12.0;
+            let i2 = 2.0 * (tf * bf.powi(3) / 12.0 + bf * tf * (0.5 * bf - zc).powi(2))
+                + hw * tw.powi(3) / 12.0
+                + hw * tw * (0.5 * tw - zc).powi(2);
+            let j = (2.0 * (bf - 0.5 * tw) * tf.powi(3) + (h - tf) * tw.powi(3)) / 3.0;
+            Ok(SectionConstants { a, i1, i2, j })
+        }
         "BOX" => {
             let (b, h, t1, t2) = (d[0], d[1], d[2], d[3]);
             if 2.0 * t2 >= b || 2.0 * t1 >= h {
@@ -284,5 +312,17 @@ mod tests {
         assert!((b.i1 - (1e4 - 4096.0) / 12.0).abs() < 1e-10 && (b.i1 - b.i2).abs() < 1e-10);
         assert!((b.j - 729.0).abs() < 1e-10, "{}", b.j);
         assert!(constants("BOX", &[2.0, 2.0, 1.0, 0.5]).is_err());
+        // CHAN: flanges 4 x 1, depth 10, web 0.5. A = 8 + 4 = 12; I1 = (4 x 1000 - 3.5 x
+        // 512) / 12, as the I; the centroid z = (8 x 2 + 4 x 0.25) / 12 = 17/12, and I2 =
+        // 2 (64/12 + 4 (2 - 17/12)^2) + 8 x 0.125/12 + 4 (0.25 - 17/12)^2.
+        let c = constants("CHAN", &[4.0, 10.0, 0.5, 1.0]).unwrap();
+        let zc = 17.0 / 12.0;
+        let i2 = 2.0 * (64.0 / 12.0 + 4.0 * (2.0f64 - zc).powi(2))
+            + 1.0 / 12.0
+            + 4.0 * (0.25f64 - zc).powi(2);
+        assert!((c.a - 12.0).abs() < 1e-12);
+        assert!((c.i1 - (4000.0 - 3.5 * 512.0) / 12.0).abs() < 1e-10);
+        assert!((c.i2 - i2).abs() < 1e-10, "{} {i2}", c.i2);
+        assert!((c.j - (2.0 * 3.75 + 9.0 * 0.125) / 3.0).abs() < 1e-12);
     }
 }
