@@ -245,3 +245,50 @@ fn cshear_web_and_crod_caps_bend_and_shear_as_beam_theory_says() {
         );
     }
 }
+
+/// PSHEAR's extensional effectiveness (QRG PSHEAR remark: rods on edges 1-2 and 3-4 of
+/// area F1 T PA / (L12 + L34) for F1 <= 1.01, else 0.5 F1 T^2): a 10 x 10 shear panel,
+/// t = 0.1, E = 1e7, pulled along edge 1-2 by 500 at each of grids 2 and 3 with y held.
+/// F1 = 1 makes it a full membrane along x, each edge rod 0.5 in area: u = 500 x 10 /
+/// (1e7 x 0.5) = 1e-3. F1 = 30: each rod 0.15, u = 3.3333e-3. F1 = 0 is a mechanism.
+#[test]
+fn a_shear_panel_with_extensional_effectiveness_stretches_as_its_edge_rods() {
+    let deck = |f1: &str| {
+        format!(
+            "SOL 101\nCEND\nSPC = 1\nLOAD = 2\nBEGIN BULK\n\
+             GRID,1,,0.,0.,0.,,23456\nGRID,2,,10.,0.,0.,,3456\n\
+             GRID,3,,10.,10.,0.,,3456\nGRID,4,,0.,10.,0.,,3456\n\
+             CSHEAR,1,5,1,2,3,4\nPSHEAR,5,1,0.1,,{f1}\nMAT1,1,1.e7,,0.3\n\
+             SPC1,1,1,1,4\nSPC1,1,2,2,3,4\nFORCE,2,2,,500.,1.,0.,0.\nFORCE,2,3,,500.,1.,0.,0.\nENDDATA\n"
+        )
+    };
+    for (f1, want) in [("1.", 1e-3), ("30.", 500.0 * 10.0 / (1e7 * 0.15))] {
+        let r = fem2beam::bdf::read_deck_text(
+            &deck(f1),
+            "shear.bdf",
+            std::path::Path::new("."),
+            &ReadOptions::default(),
+        );
+        assert!(r.is_usable());
+        let a = assemble(&r.deck, 1).unwrap();
+        let s = &solve(&r.deck, &a, &[1]).unwrap()[0];
+        for g in [2, 3] {
+            let u = s.u[6 * r.deck.grid_index(g).unwrap()];
+            assert!(
+                (u / want - 1.0).abs() < 1e-9,
+                "F1 {f1}, grid {g}: {u} against {want}"
+            );
+        }
+    }
+    let r = fem2beam::bdf::read_deck_text(
+        &deck(""),
+        "shear.bdf",
+        std::path::Path::new("."),
+        &ReadOptions::default(),
+    );
+    let a = assemble(&r.deck, 1).unwrap();
+    assert!(
+        solve(&r.deck, &a, &[1]).is_err(),
+        "no extensional stiffness: a mechanism"
+    );
+}

@@ -442,17 +442,7 @@ pub fn element_matrices(deck: &Deck, frames: &GridFrames) -> Result<Vec<ElementM
             )
         })?;
         let p = &deck.pshear.items[i];
-        if p.f1 != 0.0 || p.f2 != 0.0 {
-            return Err(FemError::card(
-                "CSHEAR",
-                e.eid,
-                format!(
-                    "PSHEAR {}: extensional effectiveness F1 = {}, F2 = {} is not supported (only 0: shear alone)",
-                    p.pid, p.f1, p.f2
-                ),
-            ));
-        }
-        let (_, g, _) = l.mat1(p.mid, "PSHEAR", p.pid)?;
+        let (em, g, _) = l.mat1(p.mid, "PSHEAR", p.pid)?;
         let mut grids = [0usize; 4];
         for (k, &n) in e.nodes.iter().enumerate() {
             grids[k] = l.grid(n, "CSHEAR", e.eid)?;
@@ -462,6 +452,28 @@ pub fn element_matrices(deck: &Deck, frames: &GridFrames) -> Result<Vec<ElementM
             shear_panel_stiffness(grids, &x, g * p.t)
                 .map_err(|m| FemError::card("CSHEAR", e.eid, m))?,
         );
+        // Extensional effectiveness (QRG PSHEAR): rods on the edges, 1-2 and 3-4 for F1,
+        // 2-3 and 1-4 for F2, each of area F T PA / (L_a + L_b) for F <= 1.01 (PA the panel
+        // area, half the cross product of the diagonals; F = 1 makes the panel fully
+        // effective that way), else 0.5 F T^2 (an effective width of F T / 2 of skin).
+        let pa = 0.5 * (x[2] - x[0]).cross(&(x[3] - x[1])).norm();
+        let edge = |a: usize, b: usize| (x[b] - x[a]).norm();
+        for (f, pair) in [(p.f1, [(0, 1), (2, 3)]), (p.f2, [(1, 2), (3, 0)])] {
+            if f == 0.0 {
+                continue;
+            }
+            let area = if f <= 1.01 {
+                f * p.t * pa / (edge(pair[0].0, pair[0].1) + edge(pair[1].0, pair[1].1))
+            } else {
+                0.5 * f * p.t * p.t
+            };
+            for (a, b) in pair {
+                out.push(
+                    rod_stiffness([grids[a], grids[b]], &x[a], &x[b], em * area, 0.0)
+                        .map_err(|m| FemError::card("CSHEAR", e.eid, m))?,
+                );
+            }
+        }
     }
     Ok(out)
 }

@@ -1,5 +1,5 @@
-//! CSHEAR: a shear panel, which carries shear in its plane and nothing else (PSHEAR with no
-//! extensional effectiveness, F1 = F2 = 0, NASTRAN's default). Its one strain is the shear
+//! CSHEAR: a shear panel, which carries shear in its plane (PSHEAR's extensional
+//! effectiveness F1, F2 adds rods on its edges, in the assembly). Its one strain is the shear
 //! strain at the centre of the bilinear field on the panel's mean plane,
 //! gamma = sum_n (dN_n/dy u_n + dN_n/dx v_n), and its energy G t A gamma^2 / 2: a rank-one
 //! stiffness that moves rigidly without strain for any four corners. On a rectangle or a
