@@ -81,3 +81,42 @@ fn an_offset_pbeaml_section_is_refused_by_name() {
     let e = assemble(&r.deck, 1).err().expect("refused").to_string();
     assert!(e.contains("PBEAML 7") && e.contains("neutral axis"), "{e}");
 }
+
+/// A tapered CBEAM (PBEAM with end A and end B, I1 falling to half): a one-element
+/// cantilever of length 100 deflects under a tip force along y as the closed-form integral
+/// of the linearly varying I1, P L^3 / (E I0) x [(2a - a^2)/2 + 2 (a - 1) a - (a - 1)^2
+/// ln(1 - a)] / a^3 with a = 1/2, to 1e-8; along z (I2 constant) as the uniform beam. Both
+/// add PBEAM's shear flexibility P L / (K A G), K1 = K2 = 1 by default (QRG PBEAM).
+#[test]
+fn a_tapered_pbeam_cantilever_deflects_as_its_integral() {
+    let d = "SOL 101\nCEND\nSPC = 1\nSUBCASE 1\nLOAD = 1\nSUBCASE 2\nLOAD = 2\nBEGIN BULK\n\
+             MAT1,1,1.e7,,0.3\n\
+             PBEAM,1,1,10.,100.,50.,,30.\n,,,,,,,,\n,YES,1.,10.,50.,50.,,30.\n\
+             GRID,1,,0.,0.,0.\nGRID,2,,100.,0.,0.\nCBEAM,1,1,1,2,0.,1.,0.\n\
+             SPC1,1,123456,1\nFORCE,1,2,,1.,0.,1.,0.\nFORCE,2,2,,1.,0.,0.,1.\nENDDATA\n";
+    let r = read_deck_text(
+        d,
+        "taper.bdf",
+        std::path::Path::new("."),
+        &ReadOptions::default(),
+    );
+    assert!(r.is_usable(), "{:?}", r.diagnostics);
+    let p = &r.deck.pbeam.items[0];
+    assert_eq!(p.stations.len(), 2);
+    assert_eq!((p.stations[1].x_xb, p.stations[1].i1), (1.0, 50.0));
+    let a_ = assemble(&r.deck, 1).unwrap();
+    let s = solve(&r.deck, &a_, &[1, 2]).unwrap();
+    let g = r.deck.grid_index(2).unwrap();
+    let a = 0.5f64;
+    let integral = ((2.0 * a - a * a) / 2.0 + 2.0 * (a - 1.0) * a
+        - (a - 1.0).powi(2) * (1.0 - a).ln())
+        / a.powi(3);
+    let (e, gm, l) = (1e7f64, 1e7 / 2.6, 100.0f64);
+    let shear = l / (10.0 * gm);
+    let v = l.powi(3) / (e * 100.0) * integral + shear;
+    let w = l.powi(3) / (3.0 * e * 50.0) + shear;
+    let (got_v, got_w) = (s[0].u[6 * g + 1], s[1].u[6 * g + 2]);
+    eprintln!("tapered: v {got_v:e} against {v:e}; w {got_w:e} against {w:e}");
+    assert!((got_v / v - 1.0).abs() < 1e-8);
+    assert!((got_w / w - 1.0).abs() < 1e-9);
+}

@@ -91,6 +91,7 @@ fn bar_section(l: &Lookup, pid: u32, eid: u32, card: &'static str) -> Result<Bar
             j: p.j,
             k1: p.k1,
             k2: p.k2,
+            taper: vec![],
         });
     }
     if let Some(i) = d.pbarl.find(pid, |p| p.pid) {
@@ -107,6 +108,7 @@ fn bar_section(l: &Lookup, pid: u32, eid: u32, card: &'static str) -> Result<Bar
             j: c.j,
             k1: None,
             k2: None,
+            taper: vec![],
         });
     }
     if let Some(i) = d.pbeaml.find(pid, |p| p.pid) {
@@ -147,23 +149,41 @@ fn bar_section(l: &Lookup, pid: u32, eid: u32, card: &'static str) -> Result<Bar
             j: c.j,
             k1: None,
             k2: None,
+            taper: vec![],
         });
     }
     if let Some(i) = d.pbeam.find(pid, |p| p.pid) {
         let p = &d.pbeam.items[i];
-        let (a, b) = (
-            &p.stations[0],
-            p.stations.last().expect("one station at least"),
-        );
-        if (a.a - b.a).abs() > 1e-9 * a.a
-            || (a.i1 - b.i1).abs() > 1e-9 * a.i1
-            || (a.i2 - b.i2).abs() > 1e-9 * a.i2
-        {
-            return Err(FemError::card(
-                "PBEAM",
-                pid,
-                "tapered beams are not supported yet",
-            ));
+        let a = &p.stations[0];
+        let same = |x: f64, y: f64| (x - y).abs() <= 1e-9 * x.abs().max(y.abs());
+        let uniform = p
+            .stations
+            .iter()
+            .all(|s| same(s.a, a.a) && same(s.i1, a.i1) && same(s.i2, a.i2) && same(s.j, a.j));
+        // A tapered beam: its stations from end A (x/XB = 0) to end B (1), constants linear
+        // between them.
+        let mut taper = Vec::new();
+        if !uniform {
+            taper = p
+                .stations
+                .iter()
+                .map(|s| [s.x_xb, s.a, s.i1, s.i2, s.j])
+                .collect();
+            let ends_ok = taper[0][0] == 0.0 && taper[taper.len() - 1][0] == 1.0;
+            if !ends_ok || taper.windows(2).any(|w| w[1][0] <= w[0][0]) {
+                return Err(FemError::card(
+                    "PBEAM",
+                    pid,
+                    "the stations must run from X/XB = 0 to 1 in increasing order",
+                ));
+            }
+            if taper.iter().any(|t| t[1..].iter().any(|v| *v <= 0.0)) {
+                return Err(FemError::card(
+                    "PBEAM",
+                    pid,
+                    "a tapered beam needs positive A, I1, I2 and J at every station",
+                ));
+            }
         }
         let (e, g, _) = l.mat1(p.mid, "PBEAM", pid)?;
         let k = |v: f64| if v > 0.0 { Some(v) } else { None };
@@ -176,6 +196,7 @@ fn bar_section(l: &Lookup, pid: u32, eid: u32, card: &'static str) -> Result<Bar
             j: a.j,
             k1: k(p.tail[0]),
             k2: k(p.tail[1]),
+            taper,
         });
     }
     Err(FemError::card(

@@ -1,4 +1,4 @@
-//! CBAR (and CBEAM of constant section): two-node beam with axial, torsion and two bending
+//! CBAR and CBEAM (constant or tapered): two-node beam with axial, torsion and two bending
 //! planes, shear flexibility from K1/K2, rigid end offsets and pin flags, as the NASTRAN
 //! QRG defines the element frame: x from end A to end B, v the orientation vector, z = x cross
 //! v, y = z cross x; plane 1 (x-y) bends with I1, plane 2 (x-z) with I2.
@@ -10,7 +10,7 @@ use crate::bdf::cards::Components;
 use crate::fem::mass::skew;
 
 /// Section constants of a bar.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct BarSection {
     pub e: f64,
     pub g: f64,
@@ -21,6 +21,9 @@ pub struct BarSection {
     /// Shear area factors; `None` for no shear flexibility (the QRG's blank K1, K2).
     pub k1: Option<f64>,
     pub k2: Option<f64>,
+    /// A tapered beam's stations (x/XB, A, I1, I2, J), increasing from 0 to 1, the
+    /// constants linear between them; empty for a constant section (the fields above).
+    pub taper: Vec<[f64; 5]>,
 }
 
 /// The element axes (rows: x, y, z in basic) from the end points and the orientation vector.
@@ -35,8 +38,74 @@ pub fn bar_axes(a: &Vector3<f64>, b: &Vector3<f64>, v: &Vector3<f64>) -> Option<
     ]))
 }
 
+/// The 12x12 stiffness of a tapered beam in element axes, by the flexibility method: end B's
+/// 6x6 flexibility as a cantilever from A, integrated over the length (8-point Gauss per
+/// segment between stations) with the constants linear between stations,
+///   u: int 1/EA, rx: int 1/GJ, v: int (L-s)^2/EI1 + 1/(K1 A G), rz: int 1/EI1,
+///   v-rz: int (L-s)/EI1, and plane 2 alike with I2, K2 and the coupling's sign flipped
+///   (ry = -dw/dx),
+/// inverted, and spread to both ends by statics: P_A = -G P_B, G = [I 0; skew(L e_x) I],
+/// so K = [G Kbb G^T, -G Kbb; -Kbb G^T, Kbb].
+fn tapered_stiffness(s: &BarSection, l: f64) -> DMatrix<f64> {
+    use nalgebra::{Matrix6, SMatrix};
+    // 8-point Gauss-Legendre on [-1, 1].
+    const X: [f64; 4] = [
+        0.183_434_642_495_649_8,
+        0.525_532_409_916_329,
+        0.796_666_477_413_626_7,
+        0.960_289_856_497_536_3,
+    ];
+    const W: [f64; 4] = [
+        0.362_683_783_378_362,
+        0.313_706_645_877_887_3,
+        0.222_381_034_453_374_5,
+        0.101_228_536_290_376_3,
+    ];
+    let mut f = Matrix6::<f64>::zeros();
+    for seg in s.taper.windows(2) {
+        let (a, b) = (seg[0], seg[1]);
+        let h = (b[0] - a[0]) * l;
+        let points = X.iter().zip(&W).flat_map(|(&x, &w)| [(-x, w), (x, w)]);
+        for (xg, wg) in points {
+            let t = 0.5 * (xg + 1.0);
+            let w = 0.5 * wg * h;
+            let at = |k: usize| a[k] + t * (b[k] - a[k]);
+            let (area, i1, i2, j) = (at(1), at(2), at(3), at(4));
+            let x = (a[0] + t * (b[0] - a[0])) * l;
+            let arm = l - x;
+            f[(0, 0)] += w / (s.e * area);
+            f[(3, 3)] += w / (s.g * j);
+            for (tr, rot, i, kshear, sg) in [(1, 5, i1, s.k1, 1.0), (2, 4, i2, s.k2, -1.0)] {
+                f[(tr, tr)] += w * arm * arm / (s.e * i);
+                if let Some(kf) = kshear.filter(|&k| k > 0.0 && s.g > 0.0) {
+                    f[(tr, tr)] += w / (kf * area * s.g);
+                }
+                f[(rot, rot)] += w / (s.e * i);
+                f[(tr, rot)] += sg * w * arm / (s.e * i);
+                f[(rot, tr)] += sg * w * arm / (s.e * i);
+            }
+        }
+    }
+    let kbb = f.try_inverse().unwrap_or_else(Matrix6::zeros);
+    let mut g = Matrix6::<f64>::identity();
+    // M_A gets r x F_B with r = (L, 0, 0): (0, -L Fz, L Fy).
+    g[(4, 2)] = -l;
+    g[(5, 1)] = l;
+    let mut k = SMatrix::<f64, 12, 12>::zeros();
+    k.fixed_view_mut::<6, 6>(0, 0)
+        .copy_from(&(g * kbb * g.transpose()));
+    k.fixed_view_mut::<6, 6>(0, 6).copy_from(&(-g * kbb));
+    k.fixed_view_mut::<6, 6>(6, 0)
+        .copy_from(&(-kbb * g.transpose()));
+    k.fixed_view_mut::<6, 6>(6, 6).copy_from(&kbb);
+    DMatrix::from_fn(12, 12, |i, j| k[(i, j)])
+}
+
 /// The 12x12 stiffness in element axes (DOFs: u, v, w, rx, ry, rz at A, then at B).
 pub fn local_stiffness(s: &BarSection, l: f64) -> DMatrix<f64> {
+    if !s.taper.is_empty() {
+        return tapered_stiffness(s, l);
+    }
     let mut k = DMatrix::zeros(12, 12);
     let mut put = |i: usize, j: usize, v: f64| {
         k[(i, j)] += v;
@@ -155,6 +224,7 @@ mod tests {
             j: 3e-6,
             k1: None,
             k2: None,
+            taper: vec![],
         }
     }
 
@@ -175,6 +245,60 @@ mod tests {
         assert!((flex[(1, 5)] - l * l / (2.0 * s.e * s.i1)).abs() < 1e-12 * flex[(5, 5)]);
         // About y: a positive moment lifts the tip by -M L^2 / 2 E I2 (w down).
         assert!((flex[(2, 4)] + l * l / (2.0 * s.e * s.i2)).abs() < 1e-12 * flex[(4, 4)]);
+    }
+
+    #[test]
+    fn a_tapered_beam_of_constant_section_is_the_uniform_beam() {
+        let mut s = section();
+        s.k1 = Some(0.8);
+        let uniform = local_stiffness(&s, 2.0);
+        s.taper = vec![
+            [0.0, s.a, s.i1, s.i2, s.j],
+            [0.4, s.a, s.i1, s.i2, s.j],
+            [1.0, s.a, s.i1, s.i2, s.j],
+        ];
+        let tapered = local_stiffness(&s, 2.0);
+        assert!((&tapered - &uniform).norm() < 1e-9 * uniform.norm());
+    }
+
+    #[test]
+    fn a_tapered_cantilever_deflects_as_its_integral() {
+        // I1 falling linearly to (1 - a) of its root value: the tip deflection under a tip
+        // force is P L^3 / (E I0) int_0^1 (1 - u)^2 / (1 - a u) du, in closed form
+        // [(2a - a^2)/2 + 2 (a - 1) a - (a - 1)^2 ln(1 - a)] / a^3 (-> 1/3 as a -> 0).
+        let mut s = section();
+        let (l, a) = (2.0, 0.5f64);
+        s.taper = vec![
+            [0.0, s.a, s.i1, s.i2, s.j],
+            [1.0, s.a, (1.0 - a) * s.i1, s.i2, s.j],
+        ];
+        let k = local_stiffness(&s, l);
+        let free: Vec<usize> = (6..12).collect();
+        let flex = k
+            .select_rows(&free)
+            .select_columns(&free)
+            .try_inverse()
+            .unwrap();
+        let integral = ((2.0 * a - a * a) / 2.0 + 2.0 * (a - 1.0) * a
+            - (a - 1.0).powi(2) * (1.0 - a).ln())
+            / a.powi(3);
+        let want = l.powi(3) / (s.e * s.i1) * integral;
+        assert!(
+            (flex[(1, 1)] / want - 1.0).abs() < 1e-8,
+            "{} {want}",
+            flex[(1, 1)]
+        );
+        // Plane 2 is untapered: the uniform answer.
+        assert!((flex[(2, 2)] - l.powi(3) / (3.0 * s.e * s.i2)).abs() < 1e-9 * flex[(2, 2)]);
+        // Six rigid-body modes survive the statics that spread Kbb to both ends.
+        let scale = k.norm();
+        let e = k.symmetric_eigen();
+        let zero = e
+            .eigenvalues
+            .iter()
+            .filter(|v| v.abs() < 1e-6 * scale)
+            .count();
+        assert_eq!(zero, 6);
     }
 
     #[test]
