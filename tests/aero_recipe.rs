@@ -329,3 +329,21 @@ fn the_recipe_camber_sets_the_nodes_zero_lift_angle() {
     let (flat, _dir) = run("lift = \"vlm\"");
     assert!(flat.laws.iter().all(|l| l.alpha0_deg.abs() < 0.01));
 }
+
+/// A member that runs along the stream (here the Goland wing seen with the body's forward
+/// axis along its span) has no span to lift over: the lattice refuses it by name.
+#[test]
+fn a_member_along_the_stream_is_refused_by_name() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = setup(
+        dir.path(),
+        "lift = \"vlm\"\n[body]\nforward = [1.0, 0.0, 0.0]\nup = [0.0, 0.0, 1.0]\n",
+    );
+    let e = distribute(&recipe::load(&p).unwrap(), &goland::goland(20))
+        .err()
+        .expect("refused");
+    assert!(
+        e.contains("member wing") && e.contains("along the stream"),
+        "{e}"
+    );
+}

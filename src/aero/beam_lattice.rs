@@ -73,6 +73,14 @@ pub fn lattice(
             leading.push(axes.to_lattice(&le));
             trailing.push(axes.to_lattice(&(le - lead * chord)));
         }
+        // A member must cross the stream to be cut streamwise.
+        let run = leading[leading.len() - 1] - leading[0];
+        if run.yz().norm() <= 1e-6 * run.norm() {
+            return Err(format!(
+                "member {}: it runs along the stream, so it has no span to lift over",
+                m.name
+            ));
+        }
         let mut sections = Vec::new();
         for (i, p) in m.positions.iter().enumerate() {
             let p = axes.to_lattice(p);
@@ -99,11 +107,16 @@ pub fn lattice(
             .map(|s| Vector3::from(s.leading_edge))
             .collect();
         let le = |i: usize| edge[i];
-        let mut sense = 0.0;
+        let mut sense = 1.0;
         for (i, section) in sections.iter_mut().enumerate() {
             let span = (le((i + 1).min(n - 1)) - le(i.saturating_sub(1))).normalize();
             let up = Vector3::x().cross(&span);
             let sin_phi = up.norm();
+            if sin_phi < 1e-9 {
+                // The leading edge runs along the stream here: no plane to turn about.
+                section.incidence_deg = m.twist_deg[i];
+                continue;
+            }
             let up = up / sin_phi;
             let x_perp = (Vector3::x() - span * span.x).normalize();
             let (e2, e3) = (
