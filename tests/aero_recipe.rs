@@ -339,9 +339,7 @@ fn a_member_along_the_stream_is_refused_by_name() {
         dir.path(),
         "lift = \"vlm\"\n[body]\nforward = [1.0, 0.0, 0.0]\nup = [0.0, 0.0, 1.0]\n",
     );
-    let e = distribute(&recipe::load(&p).unwrap(), &goland::goland(20))
-        .err()
-        .expect("refused");
+    let e = distribute(&recipe::load(&p).unwrap(), &goland::goland(20)).expect_err("refused");
     assert!(
         e.contains("member wing") && e.contains("along the stream"),
         "{e}"
