@@ -225,7 +225,9 @@ pub fn load(path: &Path) -> Result<Loaded, String> {
         for a in &s.airfoil {
             let mut polars = Vec::new();
             for p in &a.polar {
-                polars.push(read_polar(&dir.join(p))?);
+                polars.push(read_polar(&dir.join(p)).map_err(|e| {
+                    format!("{origin}: surface {} station {}: {e}", s.member, a.at)
+                })?);
             }
             let polars = PolarSet::new(polars)
                 .map_err(|e| format!("{origin}: surface {} station {}: {e}", s.member, a.at))?;
@@ -246,7 +248,7 @@ pub fn load(path: &Path) -> Result<Loaded, String> {
     }
     let reference = match &recipe.reference {
         None => None,
-        Some(r) => Some(reference_rows(dir, r).map_err(|e| format!("{origin}: {e}"))?),
+        Some(r) => Some(reference_rows(dir, r).map_err(|e| format!("{origin}: [reference]: {e}"))?),
     };
     Ok(Loaded {
         model_path: dir.join(&recipe.model),
