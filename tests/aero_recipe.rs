@@ -305,11 +305,11 @@ up = [0.0, 0.0, 1.0]
 }
 
 /// A mean line named in the recipe reaches the lattice: with `camber = "naca2412"` the
-/// Goland wing's nodes fit a zero-lift angle near thin-airfoil theory's -2.077 deg
-/// (Anderson, example 4.6); tests/vlm.rs shows the lattice's own 2% excess at aspect ratio
-/// 10, and this wing's is 6.7: the middle node within 5%. Without it, zero within 0.01
-/// deg (the lattice's lift is a sine of the angle, which a line fitted over -4 to 6 deg
-/// meets slightly off zero).
+/// Goland wing's nodes fit a zero-lift angle near thin-airfoil theory's -2.077 deg (the
+/// thin-airfoil integral over the 2412 mean line); tests/vlm.rs shows the lattice's own 2%
+/// excess at aspect ratio 10, and this wing's is 6.7: the middle node within 5%. Without
+/// it, zero within 0.01 deg (the lattice's lift is a sine of the angle, which a line fitted
+/// over -4 to 6 deg meets slightly off zero).
 #[test]
 fn the_recipe_camber_sets_the_nodes_zero_lift_angle() {
     let dir = tempfile::tempdir().unwrap();

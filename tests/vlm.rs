@@ -202,9 +202,10 @@ fn the_symmetry_plane_gives_the_whole_wing_answer() {
 }
 
 /// Camber: a NACA 2412 mean line on an untwisted rectangular wing. Thin-airfoil theory
-/// gives its zero-lift angle as -2.077 deg (Anderson, Fundamentals of Aerodynamics, example
-/// 4.6), which a wing of large aspect ratio takes (at that angle no strip carries load):
-/// within 0.5% at aspect ratio 100 with 20 uniform chordwise panels. At aspect ratio 10 the
+/// gives its zero-lift angle as -2.077 deg (the integral -1/pi int dz/dx (cos t - 1) dt
+/// over the 2412 mean line, as Anderson's Fundamentals of Aerodynamics works it in ch. 4;
+/// evaluated again by quadrature for this change: -2.0772), which a wing of large aspect
+/// ratio takes (at that angle no strip carries load): within 0.5% at aspect ratio 100 with 20 uniform chordwise panels. At aspect ratio 10 the
 /// lattice gives 2% more (the chordwise horseshoes' trailing legs no longer cancel near the
 /// wing), and the mean of the generated section's surfaces, which the thickness laid off
 /// normal to the mean line moves, 2% more again; both are checked to lie within 5%. The

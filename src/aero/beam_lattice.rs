@@ -194,12 +194,15 @@ pub fn node_forces(
         .iter()
         .map(|m| vec![Vector3::zeros(); m.strips.len()])
         .collect();
+    let stations: Vec<Vec<f64>> = members
+        .iter()
+        .map(|m| m.strips.iter().map(|s| s.station).collect())
+        .collect();
     for (strip, force) in lattice.strips.iter().zip(&solution.strip_force) {
         if !strip.primary {
             continue;
         }
-        let m = &members[strip.surface];
-        let st: Vec<f64> = m.strips.iter().map(|s| s.station).collect();
+        let st = &stations[strip.surface];
         let k = strip.section;
         let s = st[k] + strip.u * (st[k + 1] - st[k]);
         // The node strip whose span (half-way to the neighbours) holds s.

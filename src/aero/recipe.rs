@@ -95,35 +95,20 @@ pub struct RecipeSurface {
     pub airfoil: Vec<AirfoilStation>,
 }
 
-fn spacing_name() -> String {
-    "cosine".into()
-}
-
-/// The lattice's panelling.
+/// The lattice's panelling; a field left out takes [`Default`]'s value.
 #[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, default)]
 pub struct VlmSettings {
-    #[serde(default = "eight")]
     pub chord_panels: usize,
-    #[serde(default = "spacing_name")]
     pub chord_spacing: String,
-    #[serde(default = "four")]
     pub span_panels: usize,
-}
-
-fn eight() -> usize {
-    8
-}
-
-fn four() -> usize {
-    4
 }
 
 impl Default for VlmSettings {
     fn default() -> Self {
         VlmSettings {
             chord_panels: 8,
-            chord_spacing: spacing_name(),
+            chord_spacing: "cosine".into(),
             span_panels: 4,
         }
     }

@@ -68,6 +68,31 @@ impl Lookup<'_> {
     }
 }
 
+/// A constant section of a PBARL or PBEAML shape: its constants ([`section::constants`]),
+/// shear-rigid.
+fn shape_section(
+    l: &Lookup,
+    card: &'static str,
+    pid: u32,
+    mid: u32,
+    kind: &str,
+    dims: &[f64],
+) -> Result<BarSection, FemError> {
+    let (e, g, _) = l.mat1(mid, card, pid)?;
+    let c = section::constants(kind, dims).map_err(|m| FemError::card(card, pid, m))?;
+    Ok(BarSection {
+        e,
+        g,
+        a: c.a,
+        i1: c.i1,
+        i2: c.i2,
+        j: c.j,
+        k1: None,
+        k2: None,
+        taper: vec![],
+    })
+}
+
 /// Section constants of a PBAR, a PBEAM, or a PBARL or constant PBEAML of the shapes whose
 /// constants are known ([`section::constants`]).
 fn bar_section(l: &Lookup, pid: u32, eid: u32, card: &'static str) -> Result<BarSection, FemError> {
@@ -96,20 +121,7 @@ fn bar_section(l: &Lookup, pid: u32, eid: u32, card: &'static str) -> Result<Bar
     }
     if let Some(i) = d.pbarl.find(pid, |p| p.pid) {
         let p = &d.pbarl.items[i];
-        let (e, g, _) = l.mat1(p.mid, "PBARL", pid)?;
-        let c =
-            section::constants(&p.kind, &p.dims).map_err(|m| FemError::card("PBARL", pid, m))?;
-        return Ok(BarSection {
-            e,
-            g,
-            a: c.a,
-            i1: c.i1,
-            i2: c.i2,
-            j: c.j,
-            k1: None,
-            k2: None,
-            taper: vec![],
-        });
+        return shape_section(l, "PBARL", pid, p.mid, &p.kind, &p.dims);
     }
     if let Some(i) = d.pbeaml.find(pid, |p| p.pid) {
         let p = &d.pbeaml.items[i];
@@ -138,19 +150,7 @@ fn bar_section(l: &Lookup, pid: u32, eid: u32, card: &'static str) -> Result<Bar
                 ),
             ));
         }
-        let (e, g, _) = l.mat1(p.mid, "PBEAML", pid)?;
-        let c = section::constants(&p.kind, first).map_err(|m| FemError::card("PBEAML", pid, m))?;
-        return Ok(BarSection {
-            e,
-            g,
-            a: c.a,
-            i1: c.i1,
-            i2: c.i2,
-            j: c.j,
-            k1: None,
-            k2: None,
-            taper: vec![],
-        });
+        return shape_section(l, "PBEAML", pid, p.mid, &p.kind, first);
     }
     if let Some(i) = d.pbeam.find(pid, |p| p.pid) {
         let p = &d.pbeam.items[i];
