@@ -170,3 +170,123 @@ fn an_unsymmetric_bar_bends_out_of_the_load_plane() {
     let err = assemble(&r.deck, 1).err().expect("refused").to_string();
     assert!(err.contains("PBAR 1") && err.contains("I12"), "{err}");
 }
+
+/// The tip (v, w) of the 100-long cantilever of four `card`s on `prop` under a unit force
+/// along the element y axis.
+fn tip_under_y_force(card: &str, prop: &str) -> (f64, f64) {
+    let mut d = String::from("SOL 101\nCEND\nSPC = 1\nLOAD = 1\nBEGIN BULK\nMAT1,1,1.e7,,0.3\n");
+    d.push_str(prop);
+    for i in 0..=4 {
+        d.push_str(&format!("GRID,{},,{:e},0.,0.\n", i + 1, 25.0 * i as f64));
+    }
+    for i in 0..4 {
+        d.push_str(&format!(
+            "{card},{},1,{},{},0.,1.,0.\n",
+            i + 1,
+            i + 1,
+            i + 2
+        ));
+    }
+    d.push_str("SPC1,1,123456,1\nFORCE,1,5,,1.,0.,1.,0.\nENDDATA\n");
+    let r = read_deck_text(
+        &d,
+        "beam.bdf",
+        std::path::Path::new("."),
+        &ReadOptions::default(),
+    );
+    assert!(r.is_usable(), "{:?}", r.diagnostics);
+    let a = assemble(&r.deck, 1).unwrap();
+    let s = &solve(&r.deck, &a, &[1]).unwrap()[0];
+    let g = r.deck.grid_index(5).unwrap();
+    (s.u[6 * g + 1], s.u[6 * g + 2])
+}
+
+/// An equal angle, PBARL L with legs 4 long and 0.5 thick along +y and +z as the QRG draws
+/// it: the flexible principal direction is the bisector y = z, so a force along y moves
+/// the tip along +z as well. Unsymmetric bending (as above) with the angle's constants by
+/// hand: A = 3.75, the centroid c = (4 x 0.5 x 0.25 + 3.5 x 0.5 x 2.25) / 3.75 = 1.1833
+/// from the outer faces along both axes, I1 = I2 = sum of b h^3 / 12 + A d^2 over the two
+/// legs, I12 = sum of A dy dz (each leg's own product is zero).
+#[test]
+fn an_angle_bends_toward_its_weak_bisector() {
+    let (e, l) = (1e7f64, 100.0f64);
+    let c = (4.0 * 0.5 * 0.25 + 3.5 * 0.5 * 2.25) / 3.75;
+    // The leg along z (4 x 0.5, centre (z, y) = (2, 0.25)) and the leg along y above it
+    // (0.5 x 3.5, centre (0.25, 2.25)).
+    let i1 = 4.0 * 0.125 / 12.0
+        + 2.0 * (0.25f64 - c).powi(2)
+        + 0.5 * 3.5f64.powi(3) / 12.0
+        + 1.75 * (2.25f64 - c).powi(2);
+    let i12 = 2.0 * (0.25 - c) * (2.0 - c) + 1.75 * (2.25 - c) * (0.25 - c);
+    let det = i1 * i1 - i12 * i12;
+    let (v0, w0) = (
+        l.powi(3) * i1 / (3.0 * e * det),
+        -l.powi(3) * i12 / (3.0 * e * det),
+    );
+    let (v, w) = tip_under_y_force("CBAR", "PBARL,1,1,,L\n,4.,4.,.5,.5\n");
+    assert!(i12 < 0.0 && w > 0.0, "w {w}, I12 {i12}");
+    assert!((v / v0 - 1.0).abs() < 1e-9, "v {v} against {v0}");
+    assert!((w / w0 - 1.0).abs() < 1e-9, "w {w} against {w0}");
+}
+
+/// A PBEAML Z (point-symmetric, so its shear centre is its centroid and PBEAML takes it):
+/// 1 x 0.25 flanges reaching left at the top and right at the bottom of a 4-deep web 0.25
+/// thick. I12 = -2 x (1.25 x 0.25) x 0.5 x 1.875 by hand (flange centres at z = -/+0.5,
+/// y = +/-1.875), so a force along y moves the tip along +z; unsymmetric bending as above.
+#[test]
+fn a_z_section_beam_couples_its_planes() {
+    let (e, l) = (1e7f64, 100.0f64);
+    let (tf, hw, d) = (0.25f64, 3.5f64, 4.0f64);
+    let i1 = (0.25 * hw.powi(3)) / 12.0
+        + 2.0 * (1.25 * tf.powi(3) / 12.0 + 1.25 * tf * 1.875f64.powi(2));
+    let i2 = hw * 0.25f64.powi(3) / 12.0
+        + 2.0 * (tf * 1.25f64.powi(3) / 12.0 + 1.25 * tf * 0.5f64.powi(2));
+    let i12 = -2.0 * (1.25 * tf) * 0.5 * 1.875;
+    let det = i1 * i2 - i12 * i12;
+    let (v0, w0) = (
+        l.powi(3) * i2 / (3.0 * e * det),
+        -l.powi(3) * i12 / (3.0 * e * det),
+    );
+    let (v, w) = tip_under_y_force("CBEAM", &format!("PBEAML,1,1,,Z\n,1.,.25,{hw:?},{d:?}\n"));
+    assert!(w > 0.0);
+    assert!((v / v0 - 1.0).abs() < 1e-9, "v {v} against {v0}");
+    assert!((w / w0 - 1.0).abs() < 1e-9, "w {w} against {w0}");
+}
+
+/// A tapered PBEAML (a BAR 2 wide whose height falls so that I1 halves from end A to end
+/// B) is the PBEAM of its stations' constants: I1 and I2 = h b^3 / 12 each linear between
+/// the ends, so the one-element cantilever's tip deflections are the closed-form integral
+/// of the tapered PBEAM test above, P L^3 / (E I0) F(a) with F(a) = [(2a - a^2)/2 + 2 (a - 1)
+/// a - (a - 1)^2 ln(1 - a)] / a^3 and a = 1 - I_B / I_A, in both planes; PBEAML's shape
+/// sections carry no shear flexibility here.
+#[test]
+fn a_tapered_pbeaml_is_the_pbeam_of_its_stations() {
+    let (ha, hb) = (3.0f64, 3.0 * 0.5f64.powf(1.0 / 3.0));
+    let d = format!(
+        "SOL 101\nCEND\nSPC = 1\nSUBCASE 1\nLOAD = 1\nSUBCASE 2\nLOAD = 2\nBEGIN BULK\n\
+         MAT1,1,1.e7,,0.3\nPBEAML,1,1,,BAR\n,2.,{ha:?},0.,YES,1.,2.,{hb:?}\n\
+         GRID,1,,0.,0.,0.\nGRID,2,,100.,0.,0.\nCBEAM,1,1,1,2,0.,1.,0.\n\
+         SPC1,1,123456,1\nFORCE,1,2,,1.,0.,1.,0.\nFORCE,2,2,,1.,0.,0.,1.\nENDDATA\n"
+    );
+    let r = read_deck_text(
+        &d,
+        "taper.bdf",
+        std::path::Path::new("."),
+        &ReadOptions::default(),
+    );
+    assert!(r.is_usable(), "{:?}", r.diagnostics);
+    let a_ = assemble(&r.deck, 1).unwrap();
+    let s = solve(&r.deck, &a_, &[1, 2]).unwrap();
+    let g = r.deck.grid_index(2).unwrap();
+    let f = |a: f64| {
+        ((2.0 * a - a * a) / 2.0 + 2.0 * (a - 1.0) * a - (a - 1.0).powi(2) * (1.0 - a).ln())
+            / a.powi(3)
+    };
+    let (e, l) = (1e7f64, 100.0f64);
+    let (i1, i2) = (2.0 * ha.powi(3) / 12.0, ha * 8.0 / 12.0);
+    let v = l.powi(3) / (e * i1) * f(0.5);
+    let w = l.powi(3) / (e * i2) * f(1.0 - hb / ha);
+    let (got_v, got_w) = (s[0].u[6 * g + 1], s[1].u[6 * g + 2]);
+    assert!((got_v / v - 1.0).abs() < 1e-8, "v {got_v} against {v}");
+    assert!((got_w / w - 1.0).abs() < 1e-8, "w {got_w} against {w}");
+}

@@ -89,12 +89,33 @@ fn shape_section(
         a: c.a,
         i1: c.i1,
         i2: c.i2,
-        i12: 0.0,
+        i12: c.i12,
         j: c.j,
         k1: None,
         k2: None,
         taper: vec![],
     })
+}
+
+/// A tapered beam's stations must run from X/XB = 0 to 1 in increasing order, with positive
+/// A, I1, I2 and J at each.
+fn check_stations(card: &'static str, pid: u32, taper: &[[f64; 6]]) -> Result<(), FemError> {
+    let ends_ok = taper[0][0] == 0.0 && taper[taper.len() - 1][0] == 1.0;
+    if !ends_ok || taper.windows(2).any(|w| w[1][0] <= w[0][0]) {
+        return Err(FemError::card(
+            card,
+            pid,
+            "the stations must run from X/XB = 0 to 1 in increasing order",
+        ));
+    }
+    if taper.iter().any(|t| t[1..5].iter().any(|v| *v <= 0.0)) {
+        return Err(FemError::card(
+            card,
+            pid,
+            "a tapered beam needs positive A, I1, I2 and J at every station",
+        ));
+    }
+    Ok(())
 }
 
 /// Section constants of a PBAR, a PBEAM, or a PBARL or constant PBEAML of the shapes whose
@@ -136,32 +157,35 @@ fn bar_section(l: &Lookup, pid: u32, eid: u32, card: &'static str) -> Result<Bar
     }
     if let Some(i) = d.pbeaml.find(pid, |p| p.pid) {
         let p = &d.pbeaml.items[i];
-        let first = &p.stations[0].dims;
-        if p.stations.iter().any(|s| &s.dims != first) {
-            return Err(FemError::card(
-                "PBEAML",
-                pid,
-                "tapered beams are not supported yet",
-            ));
-        }
         // PBEAML places the section's origin at its shear centre and accounts for the
         // neutral axis lying elsewhere; only sections where both coincide are taken.
-        let symmetric = match p.kind.as_str() {
-            "BAR" | "ROD" | "TUBE" | "TUBE2" | "BOX" => true,
-            "I" => first.len() >= 6 && first[1] == first[2] && first[4] == first[5],
-            _ => false,
-        };
-        if !symmetric {
+        if let Some(s) = p
+            .stations
+            .iter()
+            .find(|s| !section::centred(&p.kind, &s.dims))
+        {
             return Err(FemError::card(
                 "PBEAML",
                 pid,
                 format!(
-                    "section {}: its neutral axis or shear centre lies off the element axis, which is not supported yet",
-                    p.kind
+                    "section {} {:?}: its neutral axis or shear centre lies off the element axis, which is not supported yet",
+                    p.kind, s.dims
                 ),
             ));
         }
-        return shape_section(l, "PBEAML", pid, p.mid, &p.kind, first);
+        let first = &p.stations[0].dims;
+        let mut sec = shape_section(l, "PBEAML", pid, p.mid, &p.kind, first)?;
+        // A tapered PBEAML is the PBEAM of its stations' constants, as NASTRAN converts it
+        // (QRG PBEAML: an equivalent PBEAM is derived).
+        if p.stations.iter().any(|s| &s.dims != first) {
+            for s in &p.stations {
+                let c = section::constants(&p.kind, &s.dims)
+                    .map_err(|m| FemError::card("PBEAML", pid, m))?;
+                sec.taper.push([s.x_xb, c.a, c.i1, c.i2, c.j, c.i12]);
+            }
+            check_stations("PBEAML", pid, &sec.taper)?;
+        }
+        return Ok(sec);
     }
     if let Some(i) = d.pbeam.find(pid, |p| p.pid) {
         let p = &d.pbeam.items[i];
@@ -183,21 +207,7 @@ fn bar_section(l: &Lookup, pid: u32, eid: u32, card: &'static str) -> Result<Bar
                 .iter()
                 .map(|s| [s.x_xb, s.a, s.i1, s.i2, s.j, s.i12])
                 .collect();
-            let ends_ok = taper[0][0] == 0.0 && taper[taper.len() - 1][0] == 1.0;
-            if !ends_ok || taper.windows(2).any(|w| w[1][0] <= w[0][0]) {
-                return Err(FemError::card(
-                    "PBEAM",
-                    pid,
-                    "the stations must run from X/XB = 0 to 1 in increasing order",
-                ));
-            }
-            if taper.iter().any(|t| t[1..5].iter().any(|v| *v <= 0.0)) {
-                return Err(FemError::card(
-                    "PBEAM",
-                    pid,
-                    "a tapered beam needs positive A, I1, I2 and J at every station",
-                ));
-            }
+            check_stations("PBEAM", pid, &taper)?;
         }
         if p.stations
             .iter()
