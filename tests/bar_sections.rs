@@ -68,10 +68,10 @@ fn box_sections_bend_and_twist_as_beam_theory() {
     }
 }
 
-/// A PBEAML whose neutral axis lies off the shear centre (a T) is refused with its card.
+/// A PBEAML whose shear centre has no closed form here (a HAT) is refused with its card.
 #[test]
 fn an_offset_pbeaml_section_is_refused_by_name() {
-    let d = "SOL 101\nCEND\nBEGIN BULK\nMAT1,1,1.e7,,0.3\nPBEAML,7,1,,T\n,4.,5.,1.,.5\nGRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nCBEAM,1,7,1,2,0.,1.,0.\nENDDATA\n";
+    let d = "SOL 101\nCEND\nBEGIN BULK\nMAT1,1,1.e7,,0.3\nPBEAML,7,1,,HAT\n,1.25,.25,1.5,.5\nGRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nCBEAM,1,7,1,2,0.,1.,0.\nENDDATA\n";
     let r = read_deck_text(
         d,
         "t.bdf",
@@ -79,7 +79,7 @@ fn an_offset_pbeaml_section_is_refused_by_name() {
         &ReadOptions::default(),
     );
     let e = assemble(&r.deck, 1).err().expect("refused").to_string();
-    assert!(e.contains("PBEAML 7") && e.contains("neutral axis"), "{e}");
+    assert!(e.contains("PBEAML 7") && e.contains("shear centre"), "{e}");
 }
 
 /// A tapered CBEAM (PBEAM with end A and end B, I1 falling to half): a one-element
@@ -289,4 +289,79 @@ fn a_tapered_pbeaml_is_the_pbeam_of_its_stations() {
     let (got_v, got_w) = (s[0].u[6 * g + 1], s[1].u[6 * g + 2]);
     assert!((got_v / v - 1.0).abs() < 1e-8, "v {got_v} against {v}");
     assert!((got_w / w - 1.0).abs() < 1e-8, "w {got_w} against {w}");
+}
+
+/// The tip (u, v, w) of the 100-long cantilever of four CBEAMs on `prop` under a unit
+/// axial force at the element axis (the shear centre).
+fn tip_under_axial_force(prop: &str) -> [f64; 3] {
+    let mut d = String::from("SOL 101\nCEND\nSPC = 1\nLOAD = 1\nBEGIN BULK\nMAT1,1,1.e7,,0.3\n");
+    d.push_str(prop);
+    for i in 0..=4 {
+        d.push_str(&format!("GRID,{},,{:e},0.,0.\n", i + 1, 25.0 * i as f64));
+    }
+    for i in 0..4 {
+        d.push_str(&format!("CBEAM,{},1,{},{},0.,1.,0.\n", i + 1, i + 1, i + 2));
+    }
+    d.push_str("SPC1,1,123456,1\nFORCE,1,5,,1.,1.,0.,0.\nENDDATA\n");
+    let r = read_deck_text(
+        &d,
+        "beam.bdf",
+        std::path::Path::new("."),
+        &ReadOptions::default(),
+    );
+    assert!(r.is_usable(), "{:?}", r.diagnostics);
+    let a = assemble(&r.deck, 1).unwrap();
+    let s = &solve(&r.deck, &a, &[1]).unwrap()[0];
+    let g = r.deck.grid_index(5).unwrap();
+    [s.u[6 * g], s.u[6 * g + 1], s.u[6 * g + 2]]
+}
+
+/// PBEAM's neutral axis offset (N1, N2 at end A; end B takes end A's, QRG PBEAM): an axial
+/// force P at the shear centre acts on the neutral axis at (y_n, z_n) with the moments
+/// M_z = y_n P and M_y = -z_n P, so the tip rises by P y_n L^2 / (2 E I1) and moves along z
+/// by P z_n L^2 / (2 E I2); the shear centre's axial displacement adds the section's turn,
+/// u = P L / (E A) + P L (y_n^2 / (E I1) + z_n^2 / (E I2)). The beam is exact for this.
+#[test]
+fn a_pbeam_neutral_axis_offset_bends_under_an_axial_force() {
+    let (e, l, a, i1, i2) = (1e7f64, 100.0f64, 2.0f64, 3.0f64, 5.0f64);
+    let (yn, zn) = (0.5f64, -0.2f64);
+    let prop =
+        format!("PBEAM,1,1,{a:?},{i1:?},{i2:?},,4.\n,,,,,,,,\n,,,,,,,,\n,,,,,{yn:?},{zn:?}\n");
+    let [u, v, w] = tip_under_axial_force(&prop);
+    let u0 = l / (e * a) + l * (yn * yn / (e * i1) + zn * zn / (e * i2));
+    let (v0, w0) = (yn * l * l / (2.0 * e * i1), zn * l * l / (2.0 * e * i2));
+    assert!((u / u0 - 1.0).abs() < 1e-9, "u {u} against {u0}");
+    assert!((v / v0 - 1.0).abs() < 1e-9, "v {v} against {v0}");
+    assert!((w / w0 - 1.0).abs() < 1e-9, "w {w} against {w0}");
+}
+
+/// PBEAML T and CHAN carry their neutral axis offset from the shear centre, the element
+/// axis. The T (flange 4 x 1 at the top, web 0.5, 5 deep): the shear centre is where the
+/// flange's and the web's mid-planes meet, y = 4.5, the centroid at y = (4 x 4.5 + 2 x 2) /
+/// 6, I1 = 102 / 9 (as the T2 by hand); so v = P y_n L^2 / (2 E I1) with y_n < 0. The CHAN
+/// (flanges 4 x 1 on a 10-deep web 0.5 thick): the shear centre e = 3 b^2 tf / (h tw + 6 b
+/// tf) = 3 x 3.75^2 / (9 x 0.5 + 6 x 3.75) = 1.5625 behind the web's mid-plane (Gere,
+/// section 6.9), the centroid 17/12 from the web's back, so z_n = 17/12 - (0.25 - 1.5625)
+/// and w = P z_n L^2 / (2 E I2), I2 as the CHAN by hand in section.rs.
+#[test]
+fn pbeaml_t_and_channel_offset_their_neutral_axis() {
+    let (e, l) = (1e7f64, 100.0f64);
+    let yn = (4.0 * 4.5 + 2.0 * 2.0) / 6.0 - 4.5;
+    let [_, v, w] = tip_under_axial_force("PBEAML,1,1,,T\n,4.,5.,1.,.5\n");
+    let v0 = yn * l * l / (2.0 * e * (102.0 / 9.0));
+    assert!(
+        (v / v0 - 1.0).abs() < 1e-9 && w.abs() < 1e-12 * v.abs(),
+        "T: v {v} against {v0}, w {w}"
+    );
+    let zc = 17.0 / 12.0;
+    let zn = zc - (0.25 - 1.5625);
+    let i2 = 2.0 * (64.0 / 12.0 + 4.0 * (2.0f64 - zc).powi(2))
+        + 1.0 / 12.0
+        + 4.0 * (0.25f64 - zc).powi(2);
+    let [_, v, w] = tip_under_axial_force("PBEAML,1,1,,CHAN\n,4.,10.,.5,1.\n");
+    let w0 = zn * l * l / (2.0 * e * i2);
+    assert!(
+        (w / w0 - 1.0).abs() < 1e-9 && v.abs() < 1e-12 * w.abs(),
+        "CHAN: w {w} against {w0}, v {v}"
+    );
 }

@@ -181,3 +181,48 @@ fn coupled_shell_mass_bends_the_strip_at_beam_theory() {
         assert!((0..3).all(|k| (c1[k] - c0[k]).abs() < 1e-12));
     }
 }
+
+/// A CBEAM's mass where PBEAM puts it: the structural mass (rho A = 0.2 per length) on the
+/// neutral axis N1 = 0.5, the non-structural mass (0.3 per length) at M2 = -0.4, NSI = 0.05
+/// per length about the element axis through it. Along basic x with the orientation vector
+/// along basic y, so the element axes are basic. Rigid-body properties by hand, the same
+/// lumped and coupled: mass 50; CG y = 20 x 0.5 / 50, z = 30 x -0.4 / 50; Ixx about the CG
+/// = 20 (0.3^2 + 0.24^2) + 30 (0.2^2 + 0.16^2) + 5 = 9.92.
+#[test]
+fn beam_mass_lies_at_its_neutral_axis_and_nsm_centre() {
+    for coupmass in [false, true] {
+        let mut d = String::from("SOL 103\nCEND\nBEGIN BULK\n");
+        if coupmass {
+            d.push_str("PARAM,COUPMASS,1\n");
+        }
+        d.push_str("MAT1,1,1.e7,,0.3,0.1\n");
+        d.push_str("PBEAM,1,1,2.,3.,5.,,4.,.3\n,,,,,,,,\n,,,,,.05\n,,-.4,,,.5\n");
+        for i in 0..=4 {
+            d.push_str(&format!("GRID,{},,{:e},0.,0.\n", i + 1, 25.0 * i as f64));
+        }
+        for i in 0..4 {
+            d.push_str(&format!("CBEAM,{},1,{},{},0.,1.,0.\n", i + 1, i + 1, i + 2));
+        }
+        d.push_str("ENDDATA\n");
+        let r = read_deck_text(
+            &d,
+            "beam.bdf",
+            std::path::Path::new("."),
+            &ReadOptions::default(),
+        );
+        assert!(r.is_usable(), "{:?}", r.diagnostics);
+        let mp = grid_point_weight(&r.deck, &lumped_mass(&r.deck).unwrap());
+        let near = |a: f64, b: f64| (a - b).abs() < 1e-12 * b.abs().max(1.0);
+        assert!(near(mp.total(), 50.0), "{}", mp.total());
+        assert!(
+            near(mp.cg[1], 0.2) && near(mp.cg[2], -0.24),
+            "{coupmass}: {:?}",
+            mp.cg
+        );
+        assert!(
+            near(mp.inertia_cg[0][0], 9.92),
+            "{coupmass}: {:?}",
+            mp.inertia_cg
+        );
+    }
+}

@@ -5,7 +5,7 @@ use nalgebra::{DMatrix, Matrix3, Vector3};
 use rayon::prelude::*;
 
 use super::dofs::GridFrames;
-use super::elements::bar::{bar_stiffness, BarSection};
+use super::elements::bar::{bar_axes, bar_stiffness, BarSection};
 use super::elements::rod::rod_stiffness;
 use super::elements::shear_panel::shear_panel_stiffness;
 use super::elements::shell;
@@ -94,6 +94,7 @@ fn shape_section(
         k1: None,
         k2: None,
         taper: vec![],
+        neutral_axis: [[0.0; 2]; 2],
     })
 }
 
@@ -149,6 +150,7 @@ fn bar_section(l: &Lookup, pid: u32, eid: u32, card: &'static str) -> Result<Bar
             k1: shear(p.k1),
             k2: shear(p.k2),
             taper: vec![],
+            neutral_axis: [[0.0; 2]; 2],
         });
     }
     if let Some(i) = d.pbarl.find(pid, |p| p.pid) {
@@ -157,24 +159,15 @@ fn bar_section(l: &Lookup, pid: u32, eid: u32, card: &'static str) -> Result<Bar
     }
     if let Some(i) = d.pbeaml.find(pid, |p| p.pid) {
         let p = &d.pbeaml.items[i];
-        // PBEAML places the section's origin at its shear centre and accounts for the
-        // neutral axis lying elsewhere; only sections where both coincide are taken.
-        if let Some(s) = p
-            .stations
-            .iter()
-            .find(|s| !section::centred(&p.kind, &s.dims))
-        {
-            return Err(FemError::card(
-                "PBEAML",
-                pid,
-                format!(
-                    "section {} {:?}: its neutral axis or shear centre lies off the element axis, which is not supported yet",
-                    p.kind, s.dims
-                ),
-            ));
-        }
+        // PBEAML places the element axis at the section's shear centre and offsets the
+        // neutral axis to the centroid (QRG PBEAML, remark 5): from the end stations.
+        let na = |s: &crate::bdf::cards::line::BeamlStation| {
+            section::neutral_axis(&p.kind, &s.dims).map_err(|m| FemError::card("PBEAML", pid, m))
+        };
+        let neutral_axis = [na(&p.stations[0])?, na(&p.stations[p.stations.len() - 1])?];
         let first = &p.stations[0].dims;
         let mut sec = shape_section(l, "PBEAML", pid, p.mid, &p.kind, first)?;
+        sec.neutral_axis = neutral_axis;
         // A tapered PBEAML is the PBEAM of its stations' constants, as NASTRAN converts it
         // (QRG PBEAML: an equivalent PBEAM is derived).
         if p.stations.iter().any(|s| &s.dims != first) {
@@ -232,6 +225,8 @@ fn bar_section(l: &Lookup, pid: u32, eid: u32, card: &'static str) -> Result<Bar
             k1: k(p.tail[0]),
             k2: k(p.tail[1]),
             taper,
+            // N1(A), N2(A), N1(B), N2(B).
+            neutral_axis: [[p.tail[12], p.tail[13]], [p.tail[14], p.tail[15]]],
         });
     }
     Err(FemError::card(
@@ -298,6 +293,31 @@ struct LineEnds<'a> {
     wb: [f64; 3],
 }
 
+/// The grid indices, orientation vector and end offsets (basic) of a CBAR or CBEAM.
+struct LineGeometry {
+    ga: usize,
+    gb: usize,
+    v: Vector3<f64>,
+    wa: Vector3<f64>,
+    wb: Vector3<f64>,
+}
+
+fn line_geometry(
+    l: &Lookup,
+    frames: &GridFrames,
+    card: &'static str,
+    e: &LineEnds,
+) -> Result<LineGeometry, FemError> {
+    let (ga, gb) = (l.grid(e.ga, card, e.eid)?, l.grid(e.gb, card, e.eid)?);
+    let v = orientation(l, frames, ga, e.orientation, e.offt, card, e.eid)?;
+    // OFFT: orientation, end A and end B frames, 'G' (the grid's CD) by default.
+    let chars: Vec<char> = e.offt.unwrap_or("GGG").chars().collect();
+    let frame = |k: usize| chars.get(k).copied().unwrap_or('G');
+    let wa = end_offset(frames, ga, &e.wa, frame(1), card, e.eid)?;
+    let wb = end_offset(frames, gb, &e.wb, frame(2), card, e.eid)?;
+    Ok(LineGeometry { ga, gb, v, wa, wb })
+}
+
 /// The stiffness of a CBAR or a constant-section CBEAM with property `pid`.
 fn line_element(
     l: &Lookup,
@@ -307,28 +327,53 @@ fn line_element(
     e: &LineEnds,
 ) -> Result<ElementMatrix, FemError> {
     let s = bar_section(l, pid, e.eid, card)?;
-    let (ga, gb) = (l.grid(e.ga, card, e.eid)?, l.grid(e.gb, card, e.eid)?);
-    let v = orientation(l, frames, ga, e.orientation, e.offt, card, e.eid)?;
-    // OFFT: orientation, end A and end B frames, 'G' (the grid's CD) by default.
-    let chars: Vec<char> = e.offt.unwrap_or("GGG").chars().collect();
-    let wa = end_offset(
-        frames,
-        ga,
-        &e.wa,
-        chars.get(1).copied().unwrap_or('G'),
-        card,
-        e.eid,
-    )?;
-    let wb = end_offset(
-        frames,
-        gb,
-        &e.wb,
-        chars.get(2).copied().unwrap_or('G'),
-        card,
-        e.eid,
-    )?;
+    let LineGeometry { ga, gb, v, wa, wb } = line_geometry(l, frames, card, e)?;
     bar_stiffness([ga, gb], &l.pos(ga), &l.pos(gb), &wa, &wb, &v, &s, e.pins)
         .map_err(|m| FemError::card(card, e.eid, m))
+}
+
+/// A CBEAM's ends, with BEAMOR's defaults, and its property id.
+fn cbeam_ends<'a>(deck: &Deck, e: &'a crate::bdf::cards::line::Cbeam) -> (u32, LineEnds<'a>) {
+    let pid = e
+        .pid
+        .or(deck.beamor.as_ref().and_then(|b| b.pid))
+        .unwrap_or(e.eid);
+    let offt = match &e.offt_bit {
+        Some(crate::bdf::cards::line::OfftOrBit::Offt(s)) => Some(s.as_str()),
+        _ => None,
+    };
+    let ends = LineEnds {
+        eid: e.eid,
+        ga: e.ga,
+        gb: e.gb,
+        orientation: e
+            .orientation
+            .or(deck.beamor.as_ref().and_then(|b| b.orientation)),
+        offt,
+        pins: (e.pa, e.pb),
+        wa: e.wa,
+        wb: e.wb,
+    };
+    (pid, ends)
+}
+
+/// A CBEAM's element axes (rows x, y, z in basic), as its stiffness takes them; for the
+/// mass, whose centres of gravity PBEAM and PBEAML give in these axes.
+pub fn cbeam_axes(
+    deck: &Deck,
+    frames: &GridFrames,
+    e: &crate::bdf::cards::line::Cbeam,
+) -> Result<Matrix3<f64>, FemError> {
+    let l = Lookup { deck };
+    let (_, ends) = cbeam_ends(deck, e);
+    let LineGeometry { ga, gb, v, wa, wb } = line_geometry(&l, frames, "CBEAM", &ends)?;
+    bar_axes(&(l.pos(ga) + wa), &(l.pos(gb) + wb), &v).ok_or_else(|| {
+        FemError::card(
+            "CBEAM",
+            e.eid,
+            "the orientation vector is parallel to the beam",
+        )
+    })
 }
 
 /// Every element's stiffness matrix (basic frame).
@@ -355,26 +400,8 @@ pub fn element_matrices(deck: &Deck, frames: &GridFrames) -> Result<Vec<ElementM
         };
         out.push(line_element(&l, frames, "CBAR", pid, &ends)?);
     }
-    let beam_or = deck.beamor.as_ref().and_then(|b| b.orientation);
     for e in &deck.cbeam.items {
-        let pid = e
-            .pid
-            .or(deck.beamor.as_ref().and_then(|b| b.pid))
-            .unwrap_or(e.eid);
-        let offt = match &e.offt_bit {
-            Some(crate::bdf::cards::line::OfftOrBit::Offt(s)) => Some(s.as_str()),
-            _ => None,
-        };
-        let ends = LineEnds {
-            eid: e.eid,
-            ga: e.ga,
-            gb: e.gb,
-            orientation: e.orientation.or(beam_or),
-            offt,
-            pins: (e.pa, e.pb),
-            wa: e.wa,
-            wb: e.wb,
-        };
+        let (pid, ends) = cbeam_ends(deck, e);
         out.push(line_element(&l, frames, "CBEAM", pid, &ends)?);
     }
     for e in &deck.crod.items {

@@ -9,9 +9,11 @@
 
 use nalgebra::{Matrix3, Matrix6, Vector3};
 
+use super::assembly::cbeam_axes;
+use super::beam_mass::{self, BeamMass};
+use super::dofs::GridFrames;
 use super::section;
 use super::FemError;
-use crate::bdf::cards::line::{Pbeam, Pbeaml};
 use crate::bdf::cards::shell::{Corners, Pcomp, Pshell};
 use crate::bdf::Deck;
 
@@ -381,33 +383,6 @@ fn offt_chars(offt: Option<&str>) -> (char, char) {
     )
 }
 
-/// Mass per length at the stations of a PBEAM (x/xb, rho A + nsm).
-fn pbeam_stations(ctx: &Ctx, p: &Pbeam) -> Result<Vec<(f64, f64)>, FemError> {
-    let rho = ctx.rho(p.mid, "PBEAM", p.pid)?;
-    let mut st: Vec<(f64, f64)> = p
-        .stations
-        .iter()
-        .map(|s| (s.x_xb, rho * s.a + s.nsm))
-        .collect();
-    if st.len() == 1 {
-        st.push((1.0, st[0].1));
-    }
-    Ok(st)
-}
-
-fn pbeaml_stations(ctx: &Ctx, p: &Pbeaml) -> Result<Vec<(f64, f64)>, FemError> {
-    let rho = ctx.rho(p.mid, "PBEAML", p.pid)?;
-    let mut st = Vec::new();
-    for s in &p.stations {
-        let a = section::area(&p.kind, &s.dims).map_err(|m| FemError::card("PBEAML", p.pid, m))?;
-        st.push((s.x_xb, rho * a + s.nsm));
-    }
-    if st.len() == 1 {
-        st.push((1.0, st[0].1));
-    }
-    Ok(st)
-}
-
 /// End masses (a, b) of a line element whose mass per length varies linearly between
 /// stations: the integrals of (1 - s) mu and s mu over the length (exact per segment).
 fn line_end_masses(stations: &[(f64, f64)], length: f64) -> (f64, f64) {
@@ -537,16 +512,26 @@ fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
         }
     }
     let beam_pid = deck.beamor.as_ref().and_then(|b| b.pid);
+    let mut frames = None;
     for e in &deck.cbeam.items {
         let pid = e.pid.or(beam_pid).unwrap_or(e.eid);
-        let stations = if let Some(i) = deck.pbeam.find(pid, |p| p.pid) {
-            pbeam_stations(&ctx, &deck.pbeam.items[i])?
+        let layout = if let Some(i) = deck.pbeam.find(pid, |p| p.pid) {
+            let p = &deck.pbeam.items[i];
+            beam_mass::of_pbeam(ctx.rho(p.mid, "PBEAM", pid)?, p)
         } else if let Some(i) = deck.pbeaml.find(pid, |p| p.pid) {
-            pbeaml_stations(&ctx, &deck.pbeaml.items[i])?
+            let p = &deck.pbeaml.items[i];
+            beam_mass::of_pbeaml(ctx.rho(p.mid, "PBEAML", pid)?, p)
+                .map_err(|m| FemError::card("PBEAML", pid, m))?
         } else if let Some(i) = deck.pbar.find(pid, |p| p.pid) {
             let p = &deck.pbar.items[i];
-            let mu = ctx.rho(p.mid, "PBAR", pid)? * p.a + p.nsm;
-            vec![(0.0, mu), (1.0, mu)]
+            let mu = ctx.rho(p.mid, "PBAR", pid)? * p.a;
+            BeamMass {
+                structural: vec![(0.0, mu), (1.0, mu)],
+                nonstructural: vec![(0.0, p.nsm), (1.0, p.nsm)],
+                structural_at: [[0.0; 2]; 2],
+                nonstructural_at: [[0.0; 2]; 2],
+                nsi: [0.0; 2],
+            }
         } else {
             return Err(FemError::card(
                 "CBEAM",
@@ -565,16 +550,51 @@ fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
         let (fa, fb) = offt_chars(offt);
         let wa = bar_offset(&ctx, ga, &e.wa, fa, e.eid, "CBEAM")?;
         let wb = bar_offset(&ctx, gb, &e.wb, fb, e.eid, "CBEAM")?;
-        let length = ((ctx.pos(gb) + wb) - (ctx.pos(ga) + wa)).norm();
-        let (ma, mb) = line_end_masses(&stations, length);
-        if coupled {
-            // A tapered beam's coupled mass is taken as a uniform one of the same total.
-            let (a, b) = (ctx.pos(ga) + wa, ctx.pos(gb) + wb);
-            let mass = (blocks.as_mut_slice(), &mut couplings);
-            add_line_coupled(mass, ga, gb, &a, &b, &wa, &wb, ma + mb, true);
-        } else {
-            add_point(&mut blocks, ga, ma, &wa);
-            add_point(&mut blocks, gb, mb, &wb);
+        let (a, b) = (ctx.pos(ga) + wa, ctx.pos(gb) + wb);
+        let length = (b - a).norm();
+        let (sa, sb) = line_end_masses(&layout.structural, length);
+        let (na, nb) = line_end_masses(&layout.nonstructural, length);
+        if !layout.off_axis() {
+            if coupled {
+                // A tapered beam's coupled mass is taken as a uniform one of the same total.
+                let mass = (blocks.as_mut_slice(), &mut couplings);
+                add_line_coupled(mass, ga, gb, &a, &b, &wa, &wb, sa + sb + na + nb, true);
+            } else {
+                add_point(&mut blocks, ga, sa + na, &wa);
+                add_point(&mut blocks, gb, sb + nb, &wb);
+            }
+            continue;
+        }
+        // Each part on its own line of centres, rigidly offset from the grids.
+        let frames = frames.get_or_insert_with(|| GridFrames::new(deck));
+        let axes = cbeam_axes(deck, frames, e)?;
+        let (x, y, z) = (
+            axes.row(0).transpose(),
+            axes.row(1).transpose(),
+            axes.row(2).transpose(),
+        );
+        let basic = |p: [f64; 2]| y * p[0] + z * p[1];
+        let parts = [
+            (sa, sb, layout.structural_at),
+            (na, nb, layout.nonstructural_at),
+        ];
+        for (ma, mb, at) in parts {
+            let (ra, rb) = (basic(at[0]), basic(at[1]));
+            if coupled {
+                let mass = (blocks.as_mut_slice(), &mut couplings);
+                let (oa, ob) = (wa + ra, wb + rb);
+                add_line_coupled(mass, ga, gb, &(a + ra), &(b + rb), &oa, &ob, ma + mb, true);
+            } else {
+                add_point(&mut blocks, ga, ma, &(wa + ra));
+                add_point(&mut blocks, gb, mb, &(wb + rb));
+            }
+        }
+        // NSI turns with the section, about x: lumped by its moments like the mass.
+        let (ja, jb) = line_end_masses(&[(0.0, layout.nsi[0]), (1.0, layout.nsi[1])], length);
+        let xx = x * x.transpose();
+        for (g, j) in [(ga, ja), (gb, jb)] {
+            let mut r = blocks[g].fixed_view_mut::<3, 3>(3, 3);
+            r += xx * j;
         }
     }
     for e in &deck.crod.items {

@@ -6,6 +6,7 @@
 //! prints input units too.
 
 pub mod assembly;
+pub mod beam_mass;
 pub mod constraints;
 pub mod dofs;
 pub mod elements;

@@ -584,9 +584,21 @@ impl Card for Pbeam {
             "K1", "K2", "S1", "S2", "NSI(A)", "NSI(B)", "CW(A)", "CW(B)", "M1(A)", "M2(A)",
             "M1(B)", "M2(B)", "N1(A)", "N2(A)", "N1(B)", "N2(B)",
         ];
-        for (k, t) in tail.iter_mut().enumerate() {
-            let default = if k < 2 { 1.0 } else { 0.0 };
-            *t = f.real_or(i + k, names[k], default)?;
+        // End B's NSI, CW, M1, M2, N1 and N2 default to end A's (QRG PBEAM); K1 and K2 to
+        // 1.0, the rest to 0.
+        let end_a_of = |k: usize| match k {
+            5 | 7 => Some(k - 1),
+            10 | 11 => Some(k - 2),
+            14 | 15 => Some(k - 2),
+            _ => None,
+        };
+        for k in 0..16 {
+            let default = match end_a_of(k) {
+                Some(a) => tail[a],
+                None if k < 2 => 1.0,
+                None => 0.0,
+            };
+            tail[k] = f.real_or(i + k, names[k], default)?;
         }
         Ok(Pbeam {
             pid: f.id(1, "PID")?,

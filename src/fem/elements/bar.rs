@@ -26,6 +26,27 @@ pub struct BarSection {
     /// A tapered beam's stations (x/XB, A, I1, I2, J, I12), increasing from 0 to 1, the
     /// constants linear between them; empty for a constant section (the fields above).
     pub taper: Vec<[f64; 6]>,
+    /// The neutral axis (y, z) in element axes at ends A and B, measured from the element
+    /// axis, which is the shear centre (PBEAM N1, N2; a PBEAML shape's centroid).
+    pub neutral_axis: [[f64; 2]; 2],
+}
+
+/// Moves the axial force of a beam to its neutral axis: the section at an end turns
+/// rigidly, so the axial displacement there is u_n = u - y_n rz + z_n ry (the element axis
+/// being the shear centre). Only u moves: bending is of the section as a whole and
+/// torsion and transverse shear act at the shear centre, so a transverse force through
+/// the element axis twists nothing (Vlasov's thin-walled beam with warping left out).
+pub fn offset_neutral_axis(k: &DMatrix<f64>, na: &[[f64; 2]; 2]) -> DMatrix<f64> {
+    if na.iter().all(|e| e[0] == 0.0 && e[1] == 0.0) {
+        return k.clone();
+    }
+    let mut t = DMatrix::identity(12, 12);
+    for (end, [y, z]) in na.iter().enumerate() {
+        let u = 6 * end;
+        t[(u, u + 4)] = *z;
+        t[(u, u + 5)] = -*y;
+    }
+    t.transpose() * k * &t
 }
 
 /// The element axes (rows: x, y, z in basic) from the end points and the orientation vector.
@@ -211,7 +232,8 @@ pub fn bar_stiffness(
         return Err("its ends coincide (zero length)".into());
     }
     let axes = bar_axes(&ea, &eb, v).ok_or("the orientation vector is parallel to the bar")?;
-    let kl = release_pins(&local_stiffness(s, l), pins.0, pins.1);
+    let kl = offset_neutral_axis(&local_stiffness(s, l), &s.neutral_axis);
+    let kl = release_pins(&kl, pins.0, pins.1);
     let t = to_local(&axes, 4);
     let mut k = t.transpose() * kl * &t;
     // Rigid offsets: u_end = u_grid + theta x w, i.e. [I, -skew(w)] per end.
@@ -243,6 +265,7 @@ mod tests {
             k1: None,
             k2: None,
             taper: vec![],
+            neutral_axis: [[0.0; 2]; 2],
         }
     }
 

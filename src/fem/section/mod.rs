@@ -120,6 +120,65 @@ pub fn centred(kind: &str, d: &[f64]) -> bool {
     }
 }
 
+/// The shear centre (z, y) of the open shapes, in the outline's coordinates
+/// ([`shapes::outline`]), by thin-walled theory on the walls' mid-planes: where the walls
+/// of a T or an angle meet; a channel's at e = 3 b^2 t_f / (h t_w + 6 b t_f) behind its web,
+/// b the flange from the web's mid-plane and h between the flanges' (Gere, Mechanics of
+/// Materials, section 6.9); an I's on its web, dividing the flanges' distance h as
+/// h I_top / (I_top + I_bottom) from the bottom one, I each flange's own about the web.
+/// `None` for the shapes without a closed form here (HAT, HAT1, unsymmetric BOX1 or DBOX).
+pub fn shear_centre(kind: &str, d: &[f64]) -> Option<[f64; 2]> {
+    let behind = |b: f64, h: f64, tf: f64, tw: f64| 3.0 * b * b * tf / (h * tw + 6.0 * b * tf);
+    Some(match kind {
+        "T" => [0.5 * d[0], d[1] - 0.5 * d[2]],
+        "T2" => [0.5 * d[0], 0.5 * d[2]],
+        "T1" => [d[1] + 0.5 * d[2], 0.5 * d[0]],
+        "L" => [0.5 * d[3], 0.5 * d[2]],
+        "CHAN" => {
+            let e = behind(d[0] - 0.5 * d[2], d[1] - d[3], d[3], d[2]);
+            [0.5 * d[2] - e, 0.5 * d[1]]
+        }
+        "CHAN1" => {
+            let tf = 0.5 * (d[3] - d[2]);
+            let e = behind(d[0] + 0.5 * d[1], d[3] - tf, tf, d[1]);
+            [0.5 * d[1] - e, 0.5 * d[3]]
+        }
+        // Open upwards: the shear centre lies below the base.
+        "CHAN2" => {
+            let e = behind(d[2] - 0.5 * d[1], d[3] - d[0], d[0], d[1]);
+            [0.5 * d[3], 0.5 * d[1] - e]
+        }
+        "I" => {
+            let (bottom, top) = (d[4] * d[1].powi(3), d[5] * d[2].powi(3));
+            let h = d[0] - 0.5 * (d[4] + d[5]);
+            [0.0, 0.5 * d[4] + h * top / (top + bottom)]
+        }
+        _ if centred(kind, d) => {
+            let m = moments(&shapes::outline(kind, d).ok()?);
+            [m.zc, m.yc]
+        }
+        _ => return None,
+    })
+}
+
+/// The neutral axis (y, z) in element axes measured from the shear centre, the offset a
+/// PBEAML of this shape carries (QRG PBEAML remark 5: the element axis is at the shear
+/// centre). Zero for the round shapes; an error for a shape whose shear centre is not
+/// known here.
+pub fn neutral_axis(kind: &str, d: &[f64]) -> Result<[f64; 2], String> {
+    if round(kind, d).is_some() {
+        return Ok([0.0, 0.0]);
+    }
+    let m = moments(&shapes::outline(kind, d)?);
+    let sc = shear_centre(kind, d).ok_or_else(|| {
+        format!("section {kind} {d:?}: its shear centre is not known here, so its neutral axis offset is not supported yet")
+    })?;
+    let offset = [m.yc - sc[1], m.zc - sc[0]];
+    // Round-off in a centred shape.
+    let scale = m.a.sqrt();
+    Ok(offset.map(|v| if v.abs() <= 1e-12 * scale { 0.0 } else { v }))
+}
+
 /// J of a straight-sided shape whose outline [`shapes::outline`] has accepted.
 fn torsion_constant(kind: &str, d: &[f64]) -> f64 {
     use torsion::{cell, open, two_cells};
