@@ -145,6 +145,15 @@ fn a_negative_thickness_and_a_zero_modulus() {
     );
     let r = read(&bad("zero_modulus.bdf"));
     one_error(&r, "zero_modulus.bdf", 2, "MAT1", "zero modulus");
+    // A PBARL dimension is "Real > 0.0" (QRG): the second one, on the continuation line.
+    let r = read(&bad("zero_dimension.bdf"));
+    one_error(
+        &r,
+        "zero_dimension.bdf",
+        3,
+        "PBARL",
+        "dimension 0 must be positive",
+    );
 }
 
 #[test]

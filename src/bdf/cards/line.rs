@@ -450,6 +450,25 @@ fn section_type(f: &Fields, i: usize) -> CardResult<(String, usize)> {
     }
 }
 
+/// A cross-section dimension: "Real > 0.0" (QRG PBARL, PBEAML).
+fn dimension(f: &Fields, i: usize, name: &str, default: Option<f64>) -> CardResult<f64> {
+    let v = match default {
+        Some(d) => f.real_or(i, name, d)?,
+        None => f.real(i, name)?,
+    };
+    if v > 0.0 {
+        Ok(v)
+    } else {
+        Err(FieldError {
+            index: i,
+            message: format!(
+                "field {} ({name}): dimension {v} must be positive",
+                field_number(i)
+            ),
+        })
+    }
+}
+
 /// PBARL: a bar property by cross-section shape and dimensions.
 ///
 /// | 1     | 2    | 3    | 4     | 5    | 6    | 7    | 8    | 9    |
@@ -472,7 +491,7 @@ impl Card for Pbarl {
     fn parse(f: &Fields) -> CardResult<Self> {
         let (kind, n) = section_type(f, 4)?;
         let dims = (0..n)
-            .map(|k| f.real(9 + k, "DIMi"))
+            .map(|k| dimension(f, 9 + k, "DIMi", None))
             .collect::<CardResult<Vec<_>>>()?;
         Ok(Pbarl {
             pid: f.id(1, "PID")?,
@@ -662,7 +681,7 @@ impl Card for Pbeaml {
         let (kind, n) = section_type(f, 4)?;
         let mut i = 9;
         let dims_a = (0..n)
-            .map(|k| f.real(i + k, "DIMi(A)"))
+            .map(|k| dimension(f, i + k, "DIMi(A)", None))
             .collect::<CardResult<Vec<_>>>()?;
         i += n;
         let mut stations = vec![BeamlStation {
@@ -676,7 +695,7 @@ impl Card for Pbeaml {
             let so = f.text(i, "SO")?;
             let x_xb = f.real(i + 1, "X/XB")?;
             let dims = (0..n)
-                .map(|k| f.real_or(i + 2 + k, "DIMi", stations[0].dims[k]))
+                .map(|k| dimension(f, i + 2 + k, "DIMi", Some(stations[0].dims[k])))
                 .collect::<CardResult<Vec<_>>>()?;
             let nsm = f.real_or(i + 2 + n, "NSM", 0.0)?;
             stations.push(BeamlStation {

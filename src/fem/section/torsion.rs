@@ -6,6 +6,7 @@
 //! stress function solved on a mesh.
 
 use std::collections::HashMap;
+use std::sync::{Mutex, OnceLock};
 
 use faer::linalg::solvers::Solve;
 use faer::sparse::{SparseColMat, Triplet};
@@ -58,10 +59,25 @@ const PRANDTL_DIVISIONS: usize = 16;
 /// A solid convex polygon: Prandtl's stress function, -lap(phi) = 2 inside, phi = 0 on the
 /// boundary, J = 2 int(phi) dA (Timoshenko and Goodier, section 104), by linear triangles
 /// on two meshes, the second twice as fine, extrapolated (J_h converges as h^2 from below).
+/// Solved once per shape: a deck's beams share a handful of sections, and each solve
+/// takes milliseconds.
 pub fn prandtl(p: &Polygon) -> f64 {
+    static SOLVED: OnceLock<Mutex<HashMap<Vec<u64>, f64>>> = OnceLock::new();
+    let key: Vec<u64> = p.0.iter().flatten().map(|v| v.to_bits()).collect();
+    let solved = SOLVED.get_or_init(|| Mutex::new(HashMap::new()));
+    if let Some(j) = solved.lock().ok().and_then(|m| m.get(&key).copied()) {
+        return j;
+    }
     let coarse = prandtl_on_mesh(p, PRANDTL_DIVISIONS);
     let fine = prandtl_on_mesh(p, 2 * PRANDTL_DIVISIONS);
-    (4.0 * fine - coarse) / 3.0
+    let j = (4.0 * fine - coarse) / 3.0;
+    if let Ok(mut m) = solved.lock() {
+        if m.len() > 4096 {
+            m.clear();
+        }
+        m.insert(key, j);
+    }
+    j
 }
 
 /// J on the mesh that fans the polygon from its corners' mean and divides each fan
