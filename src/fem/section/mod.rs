@@ -5,6 +5,7 @@
 
 pub mod outline;
 pub mod shapes;
+pub mod thin_walled;
 pub mod torsion;
 
 use std::f64::consts::PI;
@@ -125,8 +126,9 @@ pub fn centred(kind: &str, d: &[f64]) -> bool {
 /// of a T or an angle meet; a channel's at e = 3 b^2 t_f / (h t_w + 6 b t_f) behind its web,
 /// b the flange from the web's mid-plane and h between the flanges' (Gere, Mechanics of
 /// Materials, section 6.9); an I's on its web, dividing the flanges' distance h as
-/// h I_top / (I_top + I_bottom) from the bottom one, I each flange's own about the web.
-/// `None` for the shapes without a closed form here (HAT, HAT1, unsymmetric BOX1 or DBOX).
+/// h I_top / (I_top + I_bottom) from the bottom one, I each flange's own about the web; a
+/// hat's from the shear flow along its walls ([`thin_walled`]). `None` for the closed
+/// sections without symmetry to place it (HAT1, unsymmetric BOX1 or DBOX).
 pub fn shear_centre(kind: &str, d: &[f64]) -> Option<[f64; 2]> {
     let behind = |b: f64, h: f64, tf: f64, tw: f64| 3.0 * b * b * tf / (h * tw + 6.0 * b * tf);
     Some(match kind {
@@ -147,6 +149,20 @@ pub fn shear_centre(kind: &str, d: &[f64]) -> Option<[f64; 2]> {
         "CHAN2" => {
             let e = behind(d[2] - 0.5 * d[1], d[3] - d[0], d[0], d[1]);
             [0.5 * d[3], 0.5 * d[1] - e]
+        }
+        // The hat's walls form one chain, foot to foot.
+        "HAT" => {
+            let (t, z1, z2) = (d[1], d[3] + 0.5 * d[1], d[3] + d[2] - 0.5 * d[1]);
+            let (y0, y1) = (0.5 * t, d[0] - 0.5 * t);
+            let p = [
+                [0.0, y0],
+                [z1, y0],
+                [z1, y1],
+                [z2, y1],
+                [z2, y0],
+                [2.0 * d[3] + d[2], y0],
+            ];
+            thin_walled::chain_shear_centre(&p, &[t; 5])?
         }
         "I" => {
             let (bottom, top) = (d[4] * d[1].powi(3), d[5] * d[2].powi(3));
@@ -535,5 +551,43 @@ mod tests {
         let dbox = constants("DBOX", &[8.0, 3.0, 4.0, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5]).unwrap();
         let bx = constants("BOX", &[8.0, 3.0, 0.5, 0.5]).unwrap();
         assert!(close(dbox.j, bx.j), "{} {}", dbox.j, bx.j);
+    }
+
+    #[test]
+    fn shear_centres_agree_with_the_shear_flow() {
+        // The closed forms against the flow along the mid-lines (thin_walled), for a CHAN
+        // and a CHAN2. The I's walls branch, so its closed form is checked by hand.
+        let d = [4.0, 10.0, 0.5, 1.0];
+        let b = d[0] - 0.5 * d[2];
+        let (z, y0, y1) = (0.5 * d[2], 0.5 * d[3], d[1] - 0.5 * d[3]);
+        let p = [[z + b, y1], [z, y1], [z, y0], [z + b, y0]];
+        let flow = thin_walled::chain_shear_centre(&p, &[d[3], d[2], d[3]]).unwrap();
+        let closed = shear_centre("CHAN", &d).unwrap();
+        assert!((flow[0] - closed[0]).abs() < 1e-12 && (flow[1] - closed[1]).abs() < 1e-12);
+        let d = [0.375, 0.5, 2.0, 4.0];
+        let (zl, zr, yb, yt) = (0.5 * d[0], d[3] - 0.5 * d[0], 0.5 * d[1], d[2]);
+        let p = [[zl, yt], [zl, yb], [zr, yb], [zr, yt]];
+        let flow = thin_walled::chain_shear_centre(&p, &[d[0], d[1], d[0]]).unwrap();
+        let closed = shear_centre("CHAN2", &d).unwrap();
+        assert!(
+            (flow[0] - closed[0]).abs() < 1e-12 && (flow[1] - closed[1]).abs() < 1e-12,
+            "{flow:?} {closed:?}"
+        );
+        // The I: a horizontal force splits between the flanges as their I about the web,
+        // so its line divides h in the ratio I_top : I_bottom from the bottom flange.
+        let d = [5.0, 2.0, 3.0, 0.25, 0.375, 0.5];
+        let sc = shear_centre("I", &d).unwrap();
+        let (ib, it) = (d[4] * 8.0 / 12.0, d[5] * 27.0 / 12.0);
+        let h = 5.0 - 0.5 * (0.375 + 0.5);
+        assert!((sc[1] - (0.1875 + h * it / (it + ib))).abs() < 1e-12 && sc[0] == 0.0);
+        // A hat is symmetric about its middle, and its shear centre lies on that line,
+        // beyond the crown, away from the opening, as a channel's lies behind its web.
+        let d = [1.25, 0.25, 1.5, 0.5];
+        let sc = shear_centre("HAT", &d).unwrap();
+        assert!((sc[0] - (d[3] + 0.5 * d[2])).abs() < 1e-12, "{sc:?}");
+        assert!(
+            sc[1] > d[0],
+            "a hat's shear centre lies above its crown: {sc:?}"
+        );
     }
 }
