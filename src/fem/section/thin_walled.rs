@@ -46,7 +46,7 @@ pub fn chain_shear_centre(points: &[[f64; 2]], t: &[f64]) -> Option<[f64; 2]> {
         i12 += w.t * simpson(l, a[0] * a[1], m[0] * m[1], b[0] * b[1]);
     }
     let det = i1 * i2 - i12 * i12;
-    if !(det > 0.0) {
+    if det.is_nan() || det <= 0.0 {
         return None;
     }
     // The twisting moment about the centroid of the flow for a unit force along y, then z.
