@@ -303,3 +303,17 @@ fn includes_nested_and_continued_over_lines() {
         .ends_with("sub/deeper.inc"));
     assert_eq!(r.deck.grids.locs[g4].line, 1);
 }
+
+/// A model the reader accepts but the solver cannot form (a PBAR with I1 I2 < I12^2): the
+/// solver's error names the file, the line and the card, and quotes it, as the reader's do.
+#[test]
+fn a_solver_error_names_the_file_line_and_card() {
+    let r = read(&bad("no_section.bdf"));
+    assert!(r.is_usable(), "{:?}", r.diagnostics);
+    let e = fem2beam::fem::solve::assemble(&r.deck, 1)
+        .err()
+        .expect("refused")
+        .to_string();
+    assert!(e.contains("no_section.bdf:8: PBAR 1: I1 I2 - I12^2"), "{e}");
+    assert!(e.contains("| PBAR,1,1,2.,3.,5.,1."), "{e}");
+}

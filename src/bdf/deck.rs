@@ -87,6 +87,8 @@ pub struct UnsupportedCard {
 /// Every card of a deck, typed; references are checked by [`super::xref`].
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Deck {
+    /// The files the deck was read from, so that later stages can say where a card is.
+    pub files: super::diagnostics::SourceFiles,
     pub exec: ExecControl,
     pub case: CaseControl,
 

@@ -13,7 +13,7 @@ pub struct Location {
 }
 
 /// The files a deck was read from, in the order they were opened.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct SourceFiles {
     paths: Vec<PathBuf>,
 }

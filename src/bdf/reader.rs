@@ -64,6 +64,7 @@ impl Reader {
         let mut deck = std::mem::take(&mut self.bulk.deck);
         deck.case = CaseControl::parse(&self.case_lines, &mut diags);
         super::xref::cross_reference(&mut deck, options, &mut diags);
+        deck.files = self.files.clone();
         Reading {
             deck,
             files: self.files,

@@ -172,6 +172,24 @@ macro_rules! ids {
     };
 }
 
+/// Where card `card` with id `id` is in the deck: grids, elements, masses, rigid elements,
+/// properties and materials, the cards whose ids the solver's errors name.
+pub fn locate(d: &Deck, card: &str, id: u32) -> Option<Location> {
+    let mut columns = ids!(d.grids, "GRID", |g: &super::cards::grid::Grid| g.id);
+    columns.extend(element_ids(d));
+    columns.extend(mass_ids(d));
+    columns.extend(rigid_ids(d));
+    columns.extend(property_columns(d));
+    columns.extend(ids!(
+        d.mat1, "MAT1", |m: &super::cards::material::Mat1| m.mid;
+        d.mat2, "MAT2", |m: &super::cards::material::Mat2| m.mid;
+        d.mat8, "MAT8", |m: &super::cards::material::Mat8| m.mid;
+    ));
+    let c = columns.iter().find(|c| c.card == card)?;
+    let i = c.ids.iter().position(|&x| x == id)?;
+    c.locs.get(i).copied()
+}
+
 /// Sorts, checks and resolves the deck; problems go to `diags`.
 pub fn cross_reference(deck: &mut Deck, options: &ReadOptions, diags: &mut Vec<Diagnostic>) {
     sort_tables(deck);

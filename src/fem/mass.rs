@@ -410,14 +410,14 @@ pub fn lumped_mass(deck: &Deck) -> Result<LumpedMass, FemError> {
         .param("COUPMASS")
         .and_then(crate::bdf::cards::param::Param::real)
         .is_some_and(|v| v > 0.0);
-    element_mass(deck, coupled)
+    element_mass(deck, coupled).map_err(|e| e.located(deck))
 }
 
 /// The mass of `deck`, lumped whatever PARAM COUPMASS says: every element's mass at its
 /// grids, as the reduction's span slices need it (a coupled block would tie grids of two
 /// slices).
 pub fn lumped_only(deck: &Deck) -> Result<LumpedMass, FemError> {
-    element_mass(deck, false)
+    element_mass(deck, false).map_err(|e| e.located(deck))
 }
 
 fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {

@@ -68,8 +68,13 @@ pub fn spc_dofs(deck: &Deck, sid: Option<u32>) -> Result<Vec<(usize, f64)>, FemE
     Ok(out)
 }
 
-/// Assembles the deck for subcase `subcase` (its SPC and MPC selections).
+/// Assembles the deck for subcase `subcase` (its SPC and MPC selections). An error names
+/// the card, its file and its line.
 pub fn assemble(deck: &Deck, subcase: u32) -> Result<Assembled, FemError> {
+    assemble_unlocated(deck, subcase).map_err(|e| e.located(deck))
+}
+
+fn assemble_unlocated(deck: &Deck, subcase: u32) -> Result<Assembled, FemError> {
     let frames = GridFrames::new(deck);
     let k = assembly::stiffness(deck, &frames)?;
     let lumped = lumped_mass(deck)?;

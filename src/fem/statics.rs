@@ -96,7 +96,7 @@ pub fn solve(
             .case
             .selection(sc, "LOAD")
             .ok_or_else(|| FemError::Model(format!("subcase {sc} selects no LOAD")))?;
-        loads.push(load_vector(deck, &a.frames, sid, &a.m)?);
+        loads.push(load_vector(deck, &a.frames, sid, &a.m).map_err(|e| e.located(deck))?);
         ids.push((sc, sid));
     }
     let mut out = solve_loads(deck, a, loads)?;
