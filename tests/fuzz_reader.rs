@@ -15,7 +15,7 @@ const NAMES: &[&str] = &[
     "PELAS", "PBUSH", "PSHEAR", "MAT1", "MAT2", "MAT8", "RBE2", "RBE3", "RBAR", "MPC", "SPC",
     "SPC1", "SPCADD", "FORCE", "MOMENT", "LOAD", "PLOAD4", "GRAV", "EIGRL", "EIGR", "PARAM",
     "SUPORT", "SUPORT1", "CORD2R", "CORD2C", "CORD1R", "GRDSET", "BAROR", "CSHEAR", "INCLUDE",
-    "ENDDATA", "CAERO1",
+    "ENDDATA", "CAERO1", "SPOINT", "SLOAD",
 ];
 
 fn field_value() -> impl Strategy<Value = String> {

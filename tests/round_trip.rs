@@ -59,7 +59,9 @@ fn every_family_is_read() {
         ("mpc terms", d.mpc.items[0].terms.len(), 3),
         ("spc1 grids", d.spc1.items[0].grids.len(), 3),
         ("pload4", d.pload4.len(), 3),
-        ("unsupported (SPOINT)", d.unsupported.len(), 1),
+        ("unsupported (EPOINT)", d.unsupported.len(), 1),
+        ("scalar points", d.scalar_points.len(), 4),
+        ("sload loads", d.sload.items[0].loads.len(), 2),
     ];
     for (what, got, want) in sizes {
         assert_eq!(got, want, "{what}");

@@ -5,9 +5,9 @@ use std::collections::HashMap;
 use super::cards::constraint::{SetAdd, Spc, Spc1, Suport};
 use super::cards::coord::{Cord1, Cord2};
 use super::cards::dynamic::{Eigr, Eigrl};
-use super::cards::grid::{Grdset, Grid};
+use super::cards::grid::{Grdset, Grid, Spoint};
 use super::cards::line::{BarOr, Cbar, Cbeam, Conrod, Crod, Pbar, Pbarl, Pbeam, Pbeaml, Prod};
-use super::cards::load::{Grav, LoadCombination, Pload4, PointLoad};
+use super::cards::load::{Grav, LoadCombination, Pload4, PointLoad, Sload};
 use super::cards::mass::{Cmass2, Conm1, Conm2};
 use super::cards::material::{Mat1, Mat2, Mat8};
 use super::cards::param::Param;
@@ -30,6 +30,7 @@ macro_rules! for_each_card_table {
         $m!(
             params,
             grids,
+            spoint,
             cord1,
             cord2,
             cquad4,
@@ -67,6 +68,7 @@ macro_rules! for_each_card_table {
             set_add,
             suport,
             point_loads,
+            sload,
             load_combinations,
             pload4,
             grav,
@@ -94,6 +96,9 @@ pub struct Deck {
 
     pub grdset: Option<Grdset>,
     pub grids: Table<Grid>,
+    /// SPOINT cards as read; [`Deck::scalar_points`] is their sorted union (after xref).
+    pub spoint: Table<Spoint>,
+    pub scalar_points: Vec<u32>,
     pub cord1: Table<Cord1>,
     pub cord2: Table<Cord2>,
 
@@ -142,6 +147,7 @@ pub struct Deck {
 
     /// FORCE and MOMENT.
     pub point_loads: Table<PointLoad>,
+    pub sload: Table<Sload>,
     pub load_combinations: Table<LoadCombination>,
     pub pload4: Table<Pload4>,
     pub grav: Table<Grav>,
@@ -280,6 +286,8 @@ impl Deck {
             "SPCADD" | "MPCADD" => put!(set_add, SetAdd),
             "SUPORT" | "SUPORT1" => put!(suport, Suport),
             "FORCE" | "MOMENT" => put!(point_loads, PointLoad),
+            "SLOAD" => put!(sload, Sload),
+            "SPOINT" => put!(spoint, Spoint),
             "LOAD" => put!(load_combinations, LoadCombination),
             "PLOAD4" => put!(pload4, Pload4),
             "GRAV" => put!(grav, Grav),
@@ -337,5 +345,10 @@ impl Deck {
     /// Index of grid `id` (the tables are sorted by id after cross-referencing).
     pub fn grid_index(&self, id: u32) -> Option<usize> {
         self.grids.find(id, |g| g.id)
+    }
+
+    /// Index of scalar point `id` among [`Deck::scalar_points`].
+    pub fn scalar_index(&self, id: u32) -> Option<usize> {
+        self.scalar_points.binary_search(&id).ok()
     }
 }

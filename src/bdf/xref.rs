@@ -215,6 +215,15 @@ pub fn cross_reference(deck: &mut Deck, options: &ReadOptions, diags: &mut Vec<D
 
 fn sort_tables(d: &mut Deck) {
     d.grids.sort_by_key(|g| g.id);
+    let mut points: Vec<u32> = d
+        .spoint
+        .items
+        .iter()
+        .flat_map(|s| s.ids.iter().copied())
+        .collect();
+    points.sort_unstable();
+    points.dedup();
+    d.scalar_points = points;
     d.cord1.sort_by_key(|c| c.cid);
     d.cord2.sort_by_key(|c| c.cid);
     d.cquad4.sort_by_key(|e| e.eid);
@@ -256,6 +265,19 @@ fn check_duplicates(d: &Deck, diags: &mut Vec<Diagnostic>) {
         "grid",
         diags,
     );
+    // Scalar points share the grids' id space (QRG SPOINT, remark 1).
+    for (sp, loc) in d.spoint.iter() {
+        for &id in sp.ids.iter().filter(|&&id| d.grid_index(id).is_some()) {
+            let grid = d.grid_index(id).map(|i| d.grids.locs[i]);
+            let mut diag = Diagnostic::error(
+                Some(loc),
+                "SPOINT",
+                format!("scalar point {id} has the id of a GRID"),
+            );
+            diag.related = grid;
+            diags.push(diag);
+        }
+    }
     duplicates(
         ids!(d.cord1, "CORD1", |c: &super::cards::coord::Cord1| c.cid; d.cord2, "CORD2", |c: &super::cards::coord::Cord2| c.cid),
         "coordinate system",
@@ -397,6 +419,7 @@ fn property_ids(d: &Deck) -> Vec<(u32, PropKind, &'static str, Location)> {
 
 fn check_references(d: &Deck, diags: &mut Vec<Diagnostic>) {
     let grids = IdSet::new(d.grids.items.iter().map(|g| g.id).collect());
+    let points = IdSet::new(d.scalar_points.clone());
     let props: HashMap<u32, PropKind> = property_ids(d)
         .into_iter()
         .map(|(id, k, _, _)| (id, k))
@@ -428,6 +451,26 @@ fn check_references(d: &Deck, diags: &mut Vec<Diagnostic>) {
         ($card:expr, $id:expr, $loc:expr, $g:expr) => {
             if !grids.contains($g) {
                 r.missing($card, $id, $loc, "GRID", $g);
+            }
+        };
+    }
+    // A grid, or a scalar point where the component is 0 (blank).
+    macro_rules! point {
+        ($card:expr, $id:expr, $loc:expr, $g:expr, $c:expr) => {
+            if $c == 0 {
+                if !points.contains($g) {
+                    r.missing($card, $id, $loc, "SPOINT", $g);
+                }
+            } else {
+                grid!($card, $id, $loc, $g);
+            }
+        };
+    }
+    // A grid or a scalar point, whichever the id is.
+    macro_rules! grid_or_point {
+        ($card:expr, $id:expr, $loc:expr, $g:expr) => {
+            if !grids.contains($g) && !points.contains($g) {
+                r.missing($card, $id, $loc, "GRID or SPOINT", $g);
             }
         };
     }
@@ -581,13 +624,13 @@ fn check_references(d: &Deck, diags: &mut Vec<Diagnostic>) {
     }
     for (e, loc) in d.celas1.iter() {
         for end in e.ends.iter().flatten() {
-            grid!("CELAS1", e.eid, loc, end.grid);
+            point!("CELAS1", e.eid, loc, end.grid, end.component);
         }
         prop!("CELAS1", e.eid, loc, e.pid, [PropKind::Spring], "PELAS");
     }
     for (e, loc) in d.celas2.iter() {
         for end in e.ends.iter().flatten() {
-            grid!("CELAS2", e.eid, loc, end.grid);
+            point!("CELAS2", e.eid, loc, end.grid, end.component);
         }
     }
     for (e, loc) in d.cbush.iter() {
@@ -615,7 +658,7 @@ fn check_references(d: &Deck, diags: &mut Vec<Diagnostic>) {
     }
     for (e, loc) in d.cmass2.iter() {
         for end in e.ends.iter().flatten() {
-            grid!("CMASS2", e.eid, loc, end.grid);
+            point!("CMASS2", e.eid, loc, end.grid, end.component);
         }
     }
     for (p, loc) in d.pshell.iter() {
@@ -672,17 +715,17 @@ fn check_references(d: &Deck, diags: &mut Vec<Diagnostic>) {
     }
     for (m, loc) in d.mpc.iter() {
         for t in &m.terms {
-            grid!("MPC", m.sid, loc, t.grid);
+            point!("MPC", m.sid, loc, t.grid, t.component);
         }
     }
     for (s, loc) in d.spc.iter() {
         for (g, _, _) in &s.entries {
-            grid!("SPC", s.sid, loc, *g);
+            grid_or_point!("SPC", s.sid, loc, *g);
         }
     }
     for (s, loc) in d.spc1.iter() {
         for &g in &s.grids {
-            grid!("SPC1", s.sid, loc, g);
+            grid_or_point!("SPC1", s.sid, loc, g);
         }
     }
     for (s, loc) in d.suport.iter() {
@@ -703,6 +746,11 @@ fn check_references(d: &Deck, diags: &mut Vec<Diagnostic>) {
             p.grid
         );
         coord!(if p.moment { "MOMENT" } else { "FORCE" }, p.sid, loc, p.cid);
+    }
+    for (l, loc) in d.sload.iter() {
+        for &(p, _) in &l.loads {
+            grid_or_point!("SLOAD", l.sid, loc, p);
+        }
     }
     for (p, loc) in d.pload4.iter() {
         let eids: Vec<u32> = match p.target {
@@ -762,6 +810,7 @@ fn check_sets(d: &Deck, diags: &mut Vec<Diagnostic>) {
         .map(|p| p.sid)
         .chain(d.pload4.items.iter().map(|p| p.sid))
         .chain(d.grav.items.iter().map(|p| p.sid))
+        .chain(d.sload.items.iter().map(|p| p.sid))
         .collect();
     let combos: HashSet<u32> = d.load_combinations.items.iter().map(|l| l.sid).collect();
     let spc_sets: HashSet<u32> = d

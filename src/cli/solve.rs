@@ -9,6 +9,7 @@
 //!             "inertia_reference": [[...] x3], "wtmass": w },       input units, as GPWG
 //!   "subcases": [ { "id": 1, "load_set": 1,
 //!                   "displacements": [ { "grid": 401, "t": [t1, t2, t3], "r": [r1, r2, r3] } ],
+//!                   "scalar_points": [ { "point": 7, "u": u } ],   with SPOINTs only
 //!                   "applied_load": [fx, fy, fz, mx, my, mz],       about the basic origin
 //!                   "spc_force": [fx, fy, fz, mx, my, mz] } ],      resultant of reactions
 //!   "autospc": ["GRID 12 component 6", ...],
@@ -73,6 +74,16 @@ fn displacement_rows(deck: &Deck, u: &[f64]) -> Vec<serde_json::Value> {
         .iter()
         .enumerate()
         .map(|(g, grid)| json!({ "grid": grid.id, "t": &u[6 * g..6 * g + 3], "r": &u[6 * g + 3..6 * g + 6] }))
+        .collect()
+}
+
+/// The scalar points' displacements, after the grids' in the g-set.
+fn scalar_rows(deck: &Deck, u: &[f64]) -> Vec<serde_json::Value> {
+    let base = 6 * deck.grids.len();
+    deck.scalar_points
+        .iter()
+        .enumerate()
+        .map(|(s, id)| json!({ "point": id, "u": u[base + s] }))
         .collect()
 }
 
@@ -174,8 +185,12 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
                 write_atomic(&path, csv_table(deck, &s.u).as_bytes())
                     .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
             }
-            subcases.push(json!({ "id": sc, "load_set": s.load_set, "displacements": displacement_rows(deck, &s.u),
-                "applied_load": s.applied, "spc_force": s.spc_resultant }));
+            let mut case = json!({ "id": sc, "load_set": s.load_set, "displacements": displacement_rows(deck, &s.u),
+                "applied_load": s.applied, "spc_force": s.spc_resultant });
+            if !deck.scalar_points.is_empty() {
+                case["scalar_points"] = json!(scalar_rows(deck, &s.u));
+            }
+            subcases.push(case);
         }
         if wants_modes && all_modes.is_empty() {
             let (n, v1, v2) = method_sid.map_or((10, None, None), |m| method(deck, m));

@@ -436,13 +436,6 @@ pub fn element_matrices(deck: &Deck, frames: &GridFrames) -> Result<Vec<ElementM
      -> Result<Vec<(usize, Vector3<f64>, bool)>, FemError> {
         let mut v = Vec::new();
         for end in ends.iter().flatten() {
-            if end.component == 0 {
-                return Err(FemError::card(
-                    card,
-                    eid,
-                    "scalar points are not supported yet",
-                ));
-            }
             let g = l.grid(end.grid, card, eid)?;
             let k = (end.component - 1) as usize;
             v.push((g, frames.axes(g).column(k % 3).into_owned(), k >= 3));
@@ -457,10 +450,18 @@ pub fn element_matrices(deck: &Deck, frames: &GridFrames) -> Result<Vec<ElementM
                 format!("PELAS {} is not in the deck", e.pid),
             )
         })?;
+        if touches_scalar_point(&e.ends) {
+            continue; // in scalar_springs
+        }
         let ends = scalar_ends(&e.ends, "CELAS1", e.eid)?;
         out.push(scalar_spring(&ends, deck.pelas.items[i].k));
     }
-    for e in &deck.celas2.items {
+    for e in deck
+        .celas2
+        .items
+        .iter()
+        .filter(|e| !touches_scalar_point(&e.ends))
+    {
         let ends = scalar_ends(&e.ends, "CELAS2", e.eid)?;
         out.push(scalar_spring(&ends, e.k));
     }
@@ -562,7 +563,66 @@ pub fn element_matrices(deck: &Deck, frames: &GridFrames) -> Result<Vec<ElementM
 }
 
 /// The g-set stiffness triplets.
+/// Whether a scalar element's ends include a scalar point (component 0).
+fn touches_scalar_point(ends: &[Option<crate::bdf::cards::spring::ScalarEnd>; 2]) -> bool {
+    ends.iter().flatten().any(|e| e.component == 0)
+}
+
+/// The springs (CELAS1, CELAS2) with a scalar point at an end, straight into g-set
+/// triplets: k between the two degrees of freedom, or to ground when one end is blank. A
+/// grid's end is a component of its CD frame, as the g-set's is, so nothing turns.
+fn scalar_springs(deck: &Deck) -> Result<Triplets, FemError> {
+    let mut out = Vec::new();
+    let mut add = |ends: &[Option<crate::bdf::cards::spring::ScalarEnd>; 2],
+                   k: f64,
+                   card: &'static str,
+                   eid: u32|
+     -> Result<(), FemError> {
+        let mut d = Vec::new();
+        for e in ends.iter().flatten() {
+            d.push(super::dofs::point_dof(
+                deck,
+                e.grid,
+                e.component,
+                card,
+                eid,
+            )?);
+        }
+        for (i, &a) in d.iter().enumerate() {
+            for (j, &b) in d.iter().enumerate() {
+                out.push((a, b, if i == j { k } else { -k }));
+            }
+        }
+        Ok(())
+    };
+    for e in deck
+        .celas1
+        .items
+        .iter()
+        .filter(|e| touches_scalar_point(&e.ends))
+    {
+        let i = deck.pelas.find(e.pid, |p| p.pid).ok_or_else(|| {
+            FemError::card(
+                "CELAS1",
+                e.eid,
+                format!("PELAS {} is not in the deck", e.pid),
+            )
+        })?;
+        add(&e.ends, deck.pelas.items[i].k, "CELAS1", e.eid)?;
+    }
+    for e in deck
+        .celas2
+        .items
+        .iter()
+        .filter(|e| touches_scalar_point(&e.ends))
+    {
+        add(&e.ends, e.k, "CELAS2", e.eid)?;
+    }
+    Ok(out)
+}
+
 pub fn stiffness(deck: &Deck, frames: &GridFrames) -> Result<Triplets, FemError> {
+    let scalar = scalar_springs(deck)?;
     let elements = element_matrices(deck, frames)?;
     let parts: Vec<Triplets> = elements
         .par_chunks(256)
@@ -574,7 +634,9 @@ pub fn stiffness(deck: &Deck, frames: &GridFrames) -> Result<Triplets, FemError>
             t
         })
         .collect();
-    Ok(parts.concat())
+    let mut t = parts.concat();
+    t.extend(scalar);
+    Ok(t)
 }
 
 /// The g-set mass triplets in mass units (PARAM WTMASS applied).
@@ -590,6 +652,7 @@ pub fn mass(lumped: &LumpedMass, frames: &GridFrames, wtmass: f64) -> Triplets {
         };
         scatter(&e, frames, &mut out);
     }
+    out.extend(lumped.scalar.iter().map(|&(i, j, v)| (i, j, v * wtmass)));
     for (a, b, c) in &lumped.couplings {
         let mut k = DMatrix::zeros(12, 12);
         k.view_mut((0, 6), (6, 6)).copy_from(&(c * wtmass));

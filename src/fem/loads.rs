@@ -69,7 +69,7 @@ pub fn load_vector(
     sid: u32,
     mass_g: &super::assembly::Triplets,
 ) -> Result<Vec<f64>, FemError> {
-    let mut p = vec![0.0; 6 * deck.grids.len()];
+    let mut p = vec![0.0; super::dofs::n_dofs(deck)];
     let sets: Vec<(f64, u32)> = match deck.load_combinations.items.iter().find(|l| l.sid == sid) {
         Some(l) => l.terms.iter().map(|&(s, li)| (l.scale * s, li)).collect(),
         None => vec![(1.0, sid)],
@@ -88,6 +88,18 @@ pub fn load_vector(
                 .axes_at(&pos);
             let v = axes * Vector3::from(f.n) * (f.scale * scale);
             add(&mut p, frames, g, v, f.moment);
+        }
+        // SLOAD: on a scalar point, or on component 1 of a grid (QRG SLOAD).
+        for l in deck.sload.items.iter().filter(|l| l.sid == set) {
+            for &(point, f) in &l.loads {
+                let component = if deck.scalar_index(point).is_some() {
+                    0
+                } else {
+                    1
+                };
+                let k = super::dofs::point_dof(deck, point, component, "SLOAD", l.sid)?;
+                p[k] += f * scale;
+            }
         }
         for l in deck.pload4.items.iter().filter(|l| l.sid == set) {
             let eids: Vec<u32> = match l.target {

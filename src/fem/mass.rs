@@ -24,6 +24,9 @@ pub struct LumpedMass {
     pub blocks: Vec<Matrix6<f64>>,
     /// (grid a, grid b, block): the a-b block (the b-a block is its transpose).
     pub couplings: Vec<(usize, usize, Matrix6<f64>)>,
+    /// Scalar masses on scalar points (CMASS2 with a component-0 end), as g-set triplets in
+    /// input units. The grid point weight generator, like NASTRAN's, leaves them out.
+    pub scalar: Vec<(usize, usize, f64)>,
 }
 
 /// An a-b block of the mass between two grids.
@@ -642,17 +645,30 @@ fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
         t.fixed_view_mut::<3, 3>(3, 3).copy_from(&axes);
         blocks[g] += t * local * t.transpose();
     }
+    let mut scalar = Vec::new();
     for c in &deck.cmass2.items {
+        if c.ends.iter().flatten().any(|e| e.component == 0) {
+            // On a scalar point: m on each degree of freedom, -m between two, in the g-set.
+            let mut d = Vec::new();
+            for e in c.ends.iter().flatten() {
+                d.push(super::dofs::point_dof(
+                    deck,
+                    e.grid,
+                    e.component,
+                    "CMASS2",
+                    c.eid,
+                )?);
+            }
+            for (i, &a) in d.iter().enumerate() {
+                for (j, &b) in d.iter().enumerate() {
+                    scalar.push((a, b, if i == j { c.mass } else { -c.mass }));
+                }
+            }
+            continue;
+        }
         // A scalar mass on component C of a grid's CD frame: m v v^T, coupled when two ends.
         let mut ends = Vec::new();
         for end in c.ends.iter().flatten() {
-            if end.component == 0 {
-                return Err(FemError::card(
-                    "CMASS2",
-                    c.eid,
-                    "scalar points are not supported yet",
-                ));
-            }
             let g = ctx.grid(end.grid, "CMASS2", c.eid)?;
             let axes = ctx.cd_axes(g);
             let k = (end.component - 1) as usize;
@@ -669,7 +685,11 @@ fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
             couplings.push((*ga, *gb, -(va * vb.transpose()) * c.mass));
         }
     }
-    Ok(LumpedMass { blocks, couplings })
+    Ok(LumpedMass {
+        blocks,
+        couplings,
+        scalar,
+    })
 }
 
 #[cfg(test)]

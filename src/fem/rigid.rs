@@ -4,7 +4,7 @@
 
 use nalgebra::{DMatrix, Matrix6, Vector3};
 
-use super::dofs::{dof, GridFrames};
+use super::dofs::{dof, point_dof, GridFrames};
 use super::mass::skew;
 use super::FemError;
 use crate::bdf::cards::Components;
@@ -287,21 +287,14 @@ pub fn equations(
         }
         for m in deck.mpc.items.iter().filter(|m| sets.contains(&m.sid)) {
             let dep = &m.terms[0];
-            let gd = grid(deck, dep.grid, "MPC", m.sid)?;
-            if dep.component == 0 {
-                return Err(FemError::card(
-                    "MPC",
-                    m.sid,
-                    "scalar points are not supported yet",
-                ));
-            }
+            let dependent = point_dof(deck, dep.grid, dep.component, "MPC", m.sid)?;
             let mut terms = Vec::new();
             for t in &m.terms[1..] {
-                let g = grid(deck, t.grid, "MPC", m.sid)?;
-                terms.push((dof(g, t.component.max(1)), -t.coefficient / dep.coefficient));
+                let k = point_dof(deck, t.grid, t.component, "MPC", m.sid)?;
+                terms.push((k, -t.coefficient / dep.coefficient));
             }
             out.push(Equation {
-                dependent: dof(gd, dep.component),
+                dependent,
                 terms,
                 card: "MPC",
                 id: m.sid,

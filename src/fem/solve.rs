@@ -5,7 +5,7 @@ use nalgebra::DMatrix;
 
 use super::assembly::{self, Triplets};
 use super::constraints::{self, Reduction};
-use super::dofs::{dof, GridFrames};
+use super::dofs::{dof, n_dofs, scalar_dof, GridFrames};
 use super::mass::lumped_mass;
 use super::modal::{dense_modes, sparse_modes, Mode, SymSparse};
 use super::sturm::{self, SturmCheck};
@@ -24,8 +24,11 @@ pub struct Assembled {
     pub reduction: Reduction,
 }
 
-/// `GRID 12 component 3`, for messages.
+/// `GRID 12 component 3` (or `SPOINT 7`), for messages.
 pub fn dof_name(deck: &Deck, g_dof: usize) -> String {
+    if let Some(s) = g_dof.checked_sub(6 * deck.grids.len()) {
+        return format!("SPOINT {}", deck.scalar_points.get(s).copied().unwrap_or(0));
+    }
     let g = g_dof / 6;
     let id = deck.grids.items.get(g).map_or(0, |x| x.id);
     format!("GRID {id} component {}", g_dof % 6 + 1)
@@ -45,20 +48,37 @@ pub fn spc_dofs(deck: &Deck, sid: Option<u32>) -> Result<Vec<(usize, f64)>, FemE
         for a in deck.set_add.items.iter().filter(|a| !a.mpc && a.sid == sid) {
             sets.extend(&a.sets);
         }
-        let grid = |id: u32, card: &'static str, s: u32| super::grid_of(deck, id, card, s);
+        // The constrained degrees of freedom of a grid's components, or of a scalar point
+        // (whose component is 0 or blank).
+        let dofs = |id: u32, comps: Components, card: &'static str, s: u32| {
+            if let Some(p) = deck.scalar_index(id) {
+                return if comps.iter().count() == 0 {
+                    Ok(vec![scalar_dof(deck, p)])
+                } else {
+                    Err(FemError::card(
+                        card,
+                        s,
+                        format!(
+                            "SPOINT {id} has no component {}; give 0 or blank",
+                            comps.code()
+                        ),
+                    ))
+                };
+            }
+            let g = super::grid_of(deck, id, card, s)?;
+            Ok(comps.iter().map(|c| dof(g, c)).collect())
+        };
         for s in deck.spc.items.iter().filter(|s| sets.contains(&s.sid)) {
             for &(gid, comps, d) in &s.entries {
-                let g = grid(gid, "SPC", s.sid)?;
-                for c in comps.iter() {
-                    out.push((dof(g, c), d));
+                for k in dofs(gid, comps, "SPC", s.sid)? {
+                    out.push((k, d));
                 }
             }
         }
         for s in deck.spc1.items.iter().filter(|s| sets.contains(&s.sid)) {
             for &gid in &s.grids {
-                let g = grid(gid, "SPC1", s.sid)?;
-                for c in s.components.iter() {
-                    out.push((dof(g, c), 0.0));
+                for k in dofs(gid, s.components, "SPC1", s.sid)? {
+                    out.push((k, 0.0));
                 }
             }
         }
@@ -83,7 +103,7 @@ fn assemble_unlocated(deck: &Deck, subcase: u32) -> Result<Assembled, FemError> 
     let spc = spc_dofs(deck, deck.case.selection(subcase, "SPC"))?;
     let name = |d: usize| dof_name(deck, d);
     let autospc = deck.param("AUTOSPC").and_then(|p| p.text()) != Some("NO");
-    let reduction = constraints::build(6 * deck.grids.len(), &eqs, &spc, &k, autospc, &name)?;
+    let reduction = constraints::build(n_dofs(deck), &eqs, &spc, &k, autospc, &name)?;
     Ok(Assembled {
         frames,
         k,

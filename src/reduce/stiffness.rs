@@ -187,7 +187,7 @@ pub fn solve_tip_cases(
     ];
     let mut loads = Vec::new();
     for p in &cases {
-        let mut v = vec![0.0; 6 * deck.grids.len()];
+        let mut v = vec![0.0; crate::fem::dofs::n_dofs(deck)];
         for (f, &g) in tip_fit.spread(p).iter().zip(&tip) {
             let local = a.frames.axes(g).transpose() * f;
             for c in 0..3 {

@@ -79,7 +79,7 @@ pub fn built_up_tip(
     let loads: Vec<Vec<f64>> = cases
         .iter()
         .map(|(_, p, _)| {
-            let mut v = vec![0.0; 6 * deck.grids.len()];
+            let mut v = vec![0.0; crate::fem::dofs::n_dofs(deck)];
             for (f, &g) in fit.spread(p).iter().zip(tip) {
                 let local = a.frames.axes(g).transpose() * f;
                 for c in 0..3 {

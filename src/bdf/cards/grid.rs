@@ -108,3 +108,34 @@ impl Card for Grdset {
         ]
     }
 }
+
+/// SPOINT: scalar points, one degree of freedom each (component 0 or blank where a card
+/// names them). Their ids share the grids' id space.
+///
+/// | 1      | 2   | 3    | 4   | 5   | 6   | 7   | 8   | 9   |
+/// |--------|-----|------|-----|-----|-----|-----|-----|-----|
+/// | SPOINT | ID1 | ID2  | ID3 | ID4 | ID5 | ID6 | ID7 | ID8 |
+/// | SPOINT | ID1 | THRU | ID2 |     |     |     |     |     |
+#[derive(Clone, Debug, PartialEq)]
+pub struct Spoint {
+    pub ids: Vec<u32>,
+}
+
+impl Card for Spoint {
+    fn parse(f: &Fields) -> CardResult<Self> {
+        let ids = f.id_list(1, "IDi")?;
+        if ids.is_empty() {
+            return Err(super::FieldError {
+                index: 1,
+                message: "field 2 (ID1): SPOINT names no point".into(),
+            });
+        }
+        Ok(Spoint { ids })
+    }
+    fn card_name(&self) -> &'static str {
+        "SPOINT"
+    }
+    fn to_fields(&self) -> Vec<Out> {
+        self.ids.iter().map(|&i| Out::id(i)).collect()
+    }
+}

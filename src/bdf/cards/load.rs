@@ -1,4 +1,4 @@
-//! Static loads: FORCE, MOMENT, LOAD, PLOAD4, GRAV.
+//! Static loads: FORCE, MOMENT, SLOAD, LOAD, PLOAD4, GRAV.
 
 use super::{Card, CardResult, FieldError, Fields, Out};
 
@@ -47,6 +47,49 @@ impl Card for PointLoad {
             Out::Real(self.scale),
         ];
         o.extend(self.n.iter().map(|&v| Out::Real(v)));
+        o
+    }
+}
+
+/// SLOAD: loads on scalar points (or on a grid's component 1, as NASTRAN allows).
+///
+/// | 1     | 2   | 3  | 4  | 5  | 6  | 7  | 8  |
+/// |-------|-----|----|----|----|----|----|----|
+/// | SLOAD | SID | S1 | F1 | S2 | F2 | S3 | F3 |
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sload {
+    pub sid: u32,
+    pub loads: Vec<(u32, f64)>,
+}
+
+impl Card for Sload {
+    fn parse(f: &Fields) -> CardResult<Self> {
+        let mut loads = Vec::new();
+        for k in 0..3 {
+            let i = 2 + 2 * k;
+            if let Some(point) = f.id_opt(i, "Si")? {
+                loads.push((point, f.real(i + 1, "Fi")?));
+            }
+        }
+        if loads.is_empty() {
+            return Err(FieldError {
+                index: 2,
+                message: "field 3 (S1): SLOAD loads no point".into(),
+            });
+        }
+        Ok(Sload {
+            sid: f.id(1, "SID")?,
+            loads,
+        })
+    }
+    fn card_name(&self) -> &'static str {
+        "SLOAD"
+    }
+    fn to_fields(&self) -> Vec<Out> {
+        let mut o = vec![Out::id(self.sid)];
+        for &(s, v) in &self.loads {
+            o.extend([Out::id(s), Out::Real(v)]);
+        }
         o
     }
 }
