@@ -115,6 +115,10 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
     };
     let mut out = json!({ "schema": "fem2beam-solve/1", "units": "as in the deck" });
     match lumped_mass(deck) {
+        Ok(m) if grid_point_weight(deck, &m).total() == 0.0 => {
+            println!("mass 0 at the grids: no centre of gravity");
+            out["mass"] = json!({ "total": 0.0, "cg": null, "wtmass": deck.wtmass() });
+        }
         Ok(m) => {
             let mp = grid_point_weight(deck, &m);
             println!(
