@@ -127,8 +127,8 @@ pub fn centred(kind: &str, d: &[f64]) -> bool {
 /// b the flange from the web's mid-plane and h between the flanges' (Gere, Mechanics of
 /// Materials, section 6.9); an I's on its web, dividing the flanges' distance h as
 /// h I_top / (I_top + I_bottom) from the bottom one, I each flange's own about the web; a
-/// hat's from the shear flow along its walls ([`thin_walled`]). `None` for the closed
-/// sections without symmetry to place it (HAT1, unsymmetric BOX1 or DBOX).
+/// hat's and an unsymmetric BOX1's from the shear flow along their walls ([`thin_walled`]).
+/// `None` for HAT1 and an unsymmetric DBOX, whose walls branch.
 pub fn shear_centre(kind: &str, d: &[f64]) -> Option<[f64; 2]> {
     let behind = |b: f64, h: f64, tf: f64, tw: f64| 3.0 * b * b * tf / (h * tw + 6.0 * b * tf);
     Some(match kind {
@@ -149,6 +149,13 @@ pub fn shear_centre(kind: &str, d: &[f64]) -> Option<[f64; 2]> {
         "CHAN2" => {
             let e = behind(d[2] - 0.5 * d[1], d[3] - d[0], d[0], d[1]);
             [0.5 * d[3], 0.5 * d[1] - e]
+        }
+        // BOX1's walls (top DIM3, bottom DIM4, right DIM5, left DIM6) close one cell.
+        "BOX1" if !centred(kind, d) => {
+            let (zl, zr) = (0.5 * d[5], d[0] - 0.5 * d[4]);
+            let (yb, yt) = (0.5 * d[3], d[1] - 0.5 * d[2]);
+            let p = [[zl, yb], [zr, yb], [zr, yt], [zl, yt], [zl, yb]];
+            thin_walled::cell_shear_centre(&p, &[d[3], d[4], d[2], d[5]])?
         }
         // The hat's walls form one chain, foot to foot.
         "HAT" => {
@@ -589,5 +596,21 @@ mod tests {
             sc[1] > d[0],
             "a hat's shear centre lies above its crown: {sc:?}"
         );
+    }
+
+    #[test]
+    fn an_unsymmetric_box_shear_centre_leans_to_its_heavier_walls() {
+        // BOX1 with a thick right wall (DIM5) and a thick bottom (DIM4): the shear centre
+        // moves right of the middle and below it, and back to the middle when the walls
+        // pair up again.
+        let d = [4.0, 3.0, 0.2, 0.4, 0.5, 0.2];
+        let sc = shear_centre("BOX1", &d).unwrap();
+        assert!(sc[0] > 2.0 && sc[1] < 1.5, "{sc:?}");
+        let sym = shear_centre("BOX1", &[4.0, 3.0, 0.2, 0.2, 0.5, 0.5]).unwrap();
+        assert!(
+            (sym[0] - 2.0).abs() < 1e-12 && (sym[1] - 1.5).abs() < 1e-12,
+            "{sym:?}"
+        );
+        assert!(neutral_axis("BOX1", &d).is_ok());
     }
 }

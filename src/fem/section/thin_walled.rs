@@ -1,5 +1,6 @@
-//! The shear centre of an open thin-walled section whose walls form one chain (a channel,
-//! a Z, a hat), from the shear flow on the walls' mid-lines. A shear force (Vy, Vz) makes
+//! The shear centre of a thin-walled section whose walls form one chain (a channel, a Z, a
+//! hat) or one closed loop (a box with unequal walls), from the shear flow on the walls'
+//! mid-lines. A shear force (Vy, Vz) makes
 //! the axial stress vary as b' y + c' z along the beam, with [I1 I12; I12 I2] (b', c') =
 //! (Vy, Vz); the flow from a free end is q(s) = -integral of t (b' y + c' z) ds, and the
 //! shear centre is where the resultant of that flow acts (Timoshenko and Gere, Theory of
@@ -21,6 +22,17 @@ fn simpson(l: f64, f0: f64, fm: f64, f1: f64) -> f64 {
 /// The shear centre (z, y) of the chain through `points` (mid-line corners, (z, y)) with
 /// wall thicknesses `t` (one per wall), or `None` if the chain has no bending stiffness.
 pub fn chain_shear_centre(points: &[[f64; 2]], t: &[f64]) -> Option<[f64; 2]> {
+    shear_centre(points, t, false)
+}
+
+/// The same for a single closed cell, `points` running round it and back to the first.
+/// The flow cut open at the first corner gains the constant q0 that leaves the cell
+/// untwisted, the integral of q / t round it being zero (Megson, section 17.2).
+pub fn cell_shear_centre(points: &[[f64; 2]], t: &[f64]) -> Option<[f64; 2]> {
+    shear_centre(points, t, true)
+}
+
+fn shear_centre(points: &[[f64; 2]], t: &[f64], closed: bool) -> Option<[f64; 2]> {
     let walls: Vec<Wall> = points
         .windows(2)
         .zip(t)
@@ -55,6 +67,8 @@ pub fn chain_shear_centre(points: &[[f64; 2]], t: &[f64]) -> Option<[f64; 2]> {
         let cp = (vz * i1 - vy * i12) / det;
         let mut q0 = 0.0;
         let mut mx = 0.0;
+        // For the cell: the integrals of q / t and of the arm, and of ds / t, round it.
+        let (mut q_over_t, mut twice_area, mut flexibility) = (0.0, 0.0, 0.0);
         for w in &walls {
             let (a, b, l) = (rel(w.a), rel(w.b), len(w));
             let m = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
@@ -65,8 +79,15 @@ pub fn chain_shear_centre(points: &[[f64; 2]], t: &[f64]) -> Option<[f64; 2]> {
             let q1 = q0 - 0.5 * l * (f(a) + f(b));
             // The arm y dz/ds - z dy/ds is constant along a straight wall.
             let arm = (a[1] * (b[0] - a[0]) - a[0] * (b[1] - a[1])) / l;
-            mx += arm * simpson(l, q0, qm, q1);
+            let flow = simpson(l, q0, qm, q1);
+            mx += arm * flow;
+            q_over_t += flow / w.t;
+            twice_area += arm * l;
+            flexibility += l / w.t;
             q0 = q1;
+        }
+        if closed {
+            mx -= q_over_t / flexibility * twice_area;
         }
         mx
     };
@@ -103,5 +124,36 @@ mod tests {
         let z = [[-1.0, 2.0], [0.0, 2.0], [0.0, -2.0], [1.0, -2.0]];
         let sc = chain_shear_centre(&z, &[0.1, 0.2, 0.1]).unwrap();
         assert!(sc[0].abs() < 1e-12 && sc[1].abs() < 1e-12, "{sc:?}");
+    }
+
+    #[test]
+    fn a_cell_with_a_vanishing_wall_is_the_open_channel() {
+        // A symmetric box has its shear centre at its middle, whichever way round.
+        let bx = [[0.0, 0.0], [4.0, 0.0], [4.0, 3.0], [0.0, 3.0], [0.0, 0.0]];
+        let sc = cell_shear_centre(&bx, &[0.2, 0.3, 0.2, 0.3]).unwrap();
+        assert!(
+            (sc[0] - 2.0).abs() < 1e-12 && (sc[1] - 1.5).abs() < 1e-12,
+            "{sc:?}"
+        );
+        let rev: Vec<[f64; 2]> = bx.iter().rev().copied().collect();
+        let sc = cell_shear_centre(&rev, &[0.3, 0.2, 0.3, 0.2]).unwrap();
+        assert!(
+            (sc[0] - 2.0).abs() < 1e-12 && (sc[1] - 1.5).abs() < 1e-12,
+            "{sc:?}"
+        );
+        // Thin the right web away: the cell no longer carries a flow of its own, and the
+        // shear centre goes to the channel's of the other three walls, e = 3 b^2 t_f /
+        // (h t_w + 6 b t_f) behind the left web (Gere, section 6.9).
+        let (b, h, tf, tw) = (4.0, 3.0, 0.2, 0.3);
+        let cell = [[b, 0.0], [b, h], [0.0, h], [0.0, 0.0], [b, 0.0]];
+        let sc = cell_shear_centre(&cell, &[1e-9, tf, tw, tf]).unwrap();
+        let e = 3.0 * b * b * tf / (h * tw + 6.0 * b * tf);
+        assert!(
+            (sc[0] + e).abs() < 1e-6 && (sc[1] - 0.5 * h).abs() < 1e-9,
+            "{sc:?} against {e}"
+        );
+        // A thicker right web draws the shear centre to the right of the middle.
+        let sc = cell_shear_centre(&bx, &[0.2, 0.6, 0.2, 0.3]).unwrap();
+        assert!(sc[0] > 2.0, "{sc:?}");
     }
 }
