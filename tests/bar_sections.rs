@@ -385,3 +385,33 @@ fn a_pbeaml_hat_offsets_its_neutral_axis_below_the_shear_centre() {
         "v {v} against {v0}, w {w}"
     );
 }
+
+/// What CBEAM and PBEAM give that the beam does not model is refused by name, not dropped:
+/// warping scalar points, and a tapered beam's shear relief S1, S2.
+#[test]
+fn beam_warping_and_shear_relief_are_refused_by_name() {
+    let base = "SOL 101\nCEND\nBEGIN BULK\nMAT1,1,1.e7,,0.3\nSPOINT,5,6\nGRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\n";
+    let warped =
+        format!("{base}PBEAM,1,1,2.,3.,5.,,4.\nCBEAM,1,1,1,2,0.,1.,0.\n,,,,,,,,\n,5,6\nENDDATA\n");
+    let r = read_deck_text(
+        &warped,
+        "w.bdf",
+        std::path::Path::new("."),
+        &ReadOptions::default(),
+    );
+    assert!(r.is_usable(), "{:?}", r.diagnostics);
+    let e = assemble(&r.deck, 1).err().expect("refused").to_string();
+    assert!(e.contains("CBEAM 1") && e.contains("warping"), "{e}");
+    let relief = format!(
+        "{base}PBEAM,1,1,2.,3.,5.,,4.\n,,,,,,,,\n,YES,1.,1.,3.,5.,,4.\n,,,,,,,,\n,,,.5\nCBEAM,1,1,1,2,0.,1.,0.\nENDDATA\n"
+    );
+    let r = read_deck_text(
+        &relief,
+        "s.bdf",
+        std::path::Path::new("."),
+        &ReadOptions::default(),
+    );
+    assert!(r.is_usable(), "{:?}", r.diagnostics);
+    let e = assemble(&r.deck, 1).err().expect("refused").to_string();
+    assert!(e.contains("PBEAM 1") && e.contains("S1, S2"), "{e}");
+}

@@ -201,6 +201,13 @@ fn bar_section(l: &Lookup, pid: u32, eid: u32, card: &'static str) -> Result<Bar
                 .map(|s| [s.x_xb, s.a, s.i1, s.i2, s.j, s.i12])
                 .collect();
             check_stations("PBEAM", pid, &taper)?;
+            if p.tail[2] != 0.0 || p.tail[3] != 0.0 {
+                return Err(FemError::card(
+                    "PBEAM",
+                    pid,
+                    "the shear relief of a tapered beam (S1, S2) is not supported yet",
+                ));
+            }
         }
         if p.stations
             .iter()
@@ -401,6 +408,13 @@ pub fn element_matrices(deck: &Deck, frames: &GridFrames) -> Result<Vec<ElementM
         out.push(line_element(&l, frames, "CBAR", pid, &ends)?);
     }
     for e in &deck.cbeam.items {
+        if e.sa.is_some() || e.sb.is_some() {
+            return Err(FemError::card(
+                "CBEAM",
+                e.eid,
+                "warping (the scalar points SA, SB and PBEAM's CW) is not supported yet",
+            ));
+        }
         let (pid, ends) = cbeam_ends(deck, e);
         out.push(line_element(&l, frames, "CBEAM", pid, &ends)?);
     }
