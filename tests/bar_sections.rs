@@ -5,27 +5,29 @@
 //! y_elem, as the QRG figures draw it), I2 = (6 x 10^3 - 5 x 9^3) / 12 = 196.25, and Bredt's
 //! thin-walled torsion constant. The beam is exact for these loads, so to 1e-9.
 
+mod common;
+
 use fem2beam::bdf::{read_deck_text, ReadOptions};
 use fem2beam::fem::solve::assemble;
 use fem2beam::fem::statics::solve;
 
-fn tip(card: &str, prop: &str) -> [f64; 3] {
-    let mut d = String::from(
-        "SOL 101\nCEND\nSPC = 1\nSUBCASE 1\nLOAD = 1\nSUBCASE 2\nLOAD = 2\nSUBCASE 3\nLOAD = 3\nBEGIN BULK\nMAT1,1,1.e7,,0.3\n",
-    );
+/// The tip displacements (grid 5's six) of the 100-long cantilever of four `card`s on
+/// `prop`, clamped at grid 1, under each load of `loads`: bulk data whose set ids run 1, 2,
+/// ... in order, one subcase each.
+fn tip_displacements(card: &str, prop: &str, loads: &[&str]) -> Vec<[f64; 6]> {
+    let mut d = String::from("SOL 101\nCEND\nSPC = 1\n");
+    for k in 1..=loads.len() {
+        d.push_str(&format!("SUBCASE {k}\nLOAD = {k}\n"));
+    }
+    d.push_str("BEGIN BULK\nMAT1,1,1.e7,,0.3\n");
     d.push_str(prop);
-    for i in 0..=4 {
-        d.push_str(&format!("GRID,{},,{:e},0.,0.\n", i + 1, 25.0 * i as f64));
+    d.push_str(&common::beam_line(card, 4, 100.0));
+    d.push_str("SPC1,1,123456,1\n");
+    for l in loads {
+        d.push_str(l);
+        d.push('\n');
     }
-    for i in 0..4 {
-        d.push_str(&format!(
-            "{card},{},1,{},{},0.,1.,0.\n",
-            i + 1,
-            i + 1,
-            i + 2
-        ));
-    }
-    d.push_str("SPC1,1,123456,1\nFORCE,1,5,,1.,0.,1.,0.\nFORCE,2,5,,1.,0.,0.,1.\nMOMENT,3,5,,1.,1.,0.,0.\nENDDATA\n");
+    d.push_str("ENDDATA\n");
     let r = read_deck_text(
         &d,
         "beam.bdf",
@@ -34,9 +36,25 @@ fn tip(card: &str, prop: &str) -> [f64; 3] {
     );
     assert!(r.is_usable(), "{:?}", r.diagnostics);
     let a = assemble(&r.deck, 1).unwrap();
-    let s = solve(&r.deck, &a, &[1, 2, 3]).unwrap();
+    let cases: Vec<u32> = (1..=loads.len() as u32).collect();
     let g = r.deck.grid_index(5).unwrap();
-    [s[0].u[6 * g + 1], s[1].u[6 * g + 2], s[2].u[6 * g + 3]]
+    solve(&r.deck, &a, &cases)
+        .unwrap()
+        .iter()
+        .map(|s| std::array::from_fn(|k| s.u[6 * g + k]))
+        .collect()
+}
+
+/// Tip translations along the element y and z axes and the tip twist under a unit force
+/// along each and a unit torque.
+fn tip(card: &str, prop: &str) -> [f64; 3] {
+    let loads = [
+        "FORCE,1,5,,1.,0.,1.,0.",
+        "FORCE,2,5,,1.,0.,0.,1.",
+        "MOMENT,3,5,,1.,1.,0.,0.",
+    ];
+    let t = tip_displacements(card, prop, &loads);
+    [t[0][1], t[1][2], t[2][3]]
 }
 
 #[test]
@@ -131,28 +149,9 @@ fn an_unsymmetric_bar_bends_out_of_the_load_plane() {
     let (e, l, p) = (1e7f64, 100.0f64, 1.0f64);
     let (i1, i2, i12) = (80.0f64, 30.0f64, 25.0f64);
     let d = i1 * i2 - i12 * i12;
-    let mut deck = String::from("SOL 101\nCEND\nSPC = 1\nLOAD = 1\nBEGIN BULK\nMAT1,1,1.e7,,0.3\n");
-    deck.push_str(&format!(
-        "PBAR,1,1,2.,{i1:?},{i2:?},50.\n,,,,,,,,\n,.8,.8,{i12:?}\n"
-    ));
-    for i in 0..=4 {
-        deck.push_str(&format!("GRID,{},,{:e},0.,0.\n", i + 1, 25.0 * i as f64));
-    }
-    for i in 0..4 {
-        deck.push_str(&format!("CBAR,{},1,{},{},0.,1.,0.\n", i + 1, i + 1, i + 2));
-    }
-    deck.push_str("SPC1,1,123456,1\nFORCE,1,5,,1.,0.,1.,0.\nENDDATA\n");
-    let r = read_deck_text(
-        &deck,
-        "bar.bdf",
-        std::path::Path::new("."),
-        &ReadOptions::default(),
-    );
-    assert!(r.is_usable(), "{:?}", r.diagnostics);
-    let a = assemble(&r.deck, 1).unwrap();
-    let s = &solve(&r.deck, &a, &[1]).unwrap()[0];
-    let g = r.deck.grid_index(5).unwrap();
-    let (v, w) = (s.u[6 * g + 1], s.u[6 * g + 2]);
+    let prop = format!("PBAR,1,1,2.,{i1:?},{i2:?},50.\n,,,,,,,,\n,.8,.8,{i12:?}\n");
+    let t = tip_displacements("CBAR", &prop, &["FORCE,1,5,,1.,0.,1.,0."]);
+    let (v, w) = (t[0][1], t[0][2]);
     let (v0, w0) = (
         p * l.powi(3) * i2 / (3.0 * e * d),
         -p * l.powi(3) * i12 / (3.0 * e * d),
@@ -161,7 +160,10 @@ fn an_unsymmetric_bar_bends_out_of_the_load_plane() {
     assert!((w - w0).abs() < 1e-9 * w0.abs(), "w {w} against {w0}");
 
     // I1 I2 <= I12^2 is no section: refused by name.
-    let bad = deck.replace(&format!(",{i12:?}\n"), ",60.\n");
+    let bad = format!(
+        "SOL 101\nCEND\nBEGIN BULK\nMAT1,1,1.e7,,0.3\nPBAR,1,1,2.,{i1:?},{i2:?},50.\n,,,,,,,,\n,.8,.8,60.\n{}ENDDATA\n",
+        common::beam_line("CBAR", 4, 100.0)
+    );
     let r = read_deck_text(
         &bad,
         "bar.bdf",
@@ -172,34 +174,10 @@ fn an_unsymmetric_bar_bends_out_of_the_load_plane() {
     assert!(err.contains("PBAR 1") && err.contains("I12"), "{err}");
 }
 
-/// The tip (v, w) of the 100-long cantilever of four `card`s on `prop` under a unit force
-/// along the element y axis.
+/// The tip (v, w) of the cantilever under a unit force along the element y axis.
 fn tip_under_y_force(card: &str, prop: &str) -> (f64, f64) {
-    let mut d = String::from("SOL 101\nCEND\nSPC = 1\nLOAD = 1\nBEGIN BULK\nMAT1,1,1.e7,,0.3\n");
-    d.push_str(prop);
-    for i in 0..=4 {
-        d.push_str(&format!("GRID,{},,{:e},0.,0.\n", i + 1, 25.0 * i as f64));
-    }
-    for i in 0..4 {
-        d.push_str(&format!(
-            "{card},{},1,{},{},0.,1.,0.\n",
-            i + 1,
-            i + 1,
-            i + 2
-        ));
-    }
-    d.push_str("SPC1,1,123456,1\nFORCE,1,5,,1.,0.,1.,0.\nENDDATA\n");
-    let r = read_deck_text(
-        &d,
-        "beam.bdf",
-        std::path::Path::new("."),
-        &ReadOptions::default(),
-    );
-    assert!(r.is_usable(), "{:?}", r.diagnostics);
-    let a = assemble(&r.deck, 1).unwrap();
-    let s = &solve(&r.deck, &a, &[1]).unwrap()[0];
-    let g = r.deck.grid_index(5).unwrap();
-    (s.u[6 * g + 1], s.u[6 * g + 2])
+    let t = tip_displacements(card, prop, &["FORCE,1,5,,1.,0.,1.,0."]);
+    (t[0][1], t[0][2])
 }
 
 /// An equal angle, PBARL L with legs 4 long and 0.5 thick along +y and +z as the QRG draws
@@ -292,29 +270,11 @@ fn a_tapered_pbeaml_is_the_pbeam_of_its_stations() {
     assert!((got_w / w - 1.0).abs() < 1e-8, "w {got_w} against {w}");
 }
 
-/// The tip (u, v, w) of the 100-long cantilever of four CBEAMs on `prop` under a unit
-/// axial force at the element axis (the shear centre).
+/// The tip (u, v, w) of the cantilever of CBEAMs under a unit axial force at the element
+/// axis (the shear centre).
 fn tip_under_axial_force(prop: &str) -> [f64; 3] {
-    let mut d = String::from("SOL 101\nCEND\nSPC = 1\nLOAD = 1\nBEGIN BULK\nMAT1,1,1.e7,,0.3\n");
-    d.push_str(prop);
-    for i in 0..=4 {
-        d.push_str(&format!("GRID,{},,{:e},0.,0.\n", i + 1, 25.0 * i as f64));
-    }
-    for i in 0..4 {
-        d.push_str(&format!("CBEAM,{},1,{},{},0.,1.,0.\n", i + 1, i + 1, i + 2));
-    }
-    d.push_str("SPC1,1,123456,1\nFORCE,1,5,,1.,1.,0.,0.\nENDDATA\n");
-    let r = read_deck_text(
-        &d,
-        "beam.bdf",
-        std::path::Path::new("."),
-        &ReadOptions::default(),
-    );
-    assert!(r.is_usable(), "{:?}", r.diagnostics);
-    let a = assemble(&r.deck, 1).unwrap();
-    let s = &solve(&r.deck, &a, &[1]).unwrap()[0];
-    let g = r.deck.grid_index(5).unwrap();
-    [s.u[6 * g], s.u[6 * g + 1], s.u[6 * g + 2]]
+    let t = tip_displacements("CBEAM", prop, &["FORCE,1,5,,1.,1.,0.,0."]);
+    [t[0][0], t[0][1], t[0][2]]
 }
 
 /// PBEAM's neutral axis offset (N1, N2 at end A; end B takes end A's, QRG PBEAM): an axial

@@ -5,6 +5,8 @@
 //! the lumped mass, with no rotary inertia, lies below and further off. The mass properties
 //! do not change: a rigid motion sees the same mass either way.
 
+mod common;
+
 use fem2beam::bdf::{read_deck_text, ReadOptions};
 use fem2beam::fem::mass::lumped_mass;
 use fem2beam::fem::mass_properties::grid_point_weight;
@@ -197,12 +199,7 @@ fn beam_mass_lies_at_its_neutral_axis_and_nsm_centre() {
         }
         d.push_str("MAT1,1,1.e7,,0.3,0.1\n");
         d.push_str("PBEAM,1,1,2.,3.,5.,,4.,.3\n,,,,,,,,\n,,,,,.05\n,,-.4,,,.5\n");
-        for i in 0..=4 {
-            d.push_str(&format!("GRID,{},,{:e},0.,0.\n", i + 1, 25.0 * i as f64));
-        }
-        for i in 0..4 {
-            d.push_str(&format!("CBEAM,{},1,{},{},0.,1.,0.\n", i + 1, i + 1, i + 2));
-        }
+        d.push_str(&common::beam_line("CBEAM", 4, 100.0));
         d.push_str("ENDDATA\n");
         let r = read_deck_text(
             &d,

@@ -83,36 +83,34 @@ fn scalar_points_take_loads_constraints_and_grids() {
     );
 }
 
+/// The deck is refused, and a diagnostic holds both `a` and `b`.
+fn refused_with(text: &str, a: &str, b: &str) {
+    let r = read(text);
+    let said: Vec<String> = r
+        .diagnostics
+        .items
+        .iter()
+        .map(|d| d.render(&r.files))
+        .collect();
+    assert!(!r.is_usable(), "{said:?}");
+    assert!(
+        said.iter().any(|t| t.contains(a) && t.contains(b)),
+        "{said:?}"
+    );
+}
+
 #[test]
 fn scalar_point_mistakes_are_named() {
     // A scalar point may not take a grid's id (QRG SPOINT).
-    let r = read("BEGIN BULK\nGRID,1,,0.,0.,0.\nSPOINT,1\nENDDATA\n");
-    let text: Vec<String> = r
-        .diagnostics
-        .items
-        .iter()
-        .map(|d| d.render(&r.files))
-        .collect();
-    assert!(
-        !r.is_usable()
-            && text
-                .iter()
-                .any(|t| t.contains("SPOINT") && t.contains("id of a GRID")),
-        "{text:?}"
+    refused_with(
+        "BEGIN BULK\nGRID,1,,0.,0.,0.\nSPOINT,1\nENDDATA\n",
+        "SPOINT",
+        "id of a GRID",
     );
     // Component 0 names a scalar point, which must exist.
-    let r = read("BEGIN BULK\nSPOINT,1\nCELAS2,1,10.,9,0\nENDDATA\n");
-    let text: Vec<String> = r
-        .diagnostics
-        .items
-        .iter()
-        .map(|d| d.render(&r.files))
-        .collect();
-    assert!(
-        !r.is_usable()
-            && text
-                .iter()
-                .any(|t| t.contains("CELAS2 1") && t.contains("SPOINT 9")),
-        "{text:?}"
+    refused_with(
+        "BEGIN BULK\nSPOINT,1\nCELAS2,1,10.,9,0\nENDDATA\n",
+        "CELAS2 1",
+        "SPOINT 9",
     );
 }

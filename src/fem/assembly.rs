@@ -457,18 +457,11 @@ pub fn element_matrices(deck: &Deck, frames: &GridFrames) -> Result<Vec<ElementM
         Ok(v)
     };
     for e in &deck.celas1.items {
-        let i = deck.pelas.find(e.pid, |p| p.pid).ok_or_else(|| {
-            FemError::card(
-                "CELAS1",
-                e.eid,
-                format!("PELAS {} is not in the deck", e.pid),
-            )
-        })?;
         if touches_scalar_point(&e.ends) {
             continue; // in scalar_springs
         }
         let ends = scalar_ends(&e.ends, "CELAS1", e.eid)?;
-        out.push(scalar_spring(&ends, deck.pelas.items[i].k));
+        out.push(scalar_spring(&ends, pelas_k(deck, e)?));
     }
     for e in deck
         .celas2
@@ -577,6 +570,18 @@ pub fn element_matrices(deck: &Deck, frames: &GridFrames) -> Result<Vec<ElementM
 }
 
 /// The g-set stiffness triplets.
+/// The stiffness of a CELAS1, from its PELAS.
+fn pelas_k(deck: &Deck, e: &crate::bdf::cards::spring::Celas1) -> Result<f64, FemError> {
+    let i = deck.pelas.find(e.pid, |p| p.pid).ok_or_else(|| {
+        FemError::card(
+            "CELAS1",
+            e.eid,
+            format!("PELAS {} is not in the deck", e.pid),
+        )
+    })?;
+    Ok(deck.pelas.items[i].k)
+}
+
 /// Whether a scalar element's ends include a scalar point (component 0).
 fn touches_scalar_point(ends: &[Option<crate::bdf::cards::spring::ScalarEnd>; 2]) -> bool {
     ends.iter().flatten().any(|e| e.component == 0)
@@ -615,14 +620,7 @@ fn scalar_springs(deck: &Deck) -> Result<Triplets, FemError> {
         .iter()
         .filter(|e| touches_scalar_point(&e.ends))
     {
-        let i = deck.pelas.find(e.pid, |p| p.pid).ok_or_else(|| {
-            FemError::card(
-                "CELAS1",
-                e.eid,
-                format!("PELAS {} is not in the deck", e.pid),
-            )
-        })?;
-        add(&e.ends, deck.pelas.items[i].k, "CELAS1", e.eid)?;
+        add(&e.ends, pelas_k(deck, e)?, "CELAS1", e.eid)?;
     }
     for e in deck
         .celas2

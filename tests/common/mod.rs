@@ -44,6 +44,29 @@ pub fn corpus_decks(dir: &std::path::Path) -> Vec<PathBuf> {
     out
 }
 
+/// Bulk data of a straight line of `n` elements `card` (CBAR or CBEAM) along basic x, from
+/// x = 0 to `length`, on property 1 with the orientation vector along basic y: grids 1 to
+/// n + 1, elements 1 to n.
+pub fn beam_line(card: &str, n: usize, length: f64) -> String {
+    let mut d = String::new();
+    for i in 0..=n {
+        d.push_str(&format!(
+            "GRID,{},,{:e},0.,0.\n",
+            i + 1,
+            length * i as f64 / n as f64
+        ));
+    }
+    for i in 0..n {
+        d.push_str(&format!(
+            "{card},{},1,{},{},0.,1.,0.\n",
+            i + 1,
+            i + 1,
+            i + 2
+        ));
+    }
+    d
+}
+
 pub fn sample(rel: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("nastran_samples")

@@ -29,7 +29,6 @@ pub fn outline(kind: &str, d: &[f64]) -> Result<Vec<Polygon>, String> {
             "section {kind} {d:?}: every dimension must be positive, one is {v}"
         ));
     }
-    let r = |s: &str| require(false, kind, d, s);
     Ok(match kind {
         // DIM1 wide, DIM2 high.
         "BAR" => vec![rect(0.0, d[0], 0.0, d[1])],
@@ -72,9 +71,7 @@ pub fn outline(kind: &str, d: &[f64]) -> Result<Vec<Polygon>, String> {
         // Web DIM2 thick on the left, full depth DIM4; flanges DIM1 beyond the web, the clear
         // distance between them DIM3.
         "CHAN1" => {
-            if d[2] >= d[3] {
-                r("the web's clear length DIM3 must be less than the depth DIM4")?;
-            }
+            clear_web(kind, d)?;
             let tf = 0.5 * (d[3] - d[2]);
             vec![
                 rect(0.0, d[1], 0.0, d[3]),
@@ -188,9 +185,7 @@ pub fn outline(kind: &str, d: &[f64]) -> Result<Vec<Polygon>, String> {
         // Flanges DIM1 + DIM2 wide, the web DIM2 thick with DIM3 clear between them, DIM4
         // deep over all.
         "I1" => {
-            if d[2] >= d[3] {
-                r("the web's clear length DIM3 must be less than the depth DIM4")?;
-            }
+            clear_web(kind, d)?;
             let (t, w) = (0.5 * (d[3] - d[2]), d[0] + d[1]);
             vec![
                 rect(0.0, w, 0.0, t),
@@ -252,9 +247,7 @@ pub fn outline(kind: &str, d: &[f64]) -> Result<Vec<Polygon>, String> {
         // A web DIM2 thick with DIM3 clear between its flanges, DIM4 deep over all; the top
         // flange reaches DIM1 to the left, the bottom one DIM1 to the right.
         "Z" => {
-            if d[2] >= d[3] {
-                r("the web's clear length DIM3 must be less than the depth DIM4")?;
-            }
+            clear_web(kind, d)?;
             let t = 0.5 * (d[3] - d[2]);
             let (a, w) = (d[0], d[1]);
             vec![
@@ -287,6 +280,16 @@ pub fn outline(kind: &str, d: &[f64]) -> Result<Vec<Polygon>, String> {
         }
         _ => return Err(format!("section {kind} is not drawn with straight sides")),
     })
+}
+
+/// CHAN1, I1 and Z give their web's clear length DIM3 inside the depth DIM4.
+fn clear_web(kind: &str, d: &[f64]) -> Result<(), String> {
+    require(
+        d[2] < d[3],
+        kind,
+        d,
+        "the web's clear length DIM3 must be less than the depth DIM4",
+    )
 }
 
 /// A rectangular frame w x h: top and bottom walls (full width), left and right walls
