@@ -700,3 +700,40 @@ fn aero_writes_the_aero_file_that_flutter_reads() {
     assert!(String::from_utf8_lossy(&out.stdout).contains("aero_recipe.toml"));
     assert!(!d.join("bad").exists());
 }
+
+/// `fem2beam solve` on a deck of scalar points only (the chain of tests/scalar_points.rs):
+/// their displacements in the JSON, SLOAD 10 on point 2 giving u1 = 10 / 1000 and u2 = u1
+/// + 10 / 500, and no grids to print.
+#[test]
+fn solve_writes_scalar_point_displacements() {
+    let dir = tempfile::tempdir().unwrap();
+    let deck = dir.path().join("spoint.bdf");
+    std::fs::write(
+        &deck,
+        "SOL 101\nCEND\nLOAD = 1\nBEGIN BULK\nSPOINT,1,THRU,2\nCELAS2,1,1000.,1,0\n\
+         CELAS2,2,500.,1,0,2,0\nCMASS2,3,2.,1,0\nSLOAD,1,2,10.\nENDDATA\n",
+    )
+    .unwrap();
+    let json = dir.path().join("solve.json");
+    let out = fem2beam()
+        .args(["solve", deck.to_str().unwrap(), "--json"])
+        .arg(&json)
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = common::read_json(&json);
+    let points = v["subcases"][0]["scalar_points"].as_array().unwrap();
+    let u: Vec<f64> = points.iter().map(|p| p["u"].as_f64().unwrap()).collect();
+    assert_eq!(points[1]["point"], 2);
+    assert!(
+        (u[0] - 0.01).abs() < 1e-12 && (u[1] - 0.03).abs() < 1e-12,
+        "{u:?}"
+    );
+    assert_eq!(v["mass"]["total"], 0.0);
+}

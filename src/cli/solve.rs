@@ -172,10 +172,11 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
                 Ok(mut s) => s.remove(0),
                 Err(e) => return fail(e),
             };
-            let peak =
-                s.u.chunks(6)
-                    .map(|v| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt())
-                    .fold(0.0, f64::max);
+            // Over the grids' translations (scalar points follow them in the g-set).
+            let peak = s.u[..6 * deck.grids.len()]
+                .chunks(6)
+                .map(|v| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt())
+                .fold(0.0, f64::max);
             println!(
                 "subcase {sc}: LOAD {}, peak translation {peak:.6e}; applied {:?}; reactions {:?}",
                 s.load_set,
