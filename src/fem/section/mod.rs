@@ -130,6 +130,8 @@ pub fn centred(kind: &str, d: &[f64]) -> bool {
 /// hat's and an unsymmetric BOX1's from the shear flow along their walls ([`thin_walled`]).
 /// `None` for HAT1 and an unsymmetric DBOX, whose walls branch.
 pub fn shear_centre(kind: &str, d: &[f64]) -> Option<[f64; 2]> {
+    // Only a shape with an outline has one (and its dimensions are all there).
+    shapes::outline(kind, d).ok()?;
     let behind = |b: f64, h: f64, tf: f64, tw: f64| 3.0 * b * b * tf / (h * tw + 6.0 * b * tf);
     Some(match kind {
         "T" => [0.5 * d[0], d[1] - 0.5 * d[2]],
