@@ -86,21 +86,6 @@ fn box_sections_bend_and_twist_as_beam_theory() {
     }
 }
 
-/// A PBEAML whose shear centre is not found here (a HAT1, a closed cell on a plate) is
-/// refused with its card.
-#[test]
-fn an_offset_pbeaml_section_is_refused_by_name() {
-    let d = "SOL 101\nCEND\nBEGIN BULK\nMAT1,1,1.e7,,0.3\nPBEAML,7,1,,HAT1\n,4.,2.,1.5,.1875,.375\nGRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nCBEAM,1,7,1,2,0.,1.,0.\nENDDATA\n";
-    let r = read_deck_text(
-        d,
-        "t.bdf",
-        std::path::Path::new("."),
-        &ReadOptions::default(),
-    );
-    let e = assemble(&r.deck, 1).err().expect("refused").to_string();
-    assert!(e.contains("PBEAML 7") && e.contains("shear centre"), "{e}");
-}
-
 /// A tapered CBEAM (PBEAM with end A and end B, I1 falling to half): a one-element
 /// cantilever of length 100 deflects under a tip force along y as the closed-form integral
 /// of the linearly varying I1, P L^3 / (E I0) x [(2a - a^2)/2 + 2 (a - 1) a - (a - 1)^2
@@ -327,23 +312,37 @@ fn pbeaml_t_and_channel_offset_their_neutral_axis() {
     );
 }
 
-/// A PBEAML HAT (open, its walls one chain): the element axis at the shear centre found
-/// from the shear flow, the neutral axis at the centroid below it, so an axial force at
-/// the element axis bends the beam toward -y by P y_n L^2 / (2 E I1), y_n = yc - ys < 0,
-/// with yc and I1 of the outline; and nothing along z, the hat being symmetric.
+/// PBEAML HAT and HAT1 (shear centres from the shear flow on their walls, open and with a
+/// cell): the element axis at the shear centre, the neutral axis at the centroid, so an
+/// axial force at the element axis bends the beam by P y_n L^2 / (2 E I1), with yc and I1
+/// of the outline; and nothing along z, both being symmetric. The open hat's shear centre
+/// lies beyond its crown, so its neutral axis is below it.
 #[test]
-fn a_pbeaml_hat_offsets_its_neutral_axis_below_the_shear_centre() {
-    let d = [1.25, 0.25, 1.5, 0.5];
-    let c = fem2beam::fem::section::constants("HAT", &d).unwrap();
-    let na = fem2beam::fem::section::neutral_axis("HAT", &d).unwrap();
-    assert!(na[0] < 0.0 && na[1] == 0.0, "{na:?}");
-    let (e, l) = (1e7f64, 100.0f64);
-    let [_, v, w] = tip_under_axial_force("PBEAML,1,1,,HAT\n,1.25,.25,1.5,.5\n");
-    let v0 = na[0] * l * l / (2.0 * e * c.i1);
-    assert!(
-        (v / v0 - 1.0).abs() < 1e-9 && w.abs() < 1e-12 * v.abs(),
-        "v {v} against {v0}, w {w}"
-    );
+fn pbeaml_hats_offset_their_neutral_axis_from_the_shear_centre() {
+    for (kind, d, card) in [
+        (
+            "HAT",
+            &[1.25, 0.25, 1.5, 0.5][..],
+            "PBEAML,1,1,,HAT\n,1.25,.25,1.5,.5\n",
+        ),
+        (
+            "HAT1",
+            &[4.0, 2.0, 1.5, 0.1875, 0.375][..],
+            "PBEAML,1,1,,HAT1\n,4.,2.,1.5,.1875,.375\n",
+        ),
+    ] {
+        let c = fem2beam::fem::section::constants(kind, d).unwrap();
+        let na = fem2beam::fem::section::neutral_axis(kind, d).unwrap();
+        assert!(na[0] != 0.0 && na[1] == 0.0, "{kind}: {na:?}");
+        assert!(kind != "HAT" || na[0] < 0.0);
+        let (e, l) = (1e7f64, 100.0f64);
+        let [_, v, w] = tip_under_axial_force(card);
+        let v0 = na[0] * l * l / (2.0 * e * c.i1);
+        assert!(
+            (v / v0 - 1.0).abs() < 1e-9 && w.abs() < 1e-12 * v.abs(),
+            "{kind}: v {v} against {v0}, w {w}"
+        );
+    }
 }
 
 /// What CBEAM and PBEAM give that the beam does not model is refused by name, not dropped:

@@ -121,14 +121,14 @@ pub fn centred(kind: &str, d: &[f64]) -> bool {
     }
 }
 
-/// The shear centre (z, y) of the open shapes, in the outline's coordinates
+/// The shear centre (z, y) of a shape, in the outline's coordinates
 /// ([`shapes::outline`]), by thin-walled theory on the walls' mid-planes: where the walls
 /// of a T or an angle meet; a channel's at e = 3 b^2 t_f / (h t_w + 6 b t_f) behind its web,
 /// b the flange from the web's mid-plane and h between the flanges' (Gere, Mechanics of
 /// Materials, section 6.9); an I's on its web, dividing the flanges' distance h as
 /// h I_top / (I_top + I_bottom) from the bottom one, I each flange's own about the web; a
-/// hat's and an unsymmetric BOX1's from the shear flow along their walls ([`thin_walled`]).
-/// `None` for HAT1 and an unsymmetric DBOX, whose walls branch.
+/// hat's, a hat on a plate's and an unsymmetric box's or double box's from the shear flow
+/// along their walls ([`thin_walled`]). `None` only if that flow cannot be found.
 pub fn shear_centre(kind: &str, d: &[f64]) -> Option<[f64; 2]> {
     // Only a shape with an outline has one (and its dimensions are all there).
     shapes::outline(kind, d).ok()?;
@@ -158,6 +158,41 @@ pub fn shear_centre(kind: &str, d: &[f64]) -> Option<[f64; 2]> {
             let (yb, yt) = (0.5 * d[3], d[1] - 0.5 * d[2]);
             let p = [[zl, yb], [zr, yb], [zr, yt], [zl, yt], [zl, yb]];
             thin_walled::cell_shear_centre(&p, &[d[3], d[4], d[2], d[5]])?
+        }
+        // A hat on a plate: the plate's mid-line (its outboard parts as thick as plate and
+        // feet together), the webs up from it and the crown between them.
+        "HAT1" => {
+            let (w, h, c, t, tp) = (d[0], d[1], d[2], d[3], d[4]);
+            let (zl, zr) = (0.5 * (w - c) + 0.5 * t, 0.5 * (w + c) - 0.5 * t);
+            let (yp, yc) = (0.5 * tp, h - 0.5 * t);
+            let wall = |a, b, t| thin_walled::Wall { a, b, t };
+            thin_walled::walls_shear_centre(&[
+                wall([0.0, yp], [zl, yp], tp + t),
+                wall([zl, yp], [zr, yp], tp),
+                wall([zr, yp], [w, yp], tp + t),
+                wall([zl, yp], [zl, yc], t),
+                wall([zl, yc], [zr, yc], t),
+                wall([zr, yc], [zr, yp], t),
+            ])?
+        }
+        // Two cells: the middle wall runs between the mean of the cells' top and bottom
+        // mid-lines, and each cell's top and bottom run straight to its ends.
+        "DBOX" if !centred(kind, d) => {
+            let (w, h, zm) = (d[0], d[1], d[2]);
+            let (zl, zr) = (0.5 * d[3], w - 0.5 * d[5]);
+            let (tl, bl) = (h - 0.5 * d[6], 0.5 * d[7]);
+            let (tr, br) = (h - 0.5 * d[8], 0.5 * d[9]);
+            let (tm, bm) = (0.5 * (tl + tr), 0.5 * (bl + br));
+            let wall = |a, b, t| thin_walled::Wall { a, b, t };
+            thin_walled::walls_shear_centre(&[
+                wall([zl, bl], [zm, bm], d[7]),
+                wall([zm, bm], [zr, br], d[9]),
+                wall([zr, br], [zr, tr], d[5]),
+                wall([zr, tr], [zm, tm], d[8]),
+                wall([zm, tm], [zl, tl], d[6]),
+                wall([zl, tl], [zl, bl], d[3]),
+                wall([zm, bm], [zm, tm], d[4]),
+            ])?
         }
         // The hat's walls form one chain, foot to foot.
         "HAT" => {
@@ -614,5 +649,24 @@ mod tests {
             "{sym:?}"
         );
         assert!(neutral_axis("BOX1", &d).is_ok());
+        // A hat on a plate, symmetric about its middle: the shear centre on that line,
+        // between the plate and the crown (the closed cell keeps it inside).
+        let d = [4.0, 2.0, 1.5, 0.1875, 0.375];
+        let sc = shear_centre("HAT1", &d).unwrap();
+        assert!(
+            (sc[0] - 2.0).abs() < 1e-12 && sc[1] > 0.0 && sc[1] < 2.0,
+            "{sc:?}"
+        );
+        // A double box with a thicker right cell: right of the middle wall's symmetric
+        // place, and back to the middle when every wall is equal.
+        let d = [8.0, 3.0, 4.0, 0.5, 0.5, 0.9, 0.5, 0.5, 0.9, 0.9];
+        let sc = shear_centre("DBOX", &d).unwrap();
+        assert!(sc[0] > 4.0 && sc[1] > 0.0 && sc[1] < 3.0, "{sc:?}");
+        let even = [8.0, 3.0, 4.0, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5];
+        let sc = shear_centre("DBOX", &even).unwrap();
+        assert!(
+            (sc[0] - 4.0).abs() < 1e-12 && (sc[1] - 1.5).abs() < 1e-12,
+            "{sc:?}"
+        );
     }
 }

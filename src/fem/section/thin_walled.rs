@@ -1,39 +1,28 @@
-//! The shear centre of a thin-walled section whose walls form one chain (a channel, a Z, a
-//! hat) or one closed loop (a box with unequal walls), from the shear flow on the walls'
-//! mid-lines. A shear force (Vy, Vz) makes
-//! the axial stress vary as b' y + c' z along the beam, with [I1 I12; I12 I2] (b', c') =
-//! (Vy, Vz); the flow from a free end is q(s) = -integral of t (b' y + c' z) ds, and the
-//! shear centre is where the resultant of that flow acts (Timoshenko and Gere, Theory of
-//! Elastic Stability, 1961, section 5.2; Megson, Aircraft Structures, chapter 16). On a
-//! straight wall y and z are linear in s, so q is quadratic and Simpson's rule is exact.
+//! The shear centre of a thin-walled section from the shear flow on its walls' mid-lines:
+//! any network of straight walls, open (a channel, a T, a hat) or closed in cells (a box,
+//! two boxes side by side, a hat on a plate). A shear force (Vy, Vz) makes the axial
+//! stress vary as b' y + c' z along the beam, with [I1 I12; I12 I2] (b', c') = (Vy, Vz),
+//! so along a wall dq/ds = -t (b' y + c' z). The flows at the walls' starts are what balance
+//! every junction (zero at a free end) and leave no cell twisted: the integral of q / t
+//! along each wall is the difference of a warping function between its ends (Megson,
+//! Aircraft Structures, chapters 16 and 17). The shear centre is where the flow's resultant
+//! acts. y and z are linear along a straight wall, so every integral here is exact.
 
-/// One wall of the chain: from `a` to `b` (corners (z, y)), thickness `t`.
-struct Wall {
-    a: [f64; 2],
-    b: [f64; 2],
-    t: f64,
+use nalgebra::{DMatrix, DVector};
+
+/// One wall: from `a` to `b` (mid-line corners (z, y)), thickness `t`. Walls meet only
+/// where their corners are equal, so a wall that another joins in its middle is given as
+/// two.
+#[derive(Clone, Copy, Debug)]
+pub struct Wall {
+    pub a: [f64; 2],
+    pub b: [f64; 2],
+    pub t: f64,
 }
 
-/// Integral over a wall of f, quadratic along it, from its values at the ends and middle.
-fn simpson(l: f64, f0: f64, fm: f64, f1: f64) -> f64 {
-    l / 6.0 * (f0 + 4.0 * fm + f1)
-}
-
-/// The shear centre (z, y) of the chain through `points` (mid-line corners, (z, y)) with
-/// wall thicknesses `t` (one per wall), or `None` if the chain has no bending stiffness.
-pub fn chain_shear_centre(points: &[[f64; 2]], t: &[f64]) -> Option<[f64; 2]> {
-    shear_centre(points, t, false)
-}
-
-/// The same for a single closed cell, `points` running round it and back to the first.
-/// The flow cut open at the first corner gains the constant q0 that leaves the cell
-/// untwisted, the integral of q / t round it being zero (Megson, section 17.2).
-pub fn cell_shear_centre(points: &[[f64; 2]], t: &[f64]) -> Option<[f64; 2]> {
-    shear_centre(points, t, true)
-}
-
-fn shear_centre(points: &[[f64; 2]], t: &[f64], closed: bool) -> Option<[f64; 2]> {
-    let walls: Vec<Wall> = points
+/// The walls through `points` in turn, wall k of thickness `t[k]`.
+fn chain(points: &[[f64; 2]], t: &[f64]) -> Vec<Wall> {
+    points
         .windows(2)
         .zip(t)
         .map(|(p, &t)| Wall {
@@ -41,59 +30,103 @@ fn shear_centre(points: &[[f64; 2]], t: &[f64], closed: bool) -> Option<[f64; 2]
             b: p[1],
             t,
         })
-        .collect();
+        .collect()
+}
+
+/// The shear centre (z, y) of the chain through `points` with wall thicknesses `t`.
+pub fn chain_shear_centre(points: &[[f64; 2]], t: &[f64]) -> Option<[f64; 2]> {
+    walls_shear_centre(&chain(points, t))
+}
+
+/// The same for a single closed cell, `points` running round it and back to the first.
+pub fn cell_shear_centre(points: &[[f64; 2]], t: &[f64]) -> Option<[f64; 2]> {
+    walls_shear_centre(&chain(points, t))
+}
+
+/// The shear centre (z, y) of a network of walls, or `None` if it has no bending stiffness
+/// or its walls do not hang together.
+pub fn walls_shear_centre(walls: &[Wall]) -> Option<[f64; 2]> {
     let len = |w: &Wall| ((w.b[0] - w.a[0]).powi(2) + (w.b[1] - w.a[1]).powi(2)).sqrt();
     let area: f64 = walls.iter().map(|w| w.t * len(w)).sum();
     let mid = |w: &Wall, k: usize| 0.5 * (w.a[k] + w.b[k]);
     let zc = walls.iter().map(|w| w.t * len(w) * mid(w, 0)).sum::<f64>() / area;
     let yc = walls.iter().map(|w| w.t * len(w) * mid(w, 1)).sum::<f64>() / area;
-    // Corners relative to the centroid.
     let rel = |p: [f64; 2]| [p[0] - zc, p[1] - yc];
+    // Second moments of the mid-lines: the integral of a linear function's square is
+    // L / 3 (f0^2 + f0 f1 + f1^2), and of a product L / 6 (2 f0 g0 + f0 g1 + f1 g0 + 2 f1 g1).
     let (mut i1, mut i2, mut i12) = (0.0, 0.0, 0.0);
-    for w in &walls {
+    for w in walls {
         let (a, b, l) = (rel(w.a), rel(w.b), len(w));
-        let m = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
-        i1 += w.t * simpson(l, a[1] * a[1], m[1] * m[1], b[1] * b[1]);
-        i2 += w.t * simpson(l, a[0] * a[0], m[0] * m[0], b[0] * b[0]);
-        i12 += w.t * simpson(l, a[0] * a[1], m[0] * m[1], b[0] * b[1]);
+        i1 += w.t * l / 3.0 * (a[1] * a[1] + a[1] * b[1] + b[1] * b[1]);
+        i2 += w.t * l / 3.0 * (a[0] * a[0] + a[0] * b[0] + b[0] * b[0]);
+        i12 += w.t * l / 6.0 * (2.0 * a[0] * a[1] + a[0] * b[1] + b[0] * a[1] + 2.0 * b[0] * b[1]);
     }
     let det = i1 * i2 - i12 * i12;
     if det.is_nan() || det <= 0.0 {
         return None;
     }
-    // The twisting moment about the centroid of the flow for a unit force along y, then z.
-    let moment = |vy: f64, vz: f64| {
+    // Junctions: the distinct corners.
+    let mut nodes: Vec<[f64; 2]> = Vec::new();
+    let mut node = |p: [f64; 2]| match nodes.iter().position(|q| *q == p) {
+        Some(i) => i,
+        None => {
+            nodes.push(p);
+            nodes.len() - 1
+        }
+    };
+    let ends: Vec<(usize, usize)> = walls.iter().map(|w| (node(w.a), node(w.b))).collect();
+    let (m, n) = (walls.len(), nodes.len());
+    // The twisting moment about the centroid of the flow for a unit force (Vy, Vz).
+    let moment = |vy: f64, vz: f64| -> Option<f64> {
         let bp = (vy * i2 - vz * i12) / det;
         let cp = (vz * i1 - vy * i12) / det;
-        let mut q0 = 0.0;
+        // f = t (b' y + c' z) at each wall's ends; along the wall q = q0 - integral of f.
+        let f: Vec<[f64; 2]> = walls
+            .iter()
+            .map(|w| [rel(w.a), rel(w.b)].map(|p| w.t * (bp * p[1] + cp * p[0])))
+            .collect();
+        // Unknowns: q0 of each wall, then the warping function at nodes 1..n (0 at node 0).
+        let size = m + n - 1;
+        let mut a = DMatrix::<f64>::zeros(size, size);
+        let mut r = DVector::<f64>::zeros(size);
+        // Each junction but the first: the flows leaving it balance those arriving.
+        for (k, &(s, e)) in ends.iter().enumerate() {
+            let drop = 0.5 * len(&walls[k]) * (f[k][0] + f[k][1]);
+            if s > 0 {
+                a[(s - 1, k)] += 1.0;
+            }
+            if e > 0 {
+                a[(e - 1, k)] -= 1.0;
+                r[e - 1] -= drop;
+            }
+        }
+        // Each wall: integral of q / t = warping at its end less at its start.
+        for (k, &(s, e)) in ends.iter().enumerate() {
+            let (w, l) = (&walls[k], len(&walls[k]));
+            let row = n - 1 + k;
+            a[(row, k)] = l / w.t;
+            r[row] = l * l * (f[k][0] / 3.0 + f[k][1] / 6.0) / w.t;
+            if e > 0 {
+                a[(row, m + e - 1)] -= 1.0;
+            }
+            if s > 0 {
+                a[(row, m + s - 1)] += 1.0;
+            }
+        }
+        let q0 = a.lu().solve(&r)?;
         let mut mx = 0.0;
-        // For the cell: the integrals of q / t and of the arm, and of ds / t, round it.
-        let (mut q_over_t, mut twice_area, mut flexibility) = (0.0, 0.0, 0.0);
-        for w in &walls {
-            let (a, b, l) = (rel(w.a), rel(w.b), len(w));
-            let m = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
-            let f = |p: [f64; 2]| w.t * (bp * p[1] + cp * p[0]);
-            // q at the wall's middle and end: the integrand is linear, so the trapezoid
-            // rule is exact for each half.
-            let qm = q0 - 0.25 * l * (f(a) + f(m));
-            let q1 = q0 - 0.5 * l * (f(a) + f(b));
+        for (k, w) in walls.iter().enumerate() {
+            let (pa, pb, l) = (rel(w.a), rel(w.b), len(w));
             // The arm y dz/ds - z dy/ds is constant along a straight wall.
-            let arm = (a[1] * (b[0] - a[0]) - a[0] * (b[1] - a[1])) / l;
-            let flow = simpson(l, q0, qm, q1);
+            let arm = (pa[1] * (pb[0] - pa[0]) - pa[0] * (pb[1] - pa[1])) / l;
+            let flow = l * q0[k] - l * l * (f[k][0] / 3.0 + f[k][1] / 6.0);
             mx += arm * flow;
-            q_over_t += flow / w.t;
-            twice_area += arm * l;
-            flexibility += l / w.t;
-            q0 = q1;
         }
-        if closed {
-            mx -= q_over_t / flexibility * twice_area;
-        }
-        mx
+        Some(mx)
     };
     // A force V at (z_s, y_s) about the centroid: Mx = y_s Vz - z_s Vy.
-    let z_s = -moment(1.0, 0.0);
-    let y_s = moment(0.0, 1.0);
+    let z_s = -moment(1.0, 0.0)?;
+    let y_s = moment(0.0, 1.0)?;
     Some([zc + z_s, yc + y_s])
 }
 
@@ -155,5 +188,59 @@ mod tests {
         // A thicker right web draws the shear centre to the right of the middle.
         let sc = cell_shear_centre(&bx, &[0.2, 0.6, 0.2, 0.3]).unwrap();
         assert!(sc[0] > 2.0, "{sc:?}");
+    }
+
+    fn wall(a: [f64; 2], b: [f64; 2], t: f64) -> Wall {
+        Wall { a, b, t }
+    }
+
+    #[test]
+    fn branched_and_two_celled_sections() {
+        // A T: the flange's halves and the web meet at one point, the shear centre.
+        let t = [
+            wall([-2.0, 5.0], [0.0, 5.0], 0.5),
+            wall([0.0, 5.0], [2.0, 5.0], 0.5),
+            wall([0.0, 5.0], [0.0, 0.0], 0.3),
+        ];
+        let sc = walls_shear_centre(&t).unwrap();
+        assert!(sc[0].abs() < 1e-12 && (sc[1] - 5.0).abs() < 1e-12, "{sc:?}");
+        // An I with unequal flanges (b = 2, t = 0.4 below; b = 3, t = 0.5 above; h = 4
+        // between them): the shear centre divides h as I_top / (I_top + I_bottom) from the
+        // bottom, I = t b^3 / 12 each.
+        let i = [
+            wall([-1.0, 0.0], [0.0, 0.0], 0.4),
+            wall([0.0, 0.0], [1.0, 0.0], 0.4),
+            wall([0.0, 0.0], [0.0, 4.0], 0.25),
+            wall([-1.5, 4.0], [0.0, 4.0], 0.5),
+            wall([0.0, 4.0], [1.5, 4.0], 0.5),
+        ];
+        let (ib, it) = (0.4 * 8.0 / 12.0, 0.5 * 27.0 / 12.0);
+        let sc = walls_shear_centre(&i).unwrap();
+        assert!(
+            sc[0].abs() < 1e-12 && (sc[1] - 4.0 * it / (it + ib)).abs() < 1e-12,
+            "{sc:?}"
+        );
+        // Two equal cells side by side: the middle.
+        let c = |z: f64, y: f64| [z, y];
+        let two = [
+            wall(c(0.0, 0.0), c(3.0, 0.0), 0.2),
+            wall(c(3.0, 0.0), c(6.0, 0.0), 0.2),
+            wall(c(6.0, 0.0), c(6.0, 2.0), 0.3),
+            wall(c(6.0, 2.0), c(3.0, 2.0), 0.2),
+            wall(c(3.0, 2.0), c(0.0, 2.0), 0.2),
+            wall(c(0.0, 2.0), c(0.0, 0.0), 0.3),
+            wall(c(3.0, 0.0), c(3.0, 2.0), 0.4),
+        ];
+        let sc = walls_shear_centre(&two).unwrap();
+        assert!(
+            (sc[0] - 3.0).abs() < 1e-12 && (sc[1] - 1.0).abs() < 1e-12,
+            "{sc:?}"
+        );
+        // Walls that do not meet have no single shear flow: refused.
+        let apart = [
+            wall(c(0.0, 0.0), c(1.0, 0.0), 0.1),
+            wall(c(0.0, 1.0), c(1.0, 2.0), 0.1),
+        ];
+        assert!(walls_shear_centre(&apart).is_none());
     }
 }
