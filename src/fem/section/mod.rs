@@ -157,7 +157,7 @@ pub fn shear_centre(kind: &str, d: &[f64]) -> Option<[f64; 2]> {
             let (zl, zr) = (0.5 * d[5], d[0] - 0.5 * d[4]);
             let (yb, yt) = (0.5 * d[3], d[1] - 0.5 * d[2]);
             let p = [[zl, yb], [zr, yb], [zr, yt], [zl, yt], [zl, yb]];
-            thin_walled::cell_shear_centre(&p, &[d[3], d[4], d[2], d[5]])?
+            thin_walled::path_shear_centre(&p, &[d[3], d[4], d[2], d[5]])?
         }
         // A hat on a plate: the plate's mid-line (its outboard parts as thick as plate and
         // feet together), the webs up from it and the crown between them.
@@ -206,7 +206,7 @@ pub fn shear_centre(kind: &str, d: &[f64]) -> Option<[f64; 2]> {
                 [z2, y0],
                 [2.0 * d[3] + d[2], y0],
             ];
-            thin_walled::chain_shear_centre(&p, &[t; 5])?
+            thin_walled::path_shear_centre(&p, &[t; 5])?
         }
         "I" => {
             let (bottom, top) = (d[4] * d[1].powi(3), d[5] * d[2].powi(3));
@@ -605,13 +605,13 @@ mod tests {
         let b = d[0] - 0.5 * d[2];
         let (z, y0, y1) = (0.5 * d[2], 0.5 * d[3], d[1] - 0.5 * d[3]);
         let p = [[z + b, y1], [z, y1], [z, y0], [z + b, y0]];
-        let flow = thin_walled::chain_shear_centre(&p, &[d[3], d[2], d[3]]).unwrap();
+        let flow = thin_walled::path_shear_centre(&p, &[d[3], d[2], d[3]]).unwrap();
         let closed = shear_centre("CHAN", &d).unwrap();
         assert!((flow[0] - closed[0]).abs() < 1e-12 && (flow[1] - closed[1]).abs() < 1e-12);
         let d = [0.375, 0.5, 2.0, 4.0];
         let (zl, zr, yb, yt) = (0.5 * d[0], d[3] - 0.5 * d[0], 0.5 * d[1], d[2]);
         let p = [[zl, yt], [zl, yb], [zr, yb], [zr, yt]];
-        let flow = thin_walled::chain_shear_centre(&p, &[d[0], d[1], d[0]]).unwrap();
+        let flow = thin_walled::path_shear_centre(&p, &[d[0], d[1], d[0]]).unwrap();
         let closed = shear_centre("CHAN2", &d).unwrap();
         assert!(
             (flow[0] - closed[0]).abs() < 1e-12 && (flow[1] - closed[1]).abs() < 1e-12,

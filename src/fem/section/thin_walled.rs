@@ -33,13 +33,9 @@ fn chain(points: &[[f64; 2]], t: &[f64]) -> Vec<Wall> {
         .collect()
 }
 
-/// The shear centre (z, y) of the chain through `points` with wall thicknesses `t`.
-pub fn chain_shear_centre(points: &[[f64; 2]], t: &[f64]) -> Option<[f64; 2]> {
-    walls_shear_centre(&chain(points, t))
-}
-
-/// The same for a single closed cell, `points` running round it and back to the first.
-pub fn cell_shear_centre(points: &[[f64; 2]], t: &[f64]) -> Option<[f64; 2]> {
+/// The shear centre (z, y) of the walls through `points` in turn, thicknesses `t`: an open
+/// chain, or a cell when the last point is the first.
+pub fn path_shear_centre(points: &[[f64; 2]], t: &[f64]) -> Option<[f64; 2]> {
     walls_shear_centre(&chain(points, t))
 }
 
@@ -140,7 +136,7 @@ mod tests {
         // e = 3 b^2 t_f / (h t_w + 6 b t_f) behind the web (Gere, section 6.9).
         let (b, h, tf, tw) = (3.75, 9.0, 1.0, 0.5);
         let p = [[b, h / 2.0], [0.0, h / 2.0], [0.0, -h / 2.0], [b, -h / 2.0]];
-        let sc = chain_shear_centre(&p, &[tf, tw, tf]).unwrap();
+        let sc = path_shear_centre(&p, &[tf, tw, tf]).unwrap();
         let e = 3.0 * b * b * tf / (h * tw + 6.0 * b * tf);
         assert!(
             (sc[0] + e).abs() < 1e-12 && sc[1].abs() < 1e-12,
@@ -151,11 +147,11 @@ mod tests {
     #[test]
     fn an_angle_and_a_z_by_their_geometry() {
         // Two walls meeting at a point: the flow's resultant passes through the corner.
-        let sc = chain_shear_centre(&[[3.0, 0.0], [0.0, 0.0], [0.0, 5.0]], &[0.2, 0.3]).unwrap();
+        let sc = path_shear_centre(&[[3.0, 0.0], [0.0, 0.0], [0.0, 5.0]], &[0.2, 0.3]).unwrap();
         assert!(sc[0].abs() < 1e-12 && sc[1].abs() < 1e-12, "{sc:?}");
         // A Z is symmetric about its centre, and so is its shear centre.
         let z = [[-1.0, 2.0], [0.0, 2.0], [0.0, -2.0], [1.0, -2.0]];
-        let sc = chain_shear_centre(&z, &[0.1, 0.2, 0.1]).unwrap();
+        let sc = path_shear_centre(&z, &[0.1, 0.2, 0.1]).unwrap();
         assert!(sc[0].abs() < 1e-12 && sc[1].abs() < 1e-12, "{sc:?}");
     }
 
@@ -163,13 +159,13 @@ mod tests {
     fn a_cell_with_a_vanishing_wall_is_the_open_channel() {
         // A symmetric box has its shear centre at its middle, whichever way round.
         let bx = [[0.0, 0.0], [4.0, 0.0], [4.0, 3.0], [0.0, 3.0], [0.0, 0.0]];
-        let sc = cell_shear_centre(&bx, &[0.2, 0.3, 0.2, 0.3]).unwrap();
+        let sc = path_shear_centre(&bx, &[0.2, 0.3, 0.2, 0.3]).unwrap();
         assert!(
             (sc[0] - 2.0).abs() < 1e-12 && (sc[1] - 1.5).abs() < 1e-12,
             "{sc:?}"
         );
         let rev: Vec<[f64; 2]> = bx.iter().rev().copied().collect();
-        let sc = cell_shear_centre(&rev, &[0.3, 0.2, 0.3, 0.2]).unwrap();
+        let sc = path_shear_centre(&rev, &[0.3, 0.2, 0.3, 0.2]).unwrap();
         assert!(
             (sc[0] - 2.0).abs() < 1e-12 && (sc[1] - 1.5).abs() < 1e-12,
             "{sc:?}"
@@ -179,14 +175,14 @@ mod tests {
         // (h t_w + 6 b t_f) behind the left web (Gere, section 6.9).
         let (b, h, tf, tw) = (4.0, 3.0, 0.2, 0.3);
         let cell = [[b, 0.0], [b, h], [0.0, h], [0.0, 0.0], [b, 0.0]];
-        let sc = cell_shear_centre(&cell, &[1e-9, tf, tw, tf]).unwrap();
+        let sc = path_shear_centre(&cell, &[1e-9, tf, tw, tf]).unwrap();
         let e = 3.0 * b * b * tf / (h * tw + 6.0 * b * tf);
         assert!(
             (sc[0] + e).abs() < 1e-6 && (sc[1] - 0.5 * h).abs() < 1e-9,
             "{sc:?} against {e}"
         );
         // A thicker right web draws the shear centre to the right of the middle.
-        let sc = cell_shear_centre(&bx, &[0.2, 0.6, 0.2, 0.3]).unwrap();
+        let sc = path_shear_centre(&bx, &[0.2, 0.6, 0.2, 0.3]).unwrap();
         assert!(sc[0] > 2.0, "{sc:?}");
     }
 
