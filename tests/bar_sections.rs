@@ -28,13 +28,7 @@ fn tip_displacements(card: &str, prop: &str, loads: &[&str]) -> Vec<[f64; 6]> {
         d.push('\n');
     }
     d.push_str("ENDDATA\n");
-    let r = read_deck_text(
-        &d,
-        "beam.bdf",
-        std::path::Path::new("."),
-        &ReadOptions::default(),
-    );
-    assert!(r.is_usable(), "{:?}", r.diagnostics);
+    let r = common::read_usable(&d, "beam.bdf");
     let a = assemble(&r.deck, 1).unwrap();
     let cases: Vec<u32> = (1..=loads.len() as u32).collect();
     let g = r.deck.grid_index(5).unwrap();
@@ -98,13 +92,7 @@ fn a_tapered_pbeam_cantilever_deflects_as_its_integral() {
              PBEAM,1,1,10.,100.,50.,,30.\n,,,,,,,,\n,YES,1.,10.,50.,50.,,30.\n\
              GRID,1,,0.,0.,0.\nGRID,2,,100.,0.,0.\nCBEAM,1,1,1,2,0.,1.,0.\n\
              SPC1,1,123456,1\nFORCE,1,2,,1.,0.,1.,0.\nFORCE,2,2,,1.,0.,0.,1.\nENDDATA\n";
-    let r = read_deck_text(
-        d,
-        "taper.bdf",
-        std::path::Path::new("."),
-        &ReadOptions::default(),
-    );
-    assert!(r.is_usable(), "{:?}", r.diagnostics);
+    let r = common::read_usable(d, "taper.bdf");
     let p = &r.deck.pbeam.items[0];
     assert_eq!(p.stations.len(), 2);
     assert_eq!((p.stations[1].x_xb, p.stations[1].i1), (1.0, 50.0));
@@ -232,13 +220,7 @@ fn a_tapered_pbeaml_is_the_pbeam_of_its_stations() {
          GRID,1,,0.,0.,0.\nGRID,2,,100.,0.,0.\nCBEAM,1,1,1,2,0.,1.,0.\n\
          SPC1,1,123456,1\nFORCE,1,2,,1.,0.,1.,0.\nFORCE,2,2,,1.,0.,0.,1.\nENDDATA\n"
     );
-    let r = read_deck_text(
-        &d,
-        "taper.bdf",
-        std::path::Path::new("."),
-        &ReadOptions::default(),
-    );
-    assert!(r.is_usable(), "{:?}", r.diagnostics);
+    let r = common::read_usable(&d, "taper.bdf");
     let a_ = assemble(&r.deck, 1).unwrap();
     let s = solve(&r.deck, &a_, &[1, 2]).unwrap();
     let g = r.deck.grid_index(2).unwrap();
@@ -352,25 +334,13 @@ fn beam_warping_and_shear_relief_are_refused_by_name() {
     let base = "SOL 101\nCEND\nBEGIN BULK\nMAT1,1,1.e7,,0.3\nSPOINT,5,6\nGRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\n";
     let warped =
         format!("{base}PBEAM,1,1,2.,3.,5.,,4.\nCBEAM,1,1,1,2,0.,1.,0.\n,,,,,,,,\n,5,6\nENDDATA\n");
-    let r = read_deck_text(
-        &warped,
-        "w.bdf",
-        std::path::Path::new("."),
-        &ReadOptions::default(),
-    );
-    assert!(r.is_usable(), "{:?}", r.diagnostics);
+    let r = common::read_usable(&warped, "w.bdf");
     let e = assemble(&r.deck, 1).err().expect("refused").to_string();
     assert!(e.contains("CBEAM 1") && e.contains("warping"), "{e}");
     let relief = format!(
         "{base}PBEAM,1,1,2.,3.,5.,,4.\n,,,,,,,,\n,YES,1.,1.,3.,5.,,4.\n,,,,,,,,\n,,,.5\nCBEAM,1,1,1,2,0.,1.,0.\nENDDATA\n"
     );
-    let r = read_deck_text(
-        &relief,
-        "s.bdf",
-        std::path::Path::new("."),
-        &ReadOptions::default(),
-    );
-    assert!(r.is_usable(), "{:?}", r.diagnostics);
+    let r = common::read_usable(&relief, "s.bdf");
     let e = assemble(&r.deck, 1).err().expect("refused").to_string();
     assert!(e.contains("PBEAM 1") && e.contains("S1, S2"), "{e}");
 }

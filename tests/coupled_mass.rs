@@ -201,13 +201,7 @@ fn beam_mass_lies_at_its_neutral_axis_and_nsm_centre() {
         d.push_str("PBEAM,1,1,2.,3.,5.,,4.,.3\n,,,,,,,,\n,,,,,.05\n,,-.4,,,.5\n");
         d.push_str(&common::beam_line("CBEAM", 4, 100.0));
         d.push_str("ENDDATA\n");
-        let r = read_deck_text(
-            &d,
-            "beam.bdf",
-            std::path::Path::new("."),
-            &ReadOptions::default(),
-        );
-        assert!(r.is_usable(), "{:?}", r.diagnostics);
+        let r = common::read_usable(&d, "beam.bdf");
         let mp = grid_point_weight(&r.deck, &lumped_mass(&r.deck).unwrap());
         let near = |a: f64, b: f64| (a - b).abs() < 1e-12 * b.abs().max(1.0);
         assert!(near(mp.total(), 50.0), "{}", mp.total());

@@ -67,6 +67,18 @@ pub fn beam_line(card: &str, n: usize, length: f64) -> String {
     d
 }
 
+/// A deck read from `text` (named `name` in diagnostics), which must have no errors.
+pub fn read_usable(text: &str, name: &str) -> fem2beam::bdf::Reading {
+    let r = fem2beam::bdf::read_deck_text(
+        text,
+        name,
+        std::path::Path::new("."),
+        &fem2beam::bdf::ReadOptions::default(),
+    );
+    assert!(r.is_usable(), "{name}: {:?}", r.diagnostics);
+    r
+}
+
 pub fn sample(rel: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("nastran_samples")
