@@ -9,7 +9,7 @@ use super::elements::bar::{bar_axes, bar_stiffness, BarSection};
 use super::elements::rod::rod_stiffness;
 use super::elements::shear_panel::shear_panel_stiffness;
 use super::elements::shell;
-use super::elements::spring::{bush, scalar_spring};
+use super::elements::spring::{bush, scalar_element, scalar_spring};
 use super::elements::ElementMatrix;
 use super::mass::{skew, LumpedMass};
 use super::{section, FemError};
@@ -592,35 +592,13 @@ fn touches_scalar_point(ends: &[Option<crate::bdf::cards::spring::ScalarEnd>; 2]
 /// grid's end is a component of its CD frame, as the g-set's is, so nothing turns.
 fn scalar_springs(deck: &Deck) -> Result<Triplets, FemError> {
     let mut out = Vec::new();
-    let mut add = |ends: &[Option<crate::bdf::cards::spring::ScalarEnd>; 2],
-                   k: f64,
-                   card: &'static str,
-                   eid: u32|
-     -> Result<(), FemError> {
-        let mut d = Vec::new();
-        for e in ends.iter().flatten() {
-            d.push(super::dofs::point_dof(
-                deck,
-                e.grid,
-                e.component,
-                card,
-                eid,
-            )?);
-        }
-        for (i, &a) in d.iter().enumerate() {
-            for (j, &b) in d.iter().enumerate() {
-                out.push((a, b, if i == j { k } else { -k }));
-            }
-        }
-        Ok(())
-    };
     for e in deck
         .celas1
         .items
         .iter()
         .filter(|e| touches_scalar_point(&e.ends))
     {
-        add(&e.ends, pelas_k(deck, e)?, "CELAS1", e.eid)?;
+        scalar_element(deck, &e.ends, pelas_k(deck, e)?, "CELAS1", e.eid, &mut out)?;
     }
     for e in deck
         .celas2
@@ -628,7 +606,7 @@ fn scalar_springs(deck: &Deck) -> Result<Triplets, FemError> {
         .iter()
         .filter(|e| touches_scalar_point(&e.ends))
     {
-        add(&e.ends, e.k, "CELAS2", e.eid)?;
+        scalar_element(deck, &e.ends, e.k, "CELAS2", e.eid, &mut out)?;
     }
     Ok(out)
 }

@@ -557,20 +557,13 @@ fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
         let length = (b - a).norm();
         let (sa, sb) = line_end_masses(&layout.structural, length);
         let (na, nb) = line_end_masses(&layout.nonstructural, length);
-        if !layout.off_axis() {
-            if coupled {
-                // A tapered beam's coupled mass is taken as a uniform one of the same total.
-                let mass = (blocks.as_mut_slice(), &mut couplings);
-                add_line_coupled(mass, ga, gb, &a, &b, &wa, &wb, sa + sb + na + nb, true);
-            } else {
-                add_point(&mut blocks, ga, sa + na, &wa);
-                add_point(&mut blocks, gb, sb + nb, &wb);
-            }
-            continue;
-        }
-        // Each part on its own line of centres, rigidly offset from the grids.
-        let frames = frames.get_or_insert_with(|| GridFrames::new(deck));
-        let axes = cbeam_axes(deck, frames, e)?;
+        // Each part on its own line of centres, rigidly offset from the grids (a tapered
+        // beam's coupled mass taken as a uniform one of the same total).
+        let axes = if layout.off_axis() {
+            cbeam_axes(deck, frames.get_or_insert_with(|| GridFrames::new(deck)), e)?
+        } else {
+            Matrix3::identity() // no offsets to turn
+        };
         let (x, y, z) = (
             axes.row(0).transpose(),
             axes.row(1).transpose(),
@@ -648,22 +641,16 @@ fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
     let mut scalar = Vec::new();
     for c in &deck.cmass2.items {
         if c.ends.iter().flatten().any(|e| e.component == 0) {
-            // On a scalar point: m on each degree of freedom, -m between two, in the g-set.
-            let mut d = Vec::new();
-            for e in c.ends.iter().flatten() {
-                d.push(super::dofs::point_dof(
-                    deck,
-                    e.grid,
-                    e.component,
-                    "CMASS2",
-                    c.eid,
-                )?);
-            }
-            for (i, &a) in d.iter().enumerate() {
-                for (j, &b) in d.iter().enumerate() {
-                    scalar.push((a, b, if i == j { c.mass } else { -c.mass }));
-                }
-            }
+            // On a scalar point: straight into the g-set.
+            let ends = &c.ends;
+            super::elements::spring::scalar_element(
+                deck,
+                ends,
+                c.mass,
+                "CMASS2",
+                c.eid,
+                &mut scalar,
+            )?;
             continue;
         }
         // A scalar mass on component C of a grid's CD frame: m v v^T, coupled when two ends.

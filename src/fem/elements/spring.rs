@@ -23,6 +23,35 @@ pub fn scalar_spring(ends: &[(usize, Vector3<f64>, bool)], k: f64) -> ElementMat
     }
 }
 
+/// A scalar element of value `v` (a spring's k, a mass's m) between the g-set degrees of
+/// freedom of its ends, `ends` (one end: to ground): v on each, -v between two. The ends
+/// name (point, component) as CELAS and CMASS cards do: component 0 is a scalar point.
+pub fn scalar_element(
+    deck: &crate::bdf::Deck,
+    ends: &[Option<crate::bdf::cards::spring::ScalarEnd>; 2],
+    v: f64,
+    card: &'static str,
+    eid: u32,
+    out: &mut Vec<(usize, usize, f64)>,
+) -> Result<(), crate::fem::FemError> {
+    let mut d = Vec::new();
+    for e in ends.iter().flatten() {
+        d.push(crate::fem::dofs::point_dof(
+            deck,
+            e.grid,
+            e.component,
+            card,
+            eid,
+        )?);
+    }
+    for (i, &a) in d.iter().enumerate() {
+        for (j, &b) in d.iter().enumerate() {
+            out.push((a, b, if i == j { v } else { -v }));
+        }
+    }
+    Ok(())
+}
+
 /// A CBUSH between grids (or grid and ground): stiffness `k` (K1-K6) along the element axes
 /// `axes` (rows in basic), the spring located at the element's point; no offsets here.
 pub fn bush(grids: &[usize], axes: &Matrix3<f64>, k: &[f64; 6]) -> ElementMatrix {
