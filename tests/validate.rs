@@ -5,14 +5,13 @@
 use fem2beam::bdf::{read_deck, ReadOptions};
 use fem2beam::fem::mass::lumped_mass;
 use fem2beam::fem::solve::assemble;
+use fem2beam::reduce::model::member_tip;
 use fem2beam::reduce::model::{member_tip_cases, reduce_member};
 use fem2beam::reduce::recipe::MemberRecipe;
-use fem2beam::reduce::stiffness::tip_grids;
-use fem2beam::reduce::ReferenceAxis;
+use fem2beam::reduce::tip::TipKind;
 use fem2beam::validate::{built_up_tip, mass, tip_response};
 use fem2beam_converters::beam_model::{BeamModel, Constraint};
 use fem2beam_converters::{Header, Provenance};
-use nalgebra::Vector3;
 
 #[test]
 fn box_beam_tip_response_and_mass_match_the_built_up_model() {
@@ -32,14 +31,10 @@ fn box_beam_tip_response_and_mass_match_the_built_up_model() {
         shear: true,
         ..Default::default()
     };
-    let tip = tip_grids(
-        d,
-        &ReferenceAxis::straight(Vector3::zeros(), Vector3::new(2000.0, 0.0, 0.0), 2).unwrap(),
-        &all,
-    );
+    let tip = member_tip(d, &member, &all).unwrap();
+    assert_eq!(tip.kind, TipKind::Plane { station: 2000.0 });
     assert_eq!(
-        tip.len(),
-        24,
+        tip.grids, 24,
         "the tip section's skins and webs, not the rib's interior"
     );
     // Issue 5's goal: tip errors under 1% for the 20- and 30-node sets. The reduction

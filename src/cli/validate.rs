@@ -15,7 +15,6 @@ use serde_json::json;
 use fem2beam::reduce::model::{join_members, member_reading, reduce_member};
 use fem2beam::reduce::prepare::Prepared;
 use fem2beam::reduce::reading::NodeReading;
-use fem2beam::reduce::stiffness::tip_grids;
 use fem2beam::report::atomic::write_atomic;
 use fem2beam::report::svg::{line_plot, Series};
 use fem2beam::validate::span::{span_response, SpanCurve};
@@ -168,8 +167,8 @@ pub fn validate_into(
         let mut per_member = Vec::new();
         for (mi, m) in recipe.members.iter().enumerate() {
             if built[mi].is_none() {
-                let tip = tip_grids(deck, &prep.axes[mi], &prep.owners[mi]);
-                built[mi] = Some(built_up_tip(deck, asm, &model.members[mi], &tip)?);
+                let tip = &tips.get(prep, mi)?.tip;
+                built[mi] = Some(built_up_tip(deck, asm, &model.members[mi], tip)?);
             }
             let b = built[mi].as_ref().expect("solved above");
             per_member.push(MemberValidation {

@@ -48,13 +48,27 @@ impl ReferenceAxis {
         ReferenceAxis::new(start, end, &Layout::Even(n))
     }
 
-    /// The axis from `start` to `end` with nodes where `layout` puts them. Explicit stations
-    /// must increase from the root (0) to the tip (the axis length); the ends are taken as
-    /// exact when listed within 1e-3 of the length, which a `chord_fraction` may move.
+    /// The axis from `start` to `end` with nodes where `layout` puts them, e3 toward basic Z
+    /// (see [`ReferenceAxis::oriented`]).
     pub fn new(
         start: Vector3<f64>,
         end: Vector3<f64>,
         layout: &Layout,
+    ) -> Result<ReferenceAxis, String> {
+        ReferenceAxis::oriented(start, end, layout, None)
+    }
+
+    /// The axis from `start` to `end` with nodes where `layout` puts them. Explicit stations
+    /// must increase from the root (0) to the tip (the axis length); the ends are taken as
+    /// exact when listed within 1e-3 of the length, which a `chord_fraction` may move. e3 is
+    /// `up` made normal to e1: by default basic Z, or basic -X for an axis within 8 degrees
+    /// of Z (a fin); a wing spanning along Z names its up (the recipe's `up`), since no
+    /// default can know which way it flies.
+    pub fn oriented(
+        start: Vector3<f64>,
+        end: Vector3<f64>,
+        layout: &Layout,
+        up: Option<Vector3<f64>>,
     ) -> Result<ReferenceAxis, String> {
         let e1 = (end - start)
             .try_normalize(1e-300)
@@ -71,10 +85,22 @@ impl ReferenceAxis {
             }
             Layout::Stations(listed) => checked_stations(listed, length)?,
         };
-        let up = if e1.z.abs() > 0.99 {
-            Vector3::new(-1.0, 0.0, 0.0)
-        } else {
-            Vector3::z()
+        let up = match up {
+            Some(u) => {
+                let n = u
+                    .try_normalize(1e-300)
+                    .filter(|n| n.iter().all(|v| v.is_finite()))
+                    .ok_or("`up` must be a finite, non-zero vector")?;
+                if n.dot(&e1).abs() > 0.99 {
+                    return Err(format!(
+                        "`up` [{}, {}, {}] runs within 8 degrees of the axis: it cannot say which way is up",
+                        u.x, u.y, u.z
+                    ));
+                }
+                n
+            }
+            None if e1.z.abs() > 0.99 => Vector3::new(-1.0, 0.0, 0.0),
+            None => Vector3::z(),
         };
         let e3 = (up - e1 * up.dot(&e1)).normalize();
         let e2 = e3.cross(&e1);

@@ -1,4 +1,4 @@
-//! The reduction of a built-up model to a beam (dissertation Section 2.3; ../METHOD.md): a
+//! The reduction of a built-up model to a beam (dissertation Section 2.3; docs/method.md): a
 //! reference axis with nodes, span slices, RBE3-style interpolation of the structure's motion
 //! at each node, unit tip loads, cross-sectional stiffness from loads and strains, and the
 //! inertia of each slice.
@@ -16,6 +16,7 @@ pub mod sections;
 pub mod selection;
 pub mod slices;
 pub mod stiffness;
+pub mod tip;
 pub mod treatment;
 
 pub use axis::{Layout, ReferenceAxis};

@@ -10,7 +10,7 @@ use super::deck_axis::from_rbe3;
 use super::ownership::owned_grids;
 use super::recipe::Recipe;
 use super::treatment::{apply as apply_treatments, Treated};
-use super::ReferenceAxis;
+use super::{Layout, ReferenceAxis};
 use crate::bdf::reader::read_deck_with;
 use crate::bdf::{ReadOptions, Reading};
 use crate::fem::mass::{lumped_only, LumpedMass};
@@ -69,7 +69,7 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
         .members
         .iter()
         .map(|m| {
-            ReferenceAxis::straight(m.start.into(), m.end.into(), 2).map_err(|e| {
+            m.axis(&Layout::Even(2)).map_err(|e| {
                 PrepareError::Recipe(format!("{}: member {}: {e}", recipe_path.display(), m.name))
             })
         })
@@ -98,8 +98,7 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
                             / axes[k].length(),
                     );
                     (m.start, m.end) = (start, end);
-                    axes[k] = ReferenceAxis::straight(start.into(), end.into(), 2)
-                        .map_err(|e| named(&m.name, e))?;
+                    axes[k] = m.axis(&Layout::Even(2)).map_err(|e| named(&m.name, e))?;
                 }
             }
             owners = owned_grids(deck, &axes);

@@ -18,6 +18,9 @@
 //! chord_fraction = 0.4       # optional: the axis at 40% chord, edges from the structure
 //! tip_force = 1.0            # optional: stiffness-case magnitudes (tip_moment likewise)
 //! shear = true               # optional: measure shear stiffness (Timoshenko; default)
+//! up = [0.0, 0.0, 1.0]       # optional: the member's e3 before it is made normal to the axis
+//! tip = "auto"               # optional: "auto", "rigid", "rbe3", "plane" or "region"
+//! # tip_grid = 9999          # optional: load the tip at this grid, all six components
 //! ```
 
 use std::path::{Path, PathBuf};
@@ -25,7 +28,8 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use super::reading::NodeGrids;
-use super::Layout;
+use super::tip::TipChoice;
+use super::{Layout, ReferenceAxis};
 
 fn default_subcase() -> u32 {
     1
@@ -88,6 +92,16 @@ pub struct MemberRecipe {
     /// How the nodes read the structure: "auto" (default), "sections" or "slice".
     #[serde(default)]
     pub interpolation: Interpolation,
+    /// The member's up: its e3 before it is made normal to the axis (default basic Z; basic
+    /// -X for an axis along Z).
+    #[serde(default)]
+    pub up: Option<[f64; 3]>,
+    /// How the tip loads enter the structure (see [`super::tip`]).
+    #[serde(default)]
+    pub tip: TipChoice,
+    /// Load the tip at this grid instead, all six components (a tip node of the deck's own).
+    #[serde(default)]
+    pub tip_grid: Option<u32>,
     /// With `rbe3`: what each node reads, from its RBE3 (set when the recipe is prepared).
     #[serde(skip)]
     pub deck_axis: Option<NodeGrids>,
@@ -121,6 +135,9 @@ impl Default for MemberRecipe {
             tip_moment: None,
             shear: true,
             interpolation: Interpolation::Auto,
+            up: None,
+            tip: TipChoice::Auto,
+            tip_grid: None,
             deck_axis: None,
         }
     }
@@ -210,6 +227,17 @@ fn six() -> usize {
 }
 
 impl MemberRecipe {
+    /// The member's axis from `start` to `end` with nodes where `layout` puts them, in the
+    /// member's own frame (its `up`).
+    pub fn axis(&self, layout: &Layout) -> Result<ReferenceAxis, String> {
+        ReferenceAxis::oriented(
+            self.start.into(),
+            self.end.into(),
+            layout,
+            self.up.map(Into::into),
+        )
+    }
+
     /// The member's node layouts, one per node set: its counts or its station lists.
     pub fn layouts(&self) -> Vec<Layout> {
         if self.stations.is_empty() {
@@ -293,6 +321,11 @@ impl Recipe {
         for m in &r.members {
             let named = |e: &str| format!("{}: member {}: {e}", path.display(), m.name);
             let given = |p: &[f64; 3]| p.iter().all(|v| !v.is_nan());
+            if m.tip_grid.is_some() && m.tip != TipChoice::Auto {
+                return Err(named(
+                    "`tip_grid` names the tip itself: give no `tip` with it",
+                ));
+            }
             if m.rbe3.is_some() {
                 if !m.nodes.is_empty() || !m.stations.is_empty() {
                     return Err(named("with `rbe3` the RBE3s' reference grids are the nodes: give no `nodes` or `stations`"));

@@ -8,8 +8,9 @@ use super::ReferenceAxis;
 use crate::bdf::Deck;
 
 /// Calls `f(eid, pid, grids)` for every element that carries structure: shells, shear
-/// panels, bars, beams and rods (a CBAR or CBEAM without PID takes its EID, as NASTRAN does;
-/// a CONROD has no property and reports 0).
+/// panels, bars, beams, rods and bushes (a CBAR or CBEAM without PID takes its EID, as
+/// NASTRAN does; a CONROD has no property and reports 0; a grounded CBUSH reports its one
+/// grid).
 pub fn for_each_element(deck: &Deck, mut f: impl FnMut(u32, u32, &[u32])) {
     for e in &deck.cquad4.items {
         f(e.eid, e.pid, &e.nodes);
@@ -31,6 +32,12 @@ pub fn for_each_element(deck: &Deck, mut f: impl FnMut(u32, u32, &[u32])) {
     }
     for e in &deck.conrod.items {
         f(e.eid, 0, &e.nodes);
+    }
+    for e in &deck.cbush.items {
+        match e.gb {
+            Some(gb) => f(e.eid, e.pid, &[e.ga, gb]),
+            None => f(e.eid, e.pid, &[e.ga]),
+        }
     }
 }
 

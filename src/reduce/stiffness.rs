@@ -1,5 +1,5 @@
 //! Cross-sectional stiffness from unit tip loads (dissertation eqs. 2.1-2.3, extended with
-//! extension as ../METHOD.md states it): an axial tip force and three tip moments about basic
+//! extension as docs/method.md states it): an axial tip force and three tip moments about basic
 //! X, Y, Z, spread over the tip section as an RBE3 spider; the reference nodes' motion by
 //! RBE3-style interpolation; per element, strains by central differences and internal loads
 //! by statics of the outboard part; K = P E^-1 over (extension, torsion, out-of-plane
@@ -8,7 +8,9 @@
 
 use nalgebra::{Matrix4, Vector3, Vector6};
 
-use super::interpolation::RigidFit;
+use super::interpolation::NodeFit;
+use super::reading::{NodeGrid, NodeGrids};
+use super::tip::Tip;
 use super::ReferenceAxis;
 use crate::bdf::Deck;
 use crate::fem::solve::Assembled;
@@ -30,88 +32,32 @@ pub struct ElementStiffness {
     pub shear: [Option<f64>; 2],
 }
 
-/// The tip section: the grids in the plane normal to the axis at the member's largest
-/// station (within 1e-6 of the length) that carry axial load into the beam. Grids whose shells all lie normal to the axis (a tip rib's
-/// interior, a bulkhead) are left out: loading them would bend the rib plate out of its plane
-/// and spoil the stiffness far along the span (seen on box_beam: EA off by a factor 3 at
-/// 250 mm from the tip with them, within 1% without).
-pub fn tip_grids(deck: &Deck, axis: &ReferenceAxis, owned: &[bool]) -> Vec<usize> {
-    let x = &deck.frames.grid_basic;
-    let carries = axial_grids(deck, axis);
-    let s: Vec<f64> = x.iter().map(|p| axis.station(p)).collect();
-    // The member's own end: its largest station among the grids it owns.
-    let smax = (0..s.len())
-        .filter(|&g| owned[g])
-        .map(|g| s[g])
-        .fold(f64::MIN, f64::max);
-    let tol = 1e-6 * axis.length();
-    // The end plane itself, whichever member owns its grids (at a joint the nearest-axis
-    // rule splits the section between the members), and nothing beyond it: another
-    // member's structure there (a winglet on a wing) is not this member's tip section.
-    (0..s.len())
-        .filter(|&g| (s[g] - smax).abs() <= tol && carries[g])
-        .collect()
-}
-
-/// The grids that carry axial load along `axis`: those of shells not normal to it (skins,
-/// webs, spars) and of bars. A rib's or bulkhead's interior grids are not among them.
-pub fn axial_grids(deck: &Deck, axis: &ReferenceAxis) -> Vec<bool> {
-    let x = &deck.frames.grid_basic;
-    let e1 = axis.e(0);
-    let mut carries = vec![false; x.len()];
-    let mut mark = |nodes: &[u32]| {
-        let g: Vec<usize> = nodes.iter().filter_map(|&n| deck.grid_index(n)).collect();
-        if g.len() < 3 {
-            return;
-        }
-        let n = (x[g[1]] - x[g[0]]).cross(&(x[g[g.len() - 1]] - x[g[0]]));
-        if n.norm() > 0.0 && (n.normalize().dot(&e1)).abs() < 0.9 {
-            for k in g {
-                carries[k] = true;
-            }
-        }
-    };
-    for e in &deck.cquad4.items {
-        mark(&e.nodes);
-    }
-    for e in &deck.ctria3.items {
-        mark(&e.nodes);
-    }
-    for e in &deck.cbar.items {
-        for n in [e.ga, e.gb] {
-            if let Some(g) = deck.grid_index(n) {
-                carries[g] = true;
-            }
-        }
-    }
-    carries
-}
-
 fn to_err(m: String) -> FemError {
     FemError::Model(format!("reduction: {m}"))
 }
 
 /// Each node's interpolation: the grids its motion is fitted to and the fit itself.
-pub type NodeFits = (Vec<Vec<(usize, f64)>>, Vec<RigidFit>);
+pub type NodeFits = (NodeGrids, Vec<NodeFit>);
 
 /// The interpolation at every node of `axis` over the grids and weights it reads (see
 /// [`super::reading`]); shared by the stiffness extraction and the validation of modes.
 pub fn node_fits(
     deck: &Deck,
     axis: &ReferenceAxis,
-    slices: &[Vec<(usize, f64)>],
+    slices: &[NodeGrid],
 ) -> Result<NodeFits, FemError> {
     let x = &deck.frames.grid_basic;
     let fit_grids = slices.to_vec();
-    let fits: Vec<RigidFit> = fit_grids
+    let fits: Vec<NodeFit> = fit_grids
         .iter()
         .zip(&axis.nodes)
         .enumerate()
         .map(|(k, (gs, xr))| {
-            RigidFit::weighted(
+            NodeFit::new(
                 *xr,
                 gs.iter().map(|&(g, _)| x[g]).collect(),
                 gs.iter().map(|&(_, w)| w).collect(),
+                gs.split,
             )
             .map_err(|m| to_err(format!("node {}: {m}", k + 1)))
         })
@@ -124,8 +70,8 @@ pub fn node_fits(
 /// built-up motion at the reference nodes, for the stiffness and for the validation.
 pub fn fitted_motion(
     a: &Assembled,
-    fit_grids: &[Vec<(usize, f64)>],
-    fits: &[RigidFit],
+    fit_grids: &[NodeGrid],
+    fits: &[NodeFit],
     u_g: &[f64],
 ) -> Vec<Vector6<f64>> {
     fit_grids
@@ -146,8 +92,8 @@ pub fn fitted_motion(
 /// The tip cases of a member solved on the built-up model: what every node count's
 /// stiffness extraction reads, so that reducing at several node counts factorises once.
 pub struct TipCases {
-    /// The tip node (where the loads act).
-    pub tip: Vector3<f64>,
+    /// The tip: where the loads act (the axis end) and how they enter the structure.
+    pub tip: Tip,
     /// An axial force and moments about basic X, Y, Z (eq. 2.1), then transverse forces
     /// along the member's e2 and e3, which measure the shear stiffness.
     pub cases: [Vector6<f64>; 6],
@@ -155,21 +101,16 @@ pub struct TipCases {
     pub displacements: Vec<Vec<f64>>,
 }
 
-/// Spreads the six tip cases over the tip section of the grids `owned` (the member's,
-/// after any property selection) and solves them with one factorisation. Depends on the
-/// member's axis only through its ends, not its node count.
+/// Applies the six tip cases through `tip` (see [`super::tip`]) and solves them with one
+/// factorisation. Depends on the member's axis only through its ends and frame, not its
+/// node count.
 pub fn solve_tip_cases(
     deck: &Deck,
     a: &Assembled,
     axis: &ReferenceAxis,
-    owned: &[bool],
+    tip: Tip,
     (force, moment): (Option<f64>, Option<f64>),
 ) -> Result<TipCases, FemError> {
-    let x = &deck.frames.grid_basic;
-    let tip = tip_grids(deck, axis, owned);
-    let xt = *axis.nodes.last().expect("two nodes at least");
-    let tip_fit = RigidFit::new(xt, tip.iter().map(|&g| x[g]).collect())
-        .map_err(|m| to_err(format!("tip section: {m}")))?;
     // Magnitudes: the solve is linear, so they only scale the answers; by default a unit
     // force and a moment of one force times the member's length, which keeps the strains of
     // the cases of one order.
@@ -185,23 +126,13 @@ pub fn solve_tip_cases(
         force(e2),
         force(e3),
     ];
-    let mut loads = Vec::new();
-    for p in &cases {
-        let mut v = vec![0.0; crate::fem::dofs::n_dofs(deck)];
-        for (f, &g) in tip_fit.spread(p).iter().zip(&tip) {
-            let local = a.frames.axes(g).transpose() * f;
-            for c in 0..3 {
-                v[6 * g + c] += local[c];
-            }
-        }
-        loads.push(v);
-    }
+    let loads = cases.iter().map(|p| tip.load_vector(deck, a, p)).collect();
     let displacements = solve_loads(deck, a, loads)?
         .into_iter()
         .map(|s| s.u)
         .collect();
     Ok(TipCases {
-        tip: xt,
+        tip,
         cases,
         displacements,
     })
@@ -215,7 +146,7 @@ pub fn section_stiffness(
     (fit_grids, fits): &NodeFits,
     tips: &TipCases,
 ) -> Result<Vec<ElementStiffness>, FemError> {
-    let (xt, cases) = (tips.tip, tips.cases);
+    let (xt, cases) = (tips.tip.point, tips.cases);
     // Node motions per case, from the grids' basic translations.
     let motion: Vec<Vec<Vector6<f64>>> = tips
         .displacements

@@ -96,21 +96,18 @@ fn exclude(deck: &mut Deck, chosen: &HashSet<u32>) {
     deck.cbeam.retain(|e| keep(e.eid));
     deck.crod.retain(|e| keep(e.eid));
     deck.conrod.retain(|e| keep(e.eid));
+    deck.cbush.retain(|e| keep(e.eid));
     deck.pload4.retain(|p| match p.target {
         Pload4Target::Element { eid, .. } => keep(eid),
         _ => true,
     });
 }
 
-/// Grids that a structural element, a CBUSH, a CONM2, an RBE2 or an RBE3 still references
+/// Grids that a structural element (a CBUSH among them), a CONM2, an RBE2 or an RBE3 still references
 /// (the count reported is of the others; AUTOSPC decides what is free).
 fn touched_grids(deck: &Deck) -> HashSet<u32> {
     let mut t = HashSet::new();
     for_each_element(deck, |_, _, nodes| t.extend(nodes.iter().copied()));
-    for e in &deck.cbush.items {
-        t.insert(e.ga);
-        t.extend(e.gb);
-    }
     for e in &deck.conm2.items {
         t.insert(e.g);
     }

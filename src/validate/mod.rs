@@ -15,7 +15,7 @@ use crate::fem::mass_properties::grid_point_weight;
 use crate::fem::solve::Assembled;
 use crate::fem::statics::solve_loads;
 use crate::fem::FemError;
-use crate::reduce::interpolation::RigidFit;
+use crate::reduce::tip::Tip;
 use fem2beam_converters::beam_model::{BeamModel, Member};
 
 /// One tip-load comparison.
@@ -49,9 +49,9 @@ pub fn tip_cases(member: &Member) -> [(&'static str, Vector6<f64>, usize); 3] {
     ]
 }
 
-/// The built-up model's tip motion under the Table 2.1 loads: the load spread over the
-/// `tip` grids as an RBE3 spider, the motion read back through the same fit, in the tip's
-/// local frame. It depends on the member's ends, not its node count: solve it once.
+/// The built-up model's tip motion under the Table 2.1 loads: the load entering through the
+/// member's `tip` (the reduction's, see [`crate::reduce::tip`]), the motion read back through
+/// it, in the tip's local frame. It depends on the member's ends, not its node count: solve it once.
 pub struct BuiltUpTip {
     pub cases: [(&'static str, Vector6<f64>, usize); 3],
     /// Per case: the tip's (u, theta) in its local frame.
@@ -65,41 +65,23 @@ pub fn built_up_tip(
     deck: &Deck,
     a: &Assembled,
     member: &Member,
-    tip: &[usize],
+    tip: &Tip,
 ) -> Result<BuiltUpTip, FemError> {
     let tip_node = member
         .nodes
         .last()
         .ok_or_else(|| FemError::Model("the member has no nodes".into()))?;
-    let xt = Vector3::from(tip_node.position);
     let frame = nalgebra::Matrix3::from_fn(|i, j| tip_node.frame[i][j]);
-    let fit = RigidFit::new(xt, tip.iter().map(|&g| deck.frames.grid_basic[g]).collect())
-        .map_err(|e| FemError::Model(format!("tip section: {e}")))?;
     let cases = tip_cases(member);
     let loads: Vec<Vec<f64>> = cases
         .iter()
-        .map(|(_, p, _)| {
-            let mut v = vec![0.0; crate::fem::dofs::n_dofs(deck)];
-            for (f, &g) in fit.spread(p).iter().zip(tip) {
-                let local = a.frames.axes(g).transpose() * f;
-                for c in 0..3 {
-                    v[6 * g + c] += local[c];
-                }
-            }
-            v
-        })
+        .map(|(_, p, _)| tip.load_vector(deck, a, p))
         .collect();
     let solved = solve_loads(deck, a, loads)?;
     let motion = solved
         .iter()
         .map(|s| {
-            let u: Vec<Vector3<f64>> = tip
-                .iter()
-                .map(|&g| {
-                    a.frames.axes(g) * Vector3::new(s.u[6 * g], s.u[6 * g + 1], s.u[6 * g + 2])
-                })
-                .collect();
-            let m = fit.motion(&u);
+            let m = tip.motion(deck, a, &s.u);
             to_local(&frame, std::array::from_fn(|k| m[k]))
         })
         .collect();
@@ -190,7 +172,7 @@ pub struct ModePair {
     pub beam_shape: Vec<Vec<[f64; 6]>>,
 }
 
-/// MAC(a, b) = (a . b)^2 / ((a . a)(b . b)) (../METHOD.md).
+/// MAC(a, b) = (a . b)^2 / ((a . a)(b . b)) (docs/method.md).
 pub fn mac(a: &[f64], b: &[f64]) -> f64 {
     let ab: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
     let aa: f64 = a.iter().map(|x| x * x).sum();
