@@ -19,6 +19,7 @@ use fem2beam::reduce::reading::{node_grids, NodeReading};
 use fem2beam::reduce::recipe::Interpolation;
 use fem2beam::reduce::slices::grid_slices;
 use fem2beam::reduce::stiffness::{node_fits, section_stiffness, solve_tip_cases};
+use fem2beam::reduce::tip::{find_tip, TipChoice, TipRequest};
 use fem2beam::reduce::{Layout, ReferenceAxis};
 use nalgebra::{Matrix3, Vector3};
 
@@ -74,7 +75,18 @@ fn thin_walled_check(layout: Layout, interpolation: Interpolation) -> usize {
     let (slices, used) = node_grids(&d, &axis, &reading).unwrap();
     assert_eq!(used, interpolation);
     let owned = vec![true; d.grids.len()];
-    let tips = solve_tip_cases(&d, &a, &axis, &owned, (None, None)).unwrap();
+    let tip = find_tip(
+        &d,
+        &TipRequest {
+            axis: &axis,
+            owned: &owned,
+            selected: &owned,
+            choice: TipChoice::Auto,
+            grid: None,
+        },
+    )
+    .unwrap();
+    let tips = solve_tip_cases(&d, &a, &axis, tip, (None, None)).unwrap();
     let fits = node_fits(&d, &axis, &slices).unwrap();
     let k = section_stiffness(&a, &axis, &fits, &tips).unwrap();
     let (b, h, t1, t2, e) = (200.0f64, 100.0f64, 2.0f64, 3.0f64, 7.0e4f64);
@@ -783,4 +795,30 @@ fn a_polyline_member_reduces_as_its_segments() {
         }
     }
     assert_eq!(checked, 16);
+}
+
+/// A member's `up` sets its e3 (made normal to the axis): a wing spanning along basic Z with
+/// its thickness roughly along Y gets e3 near +Y; an `up` along the axis cannot say which way
+/// is up and is refused, and so is one that is not finite.
+#[test]
+fn up_sets_the_member_frame() {
+    let (start, end) = (Vector3::zeros(), Vector3::new(0.0, 0.0, 13.8));
+    let layout = Layout::Even(3);
+    let axis = ReferenceAxis::oriented(start, end, &layout, Some(Vector3::new(0.3, 2.0, 0.5)))
+        .unwrap();
+    // e3 is up less its part along e1, normalised; e2 = e3 x e1.
+    let e3 = Vector3::new(0.3, 2.0, 0.0).normalize();
+    let expected = [Vector3::z(), e3.cross(&Vector3::z()), e3];
+    for (k, want) in expected.iter().enumerate() {
+        assert!((axis.e(k) - want).norm() < 1e-12, "e{}: {:?}", k + 1, axis.e(k));
+    }
+    // Without up, an axis along Z takes e3 = -X (the fin's default).
+    let fin = ReferenceAxis::new(start, end, &layout).unwrap();
+    assert!((fin.e(2) + Vector3::x()).norm() < 1e-12);
+    let err = ReferenceAxis::oriented(start, end, &layout, Some(Vector3::new(0.0, 0.0, -1.0)))
+        .unwrap_err();
+    assert!(err.contains("runs within 8 degrees of the axis"), "{err}");
+    let err = ReferenceAxis::oriented(start, end, &layout, Some(Vector3::new(f64::NAN, 0.0, 1.0)))
+        .unwrap_err();
+    assert!(err.contains("finite"), "{err}");
 }

@@ -86,6 +86,17 @@ pub fn reduce_into(
                     _ => "slices",
                 }
             );
+            println!("  tip: {}", tip_cases.tip.describe());
+            println!(
+                "  {:>4} {:>10} {:>6} {:>21} {:>9}",
+                "node", "station", "grids", "read from stations", "condition"
+            );
+            for r in &red.readings {
+                println!(
+                    "  {:>4} {:>10.4} {:>6} {:>10.4} {:>10.4} {:>9.1e}",
+                    r.node, r.station, r.grids, r.from, r.to, r.condition
+                );
+            }
             println!(
                 "  {:>10} {:>12} {:>12} {:>12} {:>12} {:>9}",
                 "station", "k11 (EA)", "k22 (GJ)", "k33 (EI out)", "k44 (EI in)", "asym"
@@ -151,6 +162,9 @@ pub fn reduce_into(
             summary.push(
                 json!({ "member": m.name, "nodes": n, "warnings": red.warnings,
                 "interpolation": red.interpolation,
+                "tip": { "loading": tip_cases.tip.kind, "grids": tip_cases.tip.grids,
+                         "note": tip_cases.tip.note, "described": tip_cases.tip.describe() },
+                "readings": red.readings,
                 "stations": red.stiffness.iter().map(|e| e.station).collect::<Vec<_>>(),
                 "stiffness": red.member.elements.iter().map(|e| e.stiffness).collect::<Vec<_>>(),
                 "mass": red.member.inertia.iter().map(|i| i.mass).collect::<Vec<_>>() }),

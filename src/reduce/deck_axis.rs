@@ -101,6 +101,6 @@ pub fn from_rbe3(deck: &Deck, [first, last]: [u32; 2]) -> Result<DeckAxis, Strin
         start,
         end,
         stations,
-        grids: nodes.into_iter().map(|n| n.2).collect(),
+        grids: nodes.into_iter().map(|n| n.2.into()).collect(),
     })
 }

@@ -1,4 +1,4 @@
-//! Inertia per span slice (dissertation Section 2.4.1; ../METHOD.md): mass, centre of
+//! Inertia per span slice (dissertation Section 2.4.1; docs/method.md): mass, centre of
 //! gravity and inertia about it, rotated into the local beam frame, from every mass of the
 //! deck (the solver's lumped mass: elements with density and NSM, CONM1/CONM2 with offsets,
 //! CMASS2; input units, as the grid point weight generator).

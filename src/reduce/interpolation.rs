@@ -1,4 +1,4 @@
-//! RBE3-style interpolation at a reference node (../METHOD.md): the weighted least-squares
+//! RBE3-style interpolation at a reference node (docs/method.md): the weighted least-squares
 //! rigid motion (u_r, theta_r) of grids i with translations u_i,
 //! min sum w_i |u_i - (u_r + theta_r x (x_i - x_r))|^2, a 6x6 system; and its transpose,
 //! which spreads a load at the node over the grids as an RBE3 spider does.
@@ -34,6 +34,11 @@ fn scaled_condition(a: &Matrix6<f64>, x: &[Vector3<f64>], w: &[f64], xr: &Vector
     });
     hi / lo
 }
+
+/// The condition number of a fit (see [`RigidFit::condition`]) above which its rotations are
+/// read from too little: sections of the samples read 4 to 30; five by three grids over a
+/// strip 100 times longer than deep, 7.5e3.
+pub const ILL_CONDITIONED: f64 = 1e4;
 
 /// The interpolation at `xr` over grid positions `x` with weights `w` (translations).
 #[derive(Clone, Debug)]
@@ -104,6 +109,68 @@ impl RigidFit {
             .zip(&self.w)
             .map(|(xi, wi)| s_matrix(&(xi - self.xr)) * q * *wi)
             .collect()
+    }
+}
+
+/// A reference node's fit: one rigid fit over the grids it reads, or, for a node between two
+/// sections, each section's rigid motion at the node interpolated linearly, weights 1 - t and
+/// t. One fit over both sections would take the slope between them for a rotation: on a
+/// thin section (a plate spar, 18 mm deep, between ribs 50 mm apart) that halved the
+/// out-of-plane curvature read between two nodes in one rib bay.
+#[derive(Clone, Debug)]
+pub enum NodeFit {
+    One(RigidFit),
+    Between {
+        split: usize,
+        t: f64,
+        below: RigidFit,
+        above: RigidFit,
+    },
+}
+
+impl NodeFit {
+    /// The fit at `xr` over `x` with weights `w`; with `split`, the grids before it are one
+    /// section (weight 1 - t each), those from it the other (weight t each).
+    pub fn new(
+        xr: Vector3<f64>,
+        x: Vec<Vector3<f64>>,
+        w: Vec<f64>,
+        split: Option<usize>,
+    ) -> Result<NodeFit, String> {
+        match split {
+            Some(k) if k > 0 && k < x.len() => {
+                let t = w[k];
+                let (xa, xb) = (x[..k].to_vec(), x[k..].to_vec());
+                Ok(NodeFit::Between {
+                    split: k,
+                    t,
+                    below: RigidFit::new(xr, xa)?,
+                    above: RigidFit::new(xr, xb)?,
+                })
+            }
+            _ => Ok(NodeFit::One(RigidFit::weighted(xr, x, w)?)),
+        }
+    }
+
+    /// (u_r, theta_r) from the grids' translations (basic), in the order given to [`NodeFit::new`].
+    pub fn motion(&self, u: &[Vector3<f64>]) -> Vector6<f64> {
+        match self {
+            NodeFit::One(f) => f.motion(u),
+            NodeFit::Between {
+                split,
+                t,
+                below,
+                above,
+            } => below.motion(&u[..*split]) * (1.0 - t) + above.motion(&u[*split..]) * *t,
+        }
+    }
+
+    /// The worse of its fits' conditions (see [`RigidFit::condition`]).
+    pub fn condition(&self) -> f64 {
+        match self {
+            NodeFit::One(f) => f.condition(),
+            NodeFit::Between { below, above, .. } => below.condition().max(above.condition()),
+        }
     }
 }
 

@@ -9,6 +9,7 @@ use super::recipe::{Interpolation, MemberRecipe};
 use super::selection::interpolated_grids;
 use super::slices::grid_slices;
 use super::stiffness::{node_fits, section_stiffness, solve_tip_cases, ElementStiffness, TipCases};
+use super::tip::{find_tip, Tip, TipRequest};
 use super::{Layout, ReferenceAxis};
 use crate::bdf::Deck;
 use crate::fem::mass::LumpedMass;
@@ -19,10 +20,7 @@ use fem2beam_converters::beam_model::{
 };
 use fem2beam_converters::Header;
 
-/// The condition number of a node's fit above which the reduction warns (see
-/// [`super::interpolation::RigidFit::condition`]). Sections of the samples read 4 to 30; five by
-/// three grids over a strip 100 times longer than deep, 7.5e3.
-const ILL_CONDITIONED: f64 = 1e4;
+use super::interpolation::{NodeFit, ILL_CONDITIONED};
 
 /// A reduced member with its warnings.
 pub struct ReducedMember {
@@ -30,7 +28,21 @@ pub struct ReducedMember {
     /// How its nodes read the structure (`Sections`, `Slice` or `Rbe3`).
     pub interpolation: Interpolation,
     pub stiffness: Vec<ElementStiffness>,
+    /// What each node read, for the report.
+    pub readings: Vec<NodeRead>,
     pub warnings: Vec<String>,
+}
+
+/// What one reference node read: how many grids (the planes either side, its slice or its
+/// RBE3), the stations they span, and the scaled condition of its fit.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct NodeRead {
+    pub node: u32,
+    pub station: f64,
+    pub grids: usize,
+    pub from: f64,
+    pub to: f64,
+    pub condition: f64,
 }
 
 /// How far from the member's median a measured shear stiffness may lie before it is taken
@@ -84,6 +96,63 @@ fn filled_shear(stiffness: &[ElementStiffness], k: usize, d: usize) -> Option<f6
     }
 }
 
+/// Replaces the shear stiffness of a layout with nodes between sections by the shear
+/// stiffness measured from section to section, interpolated in station. Between sections a
+/// node's motion is interpolated from theirs, and the shear strain, a small difference of the
+/// chord slope and the mean rotation, is then mostly the interpolation's: on a plate spar
+/// with ribs 50 mm apart, nodes 37 mm apart measured GA3 of 2.5e3 to 1.6e4 where the rib bays
+/// measure 1.2e5. GA is a property of the section, measured where the structure can be read.
+/// Leaves the stiffness as it is when the sections cannot be read as nodes.
+fn shear_from_sections(
+    deck: &Deck,
+    a: &Assembled,
+    m: &MemberRecipe,
+    axis: &ReferenceAxis,
+    reading: &NodeReading,
+    tips: &TipCases,
+    stiffness: &mut [ElementStiffness],
+) {
+    let l = axis.length();
+    let Some(mut at) = super::reading::section_stations(deck, axis, &reading.grids) else {
+        return;
+    };
+    at.retain(|&s| s > 1e-6 * l && s < l * (1.0 - 1e-6));
+    at.insert(0, 0.0);
+    at.push(l);
+    let measured = (|| {
+        let bays = m.axis(&Layout::Stations(at)).ok()?;
+        let (grids, _) = node_grids(deck, &bays, reading).ok()?;
+        let fits = node_fits(deck, &bays, &grids).ok()?;
+        section_stiffness(a, &bays, &fits, tips).ok()
+    })();
+    let Some(mut bays) = measured else { return };
+    reject_shear_outliers(&mut bays);
+    for el in stiffness.iter_mut() {
+        for d in 0..2 {
+            let known: Vec<(f64, f64)> = bays
+                .iter()
+                .filter_map(|b| b.shear[d].map(|g| (b.station, g)))
+                .collect();
+            el.shear[d] = interpolate(&known, el.station);
+        }
+    }
+}
+
+/// The piecewise-linear interpolant of `points` (increasing stations) at `s`, held constant
+/// beyond the ends; none without points.
+fn interpolate(points: &[(f64, f64)], s: f64) -> Option<f64> {
+    let (first, last) = (points.first()?, points.last()?);
+    if s <= first.0 {
+        return Some(first.1);
+    }
+    if s >= last.0 {
+        return Some(last.1);
+    }
+    let k = points.partition_point(|p| p.0 <= s);
+    let ((sa, ga), (sb, gb)) = (points[k - 1], points[k]);
+    Some(ga + (s - sa) / (sb - sa) * (gb - ga))
+}
+
 /// What a member's nodes read: its selected grids (see [`interpolated_grids`]) and the
 /// recipe's interpolation. The validation reads the built-up motion through the same.
 pub fn member_reading(
@@ -99,6 +168,24 @@ pub fn member_reading(
     }
 }
 
+/// The member's tip (see [`super::tip`]) as its recipe asks, over the grids it `owned`.
+pub fn member_tip(deck: &Deck, m: &MemberRecipe, owned: &[bool]) -> Result<Tip, FemError> {
+    let named = |e: String| FemError::Model(format!("member {}: tip: {e}", m.name));
+    let axis = m.axis(&Layout::Even(2)).map_err(named)?;
+    let selected = interpolated_grids(deck, m, &axis, owned);
+    find_tip(
+        deck,
+        &TipRequest {
+            axis: &axis,
+            owned,
+            selected: &selected,
+            choice: m.tip,
+            grid: m.tip_grid,
+        },
+    )
+    .map_err(named)
+}
+
 /// The member's six tip cases solved on the built-up model, once for all its node counts.
 pub fn member_tip_cases(
     deck: &Deck,
@@ -106,17 +193,12 @@ pub fn member_tip_cases(
     m: &MemberRecipe,
     owned: &[bool],
 ) -> Result<TipCases, FemError> {
-    let axis = ReferenceAxis::straight(Vector3::from(m.start), Vector3::from(m.end), 2)
+    let axis = m
+        .axis(&Layout::Even(2))
         .map_err(|e| FemError::Model(format!("member {}: {e}", m.name)))?;
-    let magnitudes = (m.tip_force, m.tip_moment);
-    solve_tip_cases(
-        deck,
-        a,
-        &axis,
-        &interpolated_grids(deck, m, &axis, owned),
-        magnitudes,
-    )
-    .map_err(|e| FemError::Model(format!("member {}: {e}", m.name)))
+    let tip = member_tip(deck, m, owned)?;
+    solve_tip_cases(deck, a, &axis, tip, (m.tip_force, m.tip_moment))
+        .map_err(|e| FemError::Model(format!("member {}: {e}", m.name)))
 }
 
 /// Reduces one member with its nodes where `layout` puts them (`n` evenly spaced, or
@@ -134,7 +216,8 @@ pub fn reduce_member(
 ) -> Result<ReducedMember, FemError> {
     let layout = layout.into();
     let n = layout.count();
-    let axis = ReferenceAxis::new(Vector3::from(m.start), Vector3::from(m.end), &layout)
+    let axis = m
+        .axis(&layout)
         .map_err(|e| FemError::Model(format!("member {}: {e}", m.name)))?;
     // Every mass belongs to its slice; the interpolation reads the selected structure as the
     // recipe says (see super::reading).
@@ -183,6 +266,9 @@ pub fn reduce_member(
     }
     let mut stiffness = section_stiffness(a, &axis, &fits, tips)
         .map_err(|e| with_crowding(format!("member {}: {e}", m.name)))?;
+    if slices.iter().any(|s| s.split.is_some()) {
+        shear_from_sections(deck, a, m, &axis, &reading, tips, &mut stiffness);
+    }
     for (k, d, ga, median) in reject_shear_outliers(&mut stiffness) {
         warnings.push(format!(
             "member {}: element {} (station {:.4}): the shear stiffness measured along {} ({ga:.4e}) lies beyond {SHEAR_SPREAD} times the member's median ({median:.4e}); it is set aside and filled from its neighbours",
@@ -203,17 +289,27 @@ pub fn reduce_member(
             station: axis.station(x),
         })
         .collect();
+    warnings.extend(health(&m.name, &stiffness, &fits.1));
+    let readings = fits
+        .0
+        .iter()
+        .zip(&fits.1)
+        .zip(axis.stations())
+        .enumerate()
+        .map(|(k, ((gs, fit), station))| {
+            let at = |g: &(usize, f64)| axis.station(&deck.frames.grid_basic[g.0]);
+            NodeRead {
+                node: k as u32 + 1,
+                station,
+                grids: gs.len(),
+                from: gs.iter().map(at).fold(f64::INFINITY, f64::min),
+                to: gs.iter().map(at).fold(f64::NEG_INFINITY, f64::max),
+                condition: fit.condition(),
+            }
+        })
+        .collect();
     let mut elements = Vec::new();
     for (k, el) in stiffness.iter().enumerate() {
-        let eig = el.k.symmetric_eigen();
-        if eig.eigenvalues.iter().any(|&v| v <= 0.0) {
-            warnings.push(format!(
-                "member {}: element {} (station {:.4}): the stiffness is not positive definite",
-                m.name,
-                k + 1,
-                el.station
-            ));
-        }
         let shear = if m.shear {
             let mut ga = [0.0; 2];
             let mut rigid = false;
@@ -280,8 +376,74 @@ pub fn reduce_member(
             inertia,
         },
         stiffness,
+        readings,
         warnings,
     })
+}
+
+/// The asymmetry |K - K^T| / |K| above which a section's stiffness is not a beam's.
+const ASYMMETRIC: f64 = 0.05;
+/// The ratio between neighbouring elements' EA or GJ above which the reduction warns.
+const JUMP: f64 = 3.0;
+
+/// The checks that stop a bad section from passing silently: a stiffness that is not positive
+/// definite, asymmetric beyond [`ASYMMETRIC`], or whose EA or GJ jumps by more than [`JUMP`]
+/// between neighbours. Each warning names the element and the likely cause: the worse
+/// conditioned of its two nodes' readings when it is ill-conditioned, else what else moves a
+/// section's strains away from a beam's.
+fn health(member: &str, stiffness: &[ElementStiffness], fits: &[NodeFit]) -> Vec<String> {
+    let mut out = Vec::new();
+    let cause = |k: usize| {
+        let (a, b) = (fits[k].condition(), fits[k + 1].condition());
+        let (node, c) = if a >= b { (k + 1, a) } else { (k + 2, b) };
+        if c > ILL_CONDITIONED {
+            format!("node {node} reads its rotations from grids nearly on a line (condition {c:.1e}): put the nodes where ribs stand, or use interpolation = \"slice\"")
+        } else {
+            "likely load introduction or warping restraint (an element within a section depth of the root or the tip, or of a joint), or a shear centre far off the axis".into()
+        }
+    };
+    for (k, el) in stiffness.iter().enumerate() {
+        let at = format!(
+            "member {member}: element {} (station {:.4})",
+            k + 1,
+            el.station
+        );
+        let eig = el.k.symmetric_eigen();
+        if eig.eigenvalues.iter().any(|&v| v <= 0.0) {
+            let low = eig
+                .eigenvalues
+                .iter()
+                .copied()
+                .fold(f64::INFINITY, f64::min);
+            out.push(format!(
+                "{at}: the stiffness is not positive definite (smallest eigenvalue {low:.3e}; EA {:.3e}, GJ {:.3e}): {}",
+                el.k[(0, 0)],
+                el.k[(1, 1)],
+                cause(k)
+            ));
+        }
+        if el.asymmetry > ASYMMETRIC {
+            out.push(format!(
+                "{at}: the stiffness is {:.0}% asymmetric (|K - K^T| / |K|; a beam section's is symmetric): {}",
+                100.0 * el.asymmetry,
+                cause(k)
+            ));
+        }
+        if let Some(prev) = k.checked_sub(1).map(|j| &stiffness[j]) {
+            for (i, name) in [(0, "EA"), (1, "GJ")] {
+                let (a, b) = (prev.k[(i, i)], el.k[(i, i)]);
+                let ratio = a.max(b) / a.min(b);
+                if a > 0.0 && b > 0.0 && ratio > JUMP {
+                    out.push(format!(
+                        "{at}: {name} {b:.3e} against {a:.3e} on element {} before it ({ratio:.1}x; a built-up wing's section changes smoothly): {}",
+                        k,
+                        cause(k)
+                    ));
+                }
+            }
+        }
+    }
+    out
 }
 
 /// Joins reduced members into one beam model. Node ids run on through the members (each

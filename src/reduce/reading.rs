@@ -15,8 +15,31 @@ use super::slices::fit_slices;
 use super::ReferenceAxis;
 use crate::bdf::Deck;
 
-/// Per node, the grids it reads (deck indices) with their weights.
-pub type NodeGrids = Vec<Vec<(usize, f64)>>;
+/// What one node reads: grids (deck indices) with their weights. For a node between two
+/// sections, `split` is where the second section's grids begin: the node's motion is then
+/// the two sections' fits interpolated (see [`super::interpolation::NodeFit`]), not one fit
+/// over both, which would read the slope between the sections as a rotation.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct NodeGrid {
+    pub grids: Vec<(usize, f64)>,
+    pub split: Option<usize>,
+}
+
+impl From<Vec<(usize, f64)>> for NodeGrid {
+    fn from(grids: Vec<(usize, f64)>) -> NodeGrid {
+        NodeGrid { grids, split: None }
+    }
+}
+
+impl std::ops::Deref for NodeGrid {
+    type Target = Vec<(usize, f64)>;
+    fn deref(&self) -> &Self::Target {
+        &self.grids
+    }
+}
+
+/// Per node, what it reads.
+pub type NodeGrids = Vec<NodeGrid>;
 
 /// The grids a member's nodes read and how.
 #[derive(Clone, Debug, PartialEq)]
@@ -79,6 +102,14 @@ pub fn crowded(deck: &Deck, axis: &ReferenceAxis) -> Option<f64> {
     element_width(deck, axis).filter(|w| closest_spacing(axis) < w * (1.0 - 1e-9))
 }
 
+/// The stations of the sections the member's selected structure is built of along `axis`
+/// (see [`Sections::find`]), or none.
+pub fn section_stations(deck: &Deck, axis: &ReferenceAxis, grids: &[bool]) -> Option<Vec<f64>> {
+    element_width(deck, axis)
+        .and_then(|w| Sections::find(deck, axis, grids, w))
+        .map(|s| s.stations())
+}
+
 /// For each node of `axis`, the grids it reads with their weights, and which interpolation
 /// that is (`Sections`, `Slice` or `Rbe3`, never `Auto`). A member on the deck's RBE3 axis
 /// reads its RBE3s; else `Auto` takes the sections when the mesh has them, else the slices,
@@ -90,7 +121,13 @@ pub fn node_grids(
 ) -> Result<(NodeGrids, Interpolation), String> {
     let sections =
         || element_width(deck, axis).and_then(|w| Sections::find(deck, axis, &reading.grids, w));
-    let slices = || (fit_slices(deck, axis, &reading.grids), Interpolation::Slice);
+    let slices = || {
+        let s = fit_slices(deck, axis, &reading.grids);
+        (
+            s.into_iter().map(NodeGrid::from).collect(),
+            Interpolation::Slice,
+        )
+    };
     if let Some(own) = &reading.rbe3 {
         if own.len() != axis.nodes.len() {
             return Err(format!(

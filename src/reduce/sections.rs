@@ -1,7 +1,8 @@
 //! Sections normal to the axis: the runs of grids that stand at one station, as a mesh built
 //! section by section has them (skins and webs meshed between ribs, spanwise rows of grids).
-//! A node between two sections reads both, weighted by linear interpolation to the node,
-//! which reproduces a motion varying linearly along the axis exactly there.
+//! A node between two sections reads both: each section's rigid motion at the node,
+//! interpolated linearly to it, so that a rotation varying linearly along the axis is
+//! reproduced exactly there.
 //!
 //! Reading the sections either side of each node, rather than every grid of its slice, keeps
 //! the reading of a node free of where the slice boundaries fall against the mesh. Measured
@@ -12,7 +13,8 @@
 //! FEM2Stick lets its crowded RBE3s reach into neighbouring regions instead (Section 2.3.2),
 //! and so do the sections.
 
-use super::interpolation::RigidFit;
+use super::interpolation::{RigidFit, ILL_CONDITIONED};
+use super::reading::{NodeGrid, NodeGrids};
 use super::ReferenceAxis;
 use crate::bdf::Deck;
 
@@ -23,7 +25,9 @@ impl Sections {
     /// The sections among the `selected` grids: runs of grids whose stations each lie within
     /// a tenth of the elements' `width` of the last (a section's coordinates agree only to the
     /// deck's printed digits), each standing at the mean of its stations, and each fixing a
-    /// rigid motion (a few stray grids of another member's structure make no section). None
+    /// rigid motion well (a few stray grids of another member's structure make no section, nor
+    /// does a cut through a plate spar and its edge members between two ribs, whose grids lie
+    /// nearly on a line: its rotation about that line would be read from noise). None
     /// when under 90% of the grids fall in sections a tenth of the width deep: the mesh is not
     /// built of sections normal to this axis (a wing meshed streamwise, read along a swept
     /// axis).
@@ -64,19 +68,33 @@ impl Sections {
             })
             .filter(|(u, gs)| {
                 let at = axis.start + axis.e(0) * *u;
-                RigidFit::new(at, gs.iter().map(|&g| x[g]).collect()).is_ok()
+                RigidFit::new(at, gs.iter().map(|&g| x[g]).collect())
+                    .is_ok_and(|f| f.condition() <= ILL_CONDITIONED)
             })
             .collect();
         (sections.len() >= 2).then_some(Sections(sections))
     }
 
+    /// The sections' stations, increasing.
+    pub fn stations(&self) -> Vec<f64> {
+        self.0.iter().map(|(u, _)| *u).collect()
+    }
+
     /// For each node, the grids it reads: the one section it stands on (within 1e-6 of the
     /// length), else the two bracketing it with weights 1 - t and t, t its fraction of the way
-    /// from the one to the other; beyond the first or last section, that section.
-    pub fn bracketing(&self, axis: &ReferenceAxis) -> Vec<Vec<(usize, f64)>> {
+    /// from the one to the other (split where the second begins); beyond the first or last
+    /// section, that section.
+    pub fn bracketing(&self, axis: &ReferenceAxis) -> NodeGrids {
         let tol = 1e-6 * axis.length();
         let planes = &self.0;
-        let whole = |i: usize| planes[i].1.iter().map(|&g| (g, 1.0)).collect();
+        let whole = |i: usize| -> NodeGrid {
+            planes[i]
+                .1
+                .iter()
+                .map(|&g| (g, 1.0))
+                .collect::<Vec<_>>()
+                .into()
+        };
         axis.stations()
             .iter()
             .map(|&s| {
@@ -88,11 +106,14 @@ impl Sections {
                 } else {
                     let ((ub, below), (ua, above)) = (&planes[p - 1], &planes[p]);
                     let t = (s - ub) / (ua - ub);
-                    below
-                        .iter()
-                        .map(|&g| (g, 1.0 - t))
-                        .chain(above.iter().map(|&g| (g, t)))
-                        .collect()
+                    NodeGrid {
+                        grids: below
+                            .iter()
+                            .map(|&g| (g, 1.0 - t))
+                            .chain(above.iter().map(|&g| (g, t)))
+                            .collect(),
+                        split: Some(below.len()),
+                    }
                 }
             })
             .collect()
