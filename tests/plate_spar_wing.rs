@@ -79,7 +79,8 @@ fn hand_section() -> (f64, f64) {
     let rod = std::f64::consts::PI * 1.5f64.powi(2);
     let rod_i = std::f64::consts::PI * 1.5f64.powi(4) / 4.0;
     let ea = e * (60.0 * 2.25 + 2.0 * rod);
-    let ei = e * (2.25 * 60.0f64.powi(3) / 12.0 + rod * (44.0f64.powi(2) + 56.0f64.powi(2)) + 2.0 * rod_i);
+    let ei = e
+        * (2.25 * 60.0f64.powi(3) / 12.0 + rod * (44.0f64.powi(2) + 56.0f64.powi(2)) + 2.0 * rod_i);
     (ea, ei)
 }
 
@@ -91,8 +92,16 @@ fn the_decks_rbe3_axis_reduces_through_its_rigid_tip() {
     // Away from the root and the tip (St Venant: a section depth or so), within 1% of the
     // hand values; measured +0.1% and +0.0%.
     for el in &k[2..9] {
-        assert!((el[0][0] / ea - 1.0).abs() < 0.01, "EA {} against {ea}", el[0][0]);
-        assert!((el[3][3] / ei - 1.0).abs() < 0.01, "EI {} against {ei}", el[3][3]);
+        assert!(
+            (el[0][0] / ea - 1.0).abs() < 0.01,
+            "EA {} against {ea}",
+            el[0][0]
+        );
+        assert!(
+            (el[3][3] / ei - 1.0).abs() < 0.01,
+            "EI {} against {ei}",
+            el[3][3]
+        );
     }
 }
 
@@ -120,7 +129,11 @@ fn evenly_spaced_nodes_between_the_ribs_read_the_ribs() {
     for el in &even[2..13] {
         assert!((el[0][0] / ea - 1.0).abs() < 0.01, "EA {}", el[0][0]);
         assert!((el[3][3] / ei - 1.0).abs() < 0.01, "EI in {}", el[3][3]);
-        assert!((el[2][2] / ei_out - 1.0).abs() < 0.02, "EI out {}", el[2][2]);
+        assert!(
+            (el[2][2] / ei_out - 1.0).abs() < 0.02,
+            "EI out {}",
+            el[2][2]
+        );
     }
 }
 

@@ -804,13 +804,18 @@ fn a_polyline_member_reduces_as_its_segments() {
 fn up_sets_the_member_frame() {
     let (start, end) = (Vector3::zeros(), Vector3::new(0.0, 0.0, 13.8));
     let layout = Layout::Even(3);
-    let axis = ReferenceAxis::oriented(start, end, &layout, Some(Vector3::new(0.3, 2.0, 0.5)))
-        .unwrap();
+    let axis =
+        ReferenceAxis::oriented(start, end, &layout, Some(Vector3::new(0.3, 2.0, 0.5))).unwrap();
     // e3 is up less its part along e1, normalised; e2 = e3 x e1.
     let e3 = Vector3::new(0.3, 2.0, 0.0).normalize();
     let expected = [Vector3::z(), e3.cross(&Vector3::z()), e3];
     for (k, want) in expected.iter().enumerate() {
-        assert!((axis.e(k) - want).norm() < 1e-12, "e{}: {:?}", k + 1, axis.e(k));
+        assert!(
+            (axis.e(k) - want).norm() < 1e-12,
+            "e{}: {:?}",
+            k + 1,
+            axis.e(k)
+        );
     }
     // Without up, an axis along Z takes e3 = -X (the fin's default).
     let fin = ReferenceAxis::new(start, end, &layout).unwrap();

@@ -112,40 +112,85 @@ impl RigidFit {
     }
 }
 
+/// Whether two sections (the grids before and from `split`) are too thin across for one fit
+/// over both to read a node's rotation between them. The rotation about a section's thinnest
+/// direction is fixed by the grids' spread across it (the smaller in-section second moment of
+/// their offsets c normal to the axis) and by their spread along the axis; one fit over both
+/// sections reads the chord slope between them where the second outweighs the first. The
+/// spread along the axis is taken at its largest, a node midway (h / 2 each side, h the
+/// sections' spacing), so that the choice belongs to the pair of sections, not to where the
+/// node stands in between. Thin: sum w c_min^2 < 0.1 sum w (h / 2)^2. Measured: the
+/// plate-spar sample's rib bays 0.042 to 0.046 (a 2.25 mm plate with ribs 18 mm deep, 50 mm
+/// apart), swept_wing's box 0.25 to 1.2 (60 to 120 mm deep, sections 100 mm apart).
+fn thin(xr: &Vector3<f64>, x: &[Vector3<f64>], w: &[f64], split: usize, e1: &Vector3<f64>) -> bool {
+    let station =
+        |xs: &[Vector3<f64>]| xs.iter().map(|xi| (xi - xr).dot(e1)).sum::<f64>() / xs.len() as f64;
+    let h = station(&x[split..]) - station(&x[..split]);
+    let mut across = Matrix3::zeros();
+    let mut weight = 0.0;
+    for (xi, wi) in x.iter().zip(w) {
+        let d = xi - xr;
+        let c = d - e1 * d.dot(e1);
+        across += c * c.transpose() * *wi;
+        weight += wi;
+    }
+    let mut eig: Vec<f64> = across.symmetric_eigenvalues().iter().copied().collect();
+    eig.sort_by(f64::total_cmp);
+    // The smallest is along the axis (zero); the next, the thinnest direction in the section.
+    let ratio = eig[1] / (weight * 0.25 * h * h);
+    ratio < 0.1
+}
+
 /// A reference node's fit: one rigid fit over the grids it reads, or, for a node between two
-/// sections, each section's rigid motion at the node interpolated linearly, weights 1 - t and
-/// t. One fit over both sections would take the slope between them for a rotation: on a
-/// thin section (a plate spar, 18 mm deep, between ribs 50 mm apart) that halved the
-/// out-of-plane curvature read between two nodes in one rib bay.
+/// thin sections (see [`thin`]), the two sections' fits interpolated linearly, weights 1 - t
+/// and t. One fit over both thin sections takes the chord slope between them for a rotation:
+/// on a plate spar 18 mm deep between ribs 50 mm apart, it read the out-of-plane curvature
+/// between two nodes in one rib bay 12 times too small. On a deep section, one fit over both
+/// reads the rotation from the sections' own spread and is the less noisy reading.
+///
+/// The rotation is the linear interpolation of the sections' rotations. The translation is
+/// each section's own, moved toward the node by half its rotation times the distance along
+/// the axis, then interpolated: with d_a, d_b the node's offsets along the axis from the
+/// sections, u = (1 - t) (u_a + theta_a x d_a / 2) + t (u_b + theta_b x d_b / 2). Linear
+/// interpolation of the sections' translations errs by +kappa h^2 t (1 - t) / 2 under a
+/// constant curvature kappa (h the sections' spacing) and moving each fully to the node by
+/// its rotation by the same with the other sign; the mean of the two is exact for it.
 #[derive(Clone, Debug)]
 pub enum NodeFit {
     One(RigidFit),
     Between {
         split: usize,
         t: f64,
-        below: RigidFit,
-        above: RigidFit,
+        below: (RigidFit, Vector3<f64>),
+        above: (RigidFit, Vector3<f64>),
     },
 }
 
 impl NodeFit {
     /// The fit at `xr` over `x` with weights `w`; with `split`, the grids before it are one
-    /// section (weight 1 - t each), those from it the other (weight t each).
+    /// section (weight 1 - t each), those from it the other (weight t each), `e1` the axis.
     pub fn new(
         xr: Vector3<f64>,
         x: Vec<Vector3<f64>>,
         w: Vec<f64>,
         split: Option<usize>,
+        e1: Vector3<f64>,
     ) -> Result<NodeFit, String> {
         match split {
-            Some(k) if k > 0 && k < x.len() => {
+            Some(k) if k > 0 && k < x.len() && thin(&xr, &x, &w, k, &e1) => {
                 let t = w[k];
+                // The node's offset along the axis from a section's mean station.
+                let offset = |xs: &[Vector3<f64>]| {
+                    let c = xs.iter().sum::<Vector3<f64>>() / xs.len() as f64;
+                    e1 * (xr - c).dot(&e1)
+                };
+                let (da, db) = (offset(&x[..k]), offset(&x[k..]));
                 let (xa, xb) = (x[..k].to_vec(), x[k..].to_vec());
                 Ok(NodeFit::Between {
                     split: k,
                     t,
-                    below: RigidFit::new(xr, xa)?,
-                    above: RigidFit::new(xr, xb)?,
+                    below: (RigidFit::new(xr, xa)?, da),
+                    above: (RigidFit::new(xr, xb)?, db),
                 })
             }
             _ => Ok(NodeFit::One(RigidFit::weighted(xr, x, w)?)),
@@ -161,7 +206,24 @@ impl NodeFit {
                 t,
                 below,
                 above,
-            } => below.motion(&u[..*split]) * (1.0 - t) + above.motion(&u[*split..]) * *t,
+            } => {
+                // Each fit gives its section's rigid motion at the node; back off half of the
+                // rotation's share of the way there.
+                let part = |(fit, d): &(RigidFit, Vector3<f64>), u: &[Vector3<f64>]| {
+                    let m = fit.motion(u);
+                    let th: Vector3<f64> = m.fixed_rows::<3>(3).into_owned();
+                    let back = th.cross(d) * 0.5;
+                    Vector6::new(
+                        m[0] - back.x,
+                        m[1] - back.y,
+                        m[2] - back.z,
+                        m[3],
+                        m[4],
+                        m[5],
+                    )
+                };
+                part(below, &u[..*split]) * (1.0 - t) + part(above, &u[*split..]) * *t
+            }
         }
     }
 
@@ -169,7 +231,7 @@ impl NodeFit {
     pub fn condition(&self) -> f64 {
         match self {
             NodeFit::One(f) => f.condition(),
-            NodeFit::Between { below, above, .. } => below.condition().max(above.condition()),
+            NodeFit::Between { below, above, .. } => below.0.condition().max(above.0.condition()),
         }
     }
 }

@@ -96,13 +96,18 @@ fn filled_shear(stiffness: &[ElementStiffness], k: usize, d: usize) -> Option<f6
     }
 }
 
-/// Replaces the shear stiffness of a layout with nodes between sections by the shear
-/// stiffness measured from section to section, interpolated in station. Between sections a
-/// node's motion is interpolated from theirs, and the shear strain, a small difference of the
-/// chord slope and the mean rotation, is then mostly the interpolation's: on a plate spar
-/// with ribs 50 mm apart, nodes 37 mm apart measured GA3 of 2.5e3 to 1.6e4 where the rib bays
-/// measure 1.2e5. GA is a property of the section, measured where the structure can be read.
-/// Leaves the stiffness as it is when the sections cannot be read as nodes.
+/// Where nodes stand between sections and the sections are too close for their
+/// interpolation to leave the shear strain readable, replaces each direction's shear
+/// stiffness by the one measured from section to section, interpolated in station. A node's
+/// translation between two sections is exact for a constant curvature and errs by about
+/// kappa' h^3 under a linearly varying moment (h the sections' spacing), so the chord slope
+/// errs by about kappa' h^2 = V h^2 / EI, against the shear strain V / GA: the interpolation
+/// swamps the shear where h^2 GA / EI > 1 (measured on the bays). On the plate-spar sample
+/// (h = 50 mm, h^2 GA3 / EI = 60) nodes 37 mm apart measured GA3 of 2.5e3 to 1.6e4 where the
+/// rib bays measure 1.2e5; on swept_wing's box (h = 100 mm, under 1) the elements' own
+/// measurement is the better one. GA is a property of the section: where the elements
+/// cannot read it, the bays can. Leaves the stiffness as it is when the sections cannot be
+/// read as nodes.
 fn shear_from_sections(
     deck: &Deck,
     a: &Assembled,
@@ -111,10 +116,10 @@ fn shear_from_sections(
     reading: &NodeReading,
     tips: &TipCases,
     stiffness: &mut [ElementStiffness],
-) {
+) -> Vec<usize> {
     let l = axis.length();
     let Some(mut at) = super::reading::section_stations(deck, axis, &reading.grids) else {
-        return;
+        return Vec::new();
     };
     at.retain(|&s| s > 1e-6 * l && s < l * (1.0 - 1e-6));
     at.insert(0, 0.0);
@@ -125,17 +130,35 @@ fn shear_from_sections(
         let fits = node_fits(deck, &bays, &grids).ok()?;
         section_stiffness(a, &bays, &fits, tips).ok()
     })();
-    let Some(mut bays) = measured else { return };
+    let Some(mut bays) = measured else {
+        return Vec::new();
+    };
     reject_shear_outliers(&mut bays);
-    for el in stiffness.iter_mut() {
-        for d in 0..2 {
-            let known: Vec<(f64, f64)> = bays
-                .iter()
-                .filter_map(|b| b.shear[d].map(|g| (b.station, g)))
-                .collect();
-            el.shear[d] = interpolate(&known, el.station);
+    let median = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v.get(v.len() / 2).copied()
+    };
+    let mut replaced = Vec::new();
+    // GA along e2 goes with in-plane bending (k44), along e3 with out-of-plane (k33).
+    for (d, bending) in [(0, 3), (1, 2)] {
+        let known: Vec<(f64, f64)> = bays
+            .iter()
+            .filter_map(|b| b.shear[d].map(|g| (b.station, g)))
+            .collect();
+        let ratio = (|| {
+            let ga = median(known.iter().map(|k| k.1).collect())?;
+            let ei = median(bays.iter().map(|b| b.k[(bending, bending)]).collect())?;
+            let h = median(bays.iter().map(|b| b.length).collect())?;
+            Some(h * h * ga / ei)
+        })();
+        if ratio.is_some_and(|r| r > 1.0) {
+            for el in stiffness.iter_mut() {
+                el.shear[d] = interpolate(&known, el.station);
+            }
+            replaced.push(d);
         }
     }
+    replaced
 }
 
 /// The piecewise-linear interpolant of `points` (increasing stations) at `s`, held constant
@@ -197,8 +220,21 @@ pub fn member_tip_cases(
         .axis(&Layout::Even(2))
         .map_err(|e| FemError::Model(format!("member {}: {e}", m.name)))?;
     let tip = member_tip(deck, m, owned)?;
-    solve_tip_cases(deck, a, &axis, tip, (m.tip_force, m.tip_moment))
-        .map_err(|e| FemError::Model(format!("member {}: {e}", m.name)))
+    solve_tip_cases(deck, a, &axis, tip, (m.tip_force, m.tip_moment)).map_err(|e| {
+        let e = e.to_string();
+        // A model flying free (a half model on symmetry SPCs and SUPORT, say) has nothing to
+        // hold it against the tip loads: SUPORT marks the rigid-body reference for NASTRAN's
+        // free-body solutions and constrains nothing.
+        let hint = if e.contains("mechanism") && !deck.suport.items.is_empty() {
+            format!(
+                "; the deck's SUPORT/SUPORT1 (grid {}) is not a constraint: the tip cases are solved with the SPCs of the recipe's subcase, so hold the member's root there (an SPC1 on the root's grids in that subcase's SPC set, given in the recipe's `bulk`)",
+                deck.suport.items[0].entries.first().map_or(0, |e| e.0)
+            )
+        } else {
+            String::new()
+        };
+        FemError::Model(format!("member {}: {e}{hint}", m.name))
+    })
 }
 
 /// Reduces one member with its nodes where `layout` puts them (`n` evenly spaced, or
@@ -267,7 +303,13 @@ pub fn reduce_member(
     let mut stiffness = section_stiffness(a, &axis, &fits, tips)
         .map_err(|e| with_crowding(format!("member {}: {e}", m.name)))?;
     if slices.iter().any(|s| s.split.is_some()) {
-        shear_from_sections(deck, a, m, &axis, &reading, tips, &mut stiffness);
+        for d in shear_from_sections(deck, a, m, &axis, &reading, tips, &mut stiffness) {
+            warnings.push(format!(
+                "member {}: nodes stand between sections too close for the shear strain along {} to be read between them; each element takes the shear stiffness measured from section to section there",
+                m.name,
+                ["e2", "e3"][d]
+            ));
+        }
     }
     for (k, d, ga, median) in reject_shear_outliers(&mut stiffness) {
         warnings.push(format!(
