@@ -72,13 +72,19 @@ pub enum Constraint {
     ClampedRelative { node: u32, to: u32 },
     /// `node` and `to` share their translations and rotate freely of each other.
     PinnedRelative { node: u32, to: u32 },
+    /// `node` held by a grounded spring: force and moment = -stiffness (u, theta), basic
+    /// components, translations then rotations (a built-up root that is not rigid; format
+    /// 0.3).
+    Spring { node: u32, stiffness: [[f64; 6]; 6] },
 }
 
 impl Constraint {
     /// The node held, the node it is tied to (none for an absolute constraint), and how many
-    /// leading components (translations first, then rotations) are tied.
+    /// leading components (translations first, then rotations) are tied (none for a spring,
+    /// which ties nothing and stiffens its node).
     pub fn parts(&self) -> (u32, Option<u32>, usize) {
         match *self {
+            Constraint::Spring { node, .. } => (node, None, 0),
             Constraint::Clamped { node } => (node, None, 6),
             Constraint::Pinned { node } => (node, None, 3),
             Constraint::ClampedRelative { node, to } => (node, Some(to), 6),

@@ -70,5 +70,19 @@ pub fn check_model(model: &BeamModel) -> Result<(), String> {
             }
         }
     }
+    for c in &model.constraints {
+        if let fem2beam_converters::beam_model::Constraint::Spring { node, stiffness } = c {
+            let k = nalgebra::Matrix6::from_fn(|r, c| stiffness[r][c]);
+            let scale = k.amax();
+            if !finite(&stiffness.concat())
+                || (0..6).any(|i| k[(i, i)] < 0.0)
+                || (k - k.transpose()).amax() > 1e-9 * scale
+            {
+                return Err(format!(
+                    "spring at node {node}: the stiffness must be finite and symmetric with no negative diagonal term"
+                ));
+            }
+        }
+    }
     Ok(())
 }

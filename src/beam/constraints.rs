@@ -24,6 +24,7 @@ pub struct ConstraintRows {
 /// A readable name for a constraint, as in error messages.
 pub fn describe(c: &Constraint) -> String {
     match c.parts() {
+        (n, None, 0) => format!("spring at node {n}"),
         (n, None, 6) => format!("clamped node {n}"),
         (n, None, _) => format!("pinned node {n}"),
         (n, Some(t), 6) => format!("clamped node {n} to node {t}"),

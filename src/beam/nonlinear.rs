@@ -275,6 +275,7 @@ pub fn tangent_stiffness(
     asm: &super::statics::BeamAssembly,
     d: &Deformed,
 ) -> Result<DMatrix<f64>, String> {
+    refuse_springs(model)?;
     if d.ids != asm.ids {
         return Err("the deformed state is not of this model".into());
     }
@@ -300,8 +301,25 @@ pub fn tangent_stiffness(
     Ok((&kt + kt.transpose()) * 0.5)
 }
 
+/// The co-rotational solution has no spring supports yet: a grounded spring on rotations
+/// needs a rotation measure that the large-rotation update keeps consistent.
+fn refuse_springs(model: &BeamModel) -> Result<(), String> {
+    match model
+        .constraints
+        .iter()
+        .find(|c| matches!(c, fem2beam_converters::beam_model::Constraint::Spring { .. }))
+    {
+        Some(c) => Err(format!(
+            "nonlinear statics does not take spring supports yet ({}): clamp the root for a nonlinear solution",
+            super::constraints::describe(c)
+        )),
+        None => Ok(()),
+    }
+}
+
 /// Solves for the deformed shape under `loads` at full magnitude.
 pub fn solve(model: &BeamModel, loads: &[NodalLoad], opts: &Options) -> Result<Deformed, String> {
+    refuse_springs(model)?;
     let asm = assemble(model)?;
     let n = asm.ids.len();
     let (x0, elements) = corotational(model, &asm)?;

@@ -9,11 +9,11 @@
 
 use std::collections::HashMap;
 
-use nalgebra::{DMatrix, DVector, Matrix3, Matrix4};
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Matrix6};
 
 use super::constraints::{constraint_rows, describe, null_space, ConstraintRows, COMPONENT};
 use super::element::flexibility_stiffness;
-use fem2beam_converters::beam_model::BeamModel;
+use fem2beam_converters::beam_model::{BeamModel, Constraint};
 
 /// The assembled beam model: node ids (each once, in order of first appearance; members
 /// that share a node id are joined there), stiffness (six basic components per node in the
@@ -113,6 +113,14 @@ pub fn assemble(model: &BeamModel) -> Result<BeamAssembly, String> {
                     v += ke.view((6 * p, 6 * q), (6, 6));
                 }
             }
+        }
+    }
+    // Spring supports stiffen their node (basic components, as the assembly's).
+    for c in &model.constraints {
+        if let Constraint::Spring { node, stiffness } = c {
+            let i = index(*node).map_err(|e| format!("spring at node {node}: {e}"))?;
+            let mut v = k.view_mut((6 * i, 6 * i), (6, 6));
+            v += Matrix6::from_fn(|r, c| stiffness[r][c]);
         }
     }
     // Finite numbers can still overflow in the products (a stiffness of 1e308 over a short
@@ -243,6 +251,14 @@ pub fn solve(model: &BeamModel, loads: &[(u32, [f64; 6])]) -> Result<BeamStatics
             .unwrap_or(0)
             % 6;
         reactions[ci].load[k] = -lambda[r];
+    }
+    // A spring puts -K u on its node.
+    for (r, con) in reactions.iter_mut().zip(&model.constraints) {
+        if let Constraint::Spring { node, stiffness } = con {
+            let i = asm.index(*node)?;
+            let ui = u.rows(6 * i, 6);
+            r.load = std::array::from_fn(|a| -(0..6).map(|b| stiffness[a][b] * ui[b]).sum::<f64>());
+        }
     }
     let displacements = asm
         .ids

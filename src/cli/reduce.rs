@@ -165,13 +165,14 @@ pub fn reduce_into(
                 "tip": { "loading": tip_cases.tip.kind, "grids": tip_cases.tip.grids,
                          "note": tip_cases.tip.note, "described": tip_cases.tip.describe() },
                 "readings": red.readings,
+                "root_spring": red.root,
                 "stations": red.stiffness.iter().map(|e| e.station).collect::<Vec<_>>(),
                 "stiffness": red.member.elements.iter().map(|e| e.stiffness).collect::<Vec<_>>(),
                 "mass": red.member.inertia.iter().map(|i| i.mass).collect::<Vec<_>>() }),
             );
-            members.push(red.member);
+            members.push(red);
         }
-        let model = fem2beam::reduce::model::join_members(super::header(prep, &a.recipe), members);
+        let model = fem2beam::reduce::model::join_reduced(super::header(prep, &a.recipe), members);
         println!("  total mass {:.6e} ({})", model.total_mass(), recipe.units);
         let name = set.name();
         let path = out.join(format!("beam_{name}.json"));

@@ -12,7 +12,7 @@ use std::process::ExitCode;
 use clap::Args;
 use serde_json::json;
 
-use fem2beam::reduce::model::{join_members, member_reading, reduce_member};
+use fem2beam::reduce::model::{join_reduced, member_reading, reduce_member};
 use fem2beam::reduce::prepare::Prepared;
 use fem2beam::reduce::reading::NodeReading;
 use fem2beam::report::atomic::write_atomic;
@@ -158,9 +158,9 @@ pub fn validate_into(
                     for w in &red.warnings {
                         println!("warning: {w}");
                     }
-                    members.push(red.member);
+                    members.push(red);
                 }
-                reduced = join_members(super::header(prep, &a.recipe), members);
+                reduced = join_reduced(super::header(prep, &a.recipe), members);
                 &reduced
             }
         };

@@ -12,6 +12,7 @@ pub mod ownership;
 pub mod prepare;
 pub mod reading;
 pub mod recipe;
+pub mod root;
 pub mod sections;
 pub mod selection;
 pub mod slices;

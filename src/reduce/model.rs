@@ -6,6 +6,7 @@ use nalgebra::Vector3;
 use super::inertia::inertia_of;
 use super::reading::{closest_spacing, crowded, element_width, node_grids, NodeReading};
 use super::recipe::{Interpolation, MemberRecipe};
+use super::root::{root_spring, RootSpring};
 use super::selection::interpolated_grids;
 use super::slices::grid_slices;
 use super::stiffness::{node_fits, section_stiffness, solve_tip_cases, ElementStiffness, TipCases};
@@ -30,6 +31,8 @@ pub struct ReducedMember {
     pub stiffness: Vec<ElementStiffness>,
     /// What each node read, for the report.
     pub readings: Vec<NodeRead>,
+    /// The root's spring where the built-up root is not rigid (see [`super::root`]).
+    pub root: Option<RootSpring>,
     pub warnings: Vec<String>,
 }
 
@@ -332,6 +335,20 @@ pub fn reduce_member(
         })
         .collect();
     warnings.extend(health(&m.name, &stiffness, &fits.1));
+    let root = root_spring(deck, a, &axis, &fits, tips);
+    if let Some(r) = &root {
+        warnings.push(format!(
+            "member {}: the built-up root is not rigid: under the tip loads the root section's motion makes {:.2}% of the tip's; the beam model holds the root by the spring measured there (flexibility {:.1}% asymmetric) instead of clamping it{}",
+            m.name,
+            100.0 * r.share,
+            100.0 * r.asymmetry,
+            if r.asymmetry > ASYMMETRIC {
+                "; the root section does not move as one body (its grids deform apart, as skins on springs beside a root fitting do), so the spring is uncertain: hold the root's structure in the deck, or move the axis's root to where the structure is held"
+            } else {
+                ""
+            }
+        ));
+    }
     let readings = fits
         .0
         .iter()
@@ -419,6 +436,7 @@ pub fn reduce_member(
         },
         stiffness,
         readings,
+        root,
         warnings,
     })
 }
@@ -486,6 +504,28 @@ fn health(member: &str, stiffness: &[ElementStiffness], fits: &[NodeFit]) -> Vec
         }
     }
     out
+}
+
+/// Joins reduced members into one beam model (see [`join_members`]); a member whose root the
+/// built-up model does not hold rigidly is held by its measured root spring instead of a
+/// clamp.
+pub fn join_reduced(header: Header, reduced: Vec<ReducedMember>) -> BeamModel {
+    let roots: Vec<Option<RootSpring>> = reduced.iter().map(|r| r.root.clone()).collect();
+    let mut model = join_members(header, reduced.into_iter().map(|r| r.member).collect());
+    for (m, root) in model.members.iter().zip(roots) {
+        let (Some(first), Some(root)) = (m.nodes.first(), root) else {
+            continue;
+        };
+        for c in model.constraints.iter_mut() {
+            if *c == (Constraint::Clamped { node: first.id }) {
+                *c = Constraint::Spring {
+                    node: first.id,
+                    stiffness: root.stiffness,
+                };
+            }
+        }
+    }
+    model
 }
 
 /// Joins reduced members into one beam model. Node ids run on through the members (each

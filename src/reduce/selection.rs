@@ -41,6 +41,38 @@ pub fn for_each_element(deck: &Deck, mut f: impl FnMut(u32, u32, &[u32])) {
     }
 }
 
+/// The grids that only springs (CBUSH, CELAS) touch: ground points, and masses hung on
+/// springs. They do not move with the section they stand in (a ground point beside a root
+/// grid on a bush reads zero and halved the root's measured motion), so no node reads them.
+fn spring_only(deck: &Deck) -> Vec<bool> {
+    let n = deck.grids.len();
+    let (mut spring, mut other) = (vec![false; n], vec![false; n]);
+    let mark = |ids: &[u32], to: &mut Vec<bool>| {
+        for g in ids.iter().filter_map(|&id| deck.grid_index(id)) {
+            to[g] = true;
+        }
+    };
+    for e in &deck.cbush.items {
+        mark(&[e.ga], &mut spring);
+        mark(e.gb.as_slice(), &mut spring);
+    }
+    let ends = deck
+        .celas1
+        .items
+        .iter()
+        .flat_map(|e| e.ends.iter())
+        .chain(deck.celas2.items.iter().flat_map(|e| e.ends.iter()));
+    let ids: Vec<u32> = ends.flatten().map(|e| e.grid).collect();
+    mark(&ids, &mut spring);
+    let bushes: std::collections::HashSet<u32> = deck.cbush.items.iter().map(|e| e.eid).collect();
+    for_each_element(deck, |eid, _, nodes| {
+        if !bushes.contains(&eid) {
+            mark(nodes, &mut other);
+        }
+    });
+    (0..n).map(|g| spring[g] && !other[g]).collect()
+}
+
 /// The grids that feed a member's interpolation: those it owns, narrowed to the grids of its
 /// selected properties and elements (their union, when either is given), and to its
 /// chordwise band (offset along the member's e2 from the axis, deck length units).
@@ -51,6 +83,9 @@ pub fn interpolated_grids(
     owned: &[bool],
 ) -> Vec<bool> {
     let mut keep = owned.to_vec();
+    for (k, s) in keep.iter_mut().zip(spring_only(deck)) {
+        *k &= !s;
+    }
     if m.pids.is_some() || m.eids.is_some() {
         let mut chosen = vec![false; deck.grids.len()];
         let pids = m.pids.as_deref().unwrap_or(&[]);

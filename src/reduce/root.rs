@@ -1,0 +1,87 @@
+//! The root's flexibility (docs/method.md, "The root"): where the built-up model does not
+//! hold the member's root section rigidly (skins on springs beside a root fitting that holds
+//! only the spar webs, a root rib on a flexible carry-through), the root node moves under the
+//! tip loads, and a clamped beam would be stiffer than the structure it stands for. The six
+//! tip cases measure the root's flexibility: the root node's motion q_c (read through its fit
+//! as every node's is) against the load that reaches the root, r_c = (F, M + (x_tip - x_root)
+//! x F), gives C = Q R^-1, and the beam is held by the spring K = C^-1.
+
+use nalgebra::{Matrix6, Vector3, Vector6};
+
+use super::stiffness::{fitted_motion, NodeFits, TipCases};
+use super::ReferenceAxis;
+use crate::bdf::Deck;
+use crate::fem::solve::Assembled;
+
+/// Below this share of the tip's motion the root is taken as clamped.
+pub const RIGID_ROOT: f64 = 1e-3;
+
+/// A measured root spring.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct RootSpring {
+    /// Basic components, translations then rotations: (F, M) = -K (u, theta) on the node.
+    pub stiffness: [[f64; 6]; 6],
+    /// The largest share of the tip's motion that the root's motion makes, over the cases
+    /// (translations and rotations times the member's length together).
+    pub share: f64,
+    /// |C - C^T| / |C| of the measured flexibility, before it is symmetrised.
+    pub asymmetry: f64,
+}
+
+/// The root spring of a member from its solved tip cases, or none where the root moves less
+/// than [`RIGID_ROOT`] of the tip (a clamped root section reads zero).
+pub fn root_spring(
+    deck: &Deck,
+    a: &Assembled,
+    axis: &ReferenceAxis,
+    (grids, fits): &NodeFits,
+    tips: &TipCases,
+) -> Option<RootSpring> {
+    let (xr, xt) = (axis.nodes[0], tips.tip.point);
+    let l = axis.length();
+    // Lengths scale the rotations and moments, so that the flexibility's blocks share a unit
+    // and its eigenvalues mean something: q' = S q, r' = S^-1 r, C' = S C S.
+    let s = Matrix6::from_diagonal(&Vector6::new(1.0, 1.0, 1.0, l, l, l));
+    let mut q = Matrix6::zeros();
+    let mut r = Matrix6::zeros();
+    let mut share: f64 = 0.0;
+    for (c, (p, u_g)) in tips.cases.iter().zip(&tips.displacements).enumerate() {
+        let root = fitted_motion(a, &grids[..1], &fits[..1], u_g)[0];
+        let f: Vector3<f64> = p.fixed_rows::<3>(0).into_owned();
+        let m = p.fixed_rows::<3>(3) + (xt - xr).cross(&f);
+        r.set_column(c, &Vector6::new(f.x, f.y, f.z, m.x, m.y, m.z));
+        q.set_column(c, &root);
+        // What the root's rigid motion alone does at the tip, against the tip's motion.
+        let th: Vector3<f64> = root.fixed_rows::<3>(3).into_owned();
+        let at_tip = root.fixed_rows::<3>(0) + th.cross(&(xt - xr));
+        let tip = tips.tip.motion(deck, a, u_g);
+        let scaled =
+            |u: Vector3<f64>, t: Vector3<f64>| (u.norm_squared() + (t * l).norm_squared()).sqrt();
+        let whole = scaled(
+            tip.fixed_rows::<3>(0).into_owned(),
+            tip.fixed_rows::<3>(3).into_owned(),
+        );
+        if whole > 0.0 {
+            share = share.max(scaled(at_tip, th) / whole);
+        }
+    }
+    if !(share >= RIGID_ROOT) {
+        return None;
+    }
+    let c = s * q * r.try_inverse()? * s;
+    let asymmetry = (c - c.transpose()).norm() / c.norm();
+    let eig = ((c + c.transpose()) * 0.5).symmetric_eigen();
+    let top = eig.eigenvalues.amax();
+    // Directions the root does not move in (or moves against the load in, by noise) are
+    // held stiff: a flexibility of 1e-9 of the largest.
+    let lambda = eig.eigenvalues.map(|v| 1.0 / v.max(1e-9 * top));
+    let k_scaled =
+        &eig.eigenvectors * Matrix6::from_diagonal(&lambda) * eig.eigenvectors.transpose();
+    let k = s * k_scaled * s;
+    let k = (k + k.transpose()) * 0.5;
+    Some(RootSpring {
+        stiffness: std::array::from_fn(|i| std::array::from_fn(|j| k[(i, j)])),
+        share,
+        asymmetry,
+    })
+}
