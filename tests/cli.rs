@@ -316,6 +316,45 @@ fn run_the_main_job_on_the_box_beam() {
     }
 }
 
+/// A node set that cannot be reduced (300 slices over a mesh of 50 mm elements leave slices
+/// empty) does not stop the others: `run` writes the good set's files, names the failed set
+/// in its output and its report, and exits 1.
+#[test]
+fn run_goes_on_past_a_node_set_that_fails() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::copy(
+        common::sample("box_beam/box_beam.bdf"),
+        dir.path().join("box_beam.bdf"),
+    )
+    .unwrap();
+    let recipe = dir.path().join("fem2beam.toml");
+    std::fs::write(
+        &recipe,
+        "deck = \"box_beam.bdf\"\nunits = \"N, mm, t, s\"\n[[member]]\nname = \"beam\"\nstart = [0.0, 0.0, 0.0]\nend = [2000.0, 0.0, 0.0]\nnodes = [11, 300]\ninterpolation = \"slice\"\n",
+    )
+    .unwrap();
+    let out_dir = dir.path().join("out");
+    let out = fem2beam()
+        .args(["run", recipe.to_str().unwrap(), "--out"])
+        .arg(&out_dir)
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(1), "{stdout}");
+    assert!(
+        stdout.contains(
+            "node set 300: error: member beam: node 2 at 300 nodes has no grids in its slice"
+        ),
+        "{stdout}"
+    );
+    assert!(stdout.contains("node set 300 failed (see above); the other sets were written"));
+    assert!(out_dir.join("beam_11.json").exists() && !out_dir.join("beam_300.json").exists());
+    let report = std::fs::read_to_string(out_dir.join("report.md")).unwrap();
+    assert!(report.contains("**node set 300: failed**"), "{report}");
+    let v = common::read_json(out_dir.join("validation.json"));
+    assert_eq!(v["validations"].as_array().unwrap().len(), 1);
+}
+
 #[test]
 fn beam_solves_a_reduced_model_linear_nonlinear_and_modal() {
     let dir = tempfile::tempdir().unwrap();

@@ -30,8 +30,8 @@ fn run(recipe: &str) -> (serde_json::Value, serde_json::Value, String) {
         String::from_utf8_lossy(&out.stderr)
     );
     (
-        common::read_json(&dir.path().join("reduction.json")),
-        common::read_json(&dir.path().join("validation.json")),
+        common::read_json(dir.path().join("reduction.json")),
+        common::read_json(dir.path().join("validation.json")),
         stdout,
     )
 }
@@ -168,8 +168,7 @@ fn tip_choices_are_found_or_refused_by_name() {
     let rbe3 = member_tip(d, &member(TipChoice::Rbe3), &all).unwrap();
     assert_eq!(rbe3.kind, TipKind::Rbe3 { eid: 9012 });
     let plane = member_tip(d, &member(TipChoice::Plane), &all)
-        .err()
-        .expect("a degenerate end plane is refused");
+        .expect_err("a degenerate end plane is refused");
     assert!(
         plane.to_string().contains("station 550") && plane.to_string().contains("tip = \"region\""),
         "{plane}"

@@ -53,7 +53,7 @@ fn a_root_on_springs_is_measured_and_carried_by_the_beam() {
         "{stdout}"
     );
     let reduced = dir.path().join("reduced");
-    let model = common::read_json(&reduced.join("beam_21.json"));
+    let model = common::read_json(reduced.join("beam_21.json"));
     let spring = &model["constraints"][0]["spring"];
     assert_eq!(spring["node"], 1, "{model}");
     // By hand: 45 root grids (the 24 of the perimeter and the root rib's 21) on bushes of k
@@ -62,13 +62,13 @@ fn a_root_on_springs_is_measured_and_carried_by_the_beam() {
     // z = -25, 0, 25): 56250 mm^2. Measured: 2.250000e6 and 2.812500e9, to the digits
     // printed.
     let kk: Vec<Vec<f64>> = serde_json::from_value(spring["stiffness"].clone()).unwrap();
-    for i in 0..3 {
+    for (i, row) in kk.iter().enumerate().take(3) {
+        let kii = row[i];
         assert!(
-            (kk[i][i] / (45.0 * k) - 1.0).abs() < 1e-4,
-            "K{}{}: {}",
+            (kii / (45.0 * k) - 1.0).abs() < 1e-4,
+            "K{}{}: {kii}",
             i + 1,
-            i + 1,
-            kk[i][i]
+            i + 1
         );
     }
     assert!(
@@ -79,7 +79,7 @@ fn a_root_on_springs_is_measured_and_carried_by_the_beam() {
     // The beam on its root spring against the built-up model: tip deflections and twist
     // within 0.5% (measured at most 0.13%); clamped, the beam was 4.5% short of the
     // built-up deflection under both forces (the root's share of the tip motion is 6.9%).
-    let v = common::read_json(&reduced.join("validation.json"));
+    let v = common::read_json(reduced.join("validation.json"));
     for s in v["validations"].as_array().unwrap() {
         for t in s["members"][0]["tip"].as_array().unwrap() {
             let e = t["error"].as_f64().unwrap();

@@ -75,7 +75,10 @@ pub enum Constraint {
     /// `node` held by a grounded spring: force and moment = -stiffness (u, theta), basic
     /// components, translations then rotations (a built-up root that is not rigid; format
     /// 0.3).
-    Spring { node: u32, stiffness: [[f64; 6]; 6] },
+    Spring {
+        node: u32,
+        stiffness: Box<[[f64; 6]; 6]>,
+    },
 }
 
 impl Constraint {

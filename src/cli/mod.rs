@@ -106,6 +106,48 @@ fn header(
     })
 }
 
+/// A node set that could not be reduced or validated, and why: the others go on.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct FailedSet {
+    pub set: String,
+    pub why: String,
+}
+
+/// Runs one node set's work; an input error (the set cannot be reduced) is recorded in
+/// `failed`, printed, and gives `None`, so that the other sets go on. An output error stops.
+fn per_set<T>(
+    set: &str,
+    failed: &mut Vec<FailedSet>,
+    work: impl FnOnce() -> Result<T, Stop>,
+) -> Result<Option<T>, Stop> {
+    match work() {
+        Ok(t) => Ok(Some(t)),
+        Err(Stop::Input(why)) => {
+            println!("node set {set}: error: {why}");
+            failed.push(FailedSet {
+                set: set.to_string(),
+                why,
+            });
+            Ok(None)
+        }
+        Err(e) => Err(e),
+    }
+}
+
+/// The outcome of a command over node sets: every set done, or an input error naming the
+/// sets that failed (exit 1, the others' files written).
+fn sets_outcome(failed: &[FailedSet]) -> Result<(), Stop> {
+    if failed.is_empty() {
+        return Ok(());
+    }
+    let names: Vec<&str> = failed.iter().map(|f| f.set.as_str()).collect();
+    Err(Stop::Input(format!(
+        "node set{} {} failed (see above); the other sets were written",
+        if names.len() > 1 { "s" } else { "" },
+        names.join(", ")
+    )))
+}
+
 /// A node set's beam model as written: the set's name, the file, the model.
 pub struct WrittenModel {
     pub set: String,

@@ -40,17 +40,22 @@ pub fn run(a: ReduceArgs) -> Result<ExitCode, String> {
         .clone()
         .unwrap_or_else(|| super::default_out(&a.recipe));
     let mut tips = super::TipCache::new(&prep);
-    super::finish(reduce_into(&prep, &a, &out, &mut tips).map(|_| ()))
+    super::finish(
+        reduce_into(&prep, &a, &out, &mut tips)
+            .and_then(|(_, failed)| super::sets_outcome(&failed)),
+    )
 }
 
 /// Reduces every node set into `out`: beam models, station tables, stiffness and mass plots.
-/// Returns the beam models written, one per node set in the recipe's order.
+/// Returns the beam models written, one per node set that could be reduced, in the recipe's
+/// order, and the sets that could not (each named with why; the others go on). Every set
+/// failing is an input error.
 pub fn reduce_into(
     prep: &fem2beam::reduce::prepare::Prepared,
     a: &ReduceArgs,
     out: &std::path::Path,
     tips: &mut super::TipCache,
-) -> Result<Vec<super::WrittenModel>, super::Stop> {
+) -> Result<(Vec<super::WrittenModel>, Vec<super::FailedSet>), super::Stop> {
     let (recipe, deck, asm, mass) = (
         &prep.recipe,
         &prep.reading.deck,
@@ -64,59 +69,66 @@ pub fn reduce_into(
     // Per member: (node count, stations, 4x4 per element, slice mass per unit length).
     type Curves = Vec<(usize, Vec<f64>, Vec<[[f64; 4]; 4]>, Vec<(f64, f64)>)>;
     let mut curves: std::collections::BTreeMap<String, Curves> = std::collections::BTreeMap::new();
+    let mut failed = Vec::new();
     for set in recipe.node_sets(a.nodes) {
-        let mut members = Vec::new();
-        let mut csv = String::from(
+        let name = set.name();
+        // The set's members, reduced; an input error fails this set alone.
+        let mut set_curves = Vec::new();
+        let mut set_summary = Vec::new();
+        let reduced = super::per_set(&name, &mut failed, || {
+            let mut members = Vec::new();
+            let mut csv = String::from(
             "member,station,length,k11,k22,k33,k44,k12,k13,k14,k23,k24,k34,ga2,ga3,asymmetry,end_element\n",
         );
-        for (mi, m) in recipe.members.iter().enumerate() {
-            let layout = &set.layouts[mi];
-            let n = layout.count();
-            let tip_cases = tips.get(prep, mi)?;
-            let red = reduce_member(deck, asm, mass, m, &owners[mi], tip_cases, layout.clone())?;
-            for w in &red.warnings {
-                println!("warning: {w}");
-            }
-            println!(
-                "member {} at {n} nodes (interpolation over {}):",
-                m.name,
-                match red.interpolation {
-                    fem2beam::reduce::recipe::Interpolation::Sections => "sections",
-                    fem2beam::reduce::recipe::Interpolation::Rbe3 => "the deck's RBE3s",
-                    _ => "slices",
+            for (mi, m) in recipe.members.iter().enumerate() {
+                let layout = &set.layouts[mi];
+                let n = layout.count();
+                let tip_cases = tips.get(prep, mi)?;
+                let red =
+                    reduce_member(deck, asm, mass, m, &owners[mi], tip_cases, layout.clone())?;
+                for w in &red.warnings {
+                    println!("warning: {w}");
                 }
-            );
-            println!("  tip: {}", tip_cases.tip.describe());
-            println!(
-                "  {:>4} {:>10} {:>6} {:>21} {:>9}",
-                "node", "station", "grids", "read from stations", "condition"
-            );
-            for r in &red.readings {
                 println!(
-                    "  {:>4} {:>10.4} {:>6} {:>10.4} {:>10.4} {:>9.1e}",
-                    r.node, r.station, r.grids, r.from, r.to, r.condition
+                    "member {} at {n} nodes (interpolation over {}):",
+                    m.name,
+                    match red.interpolation {
+                        fem2beam::reduce::recipe::Interpolation::Sections => "sections",
+                        fem2beam::reduce::recipe::Interpolation::Rbe3 => "the deck's RBE3s",
+                        _ => "slices",
+                    }
                 );
-            }
-            println!(
-                "  {:>10} {:>12} {:>12} {:>12} {:>12} {:>9}",
-                "station", "k11 (EA)", "k22 (GJ)", "k33 (EI out)", "k44 (EI in)", "asym"
-            );
-            let last = red.stiffness.len().saturating_sub(1);
-            for (idx, el) in red.stiffness.iter().enumerate() {
-                let k = &el.k;
-                // As written to the model: none when the recipe asks for shear-rigid elements.
-                let shear = red.member.elements[idx].shear;
-                let near_end = u8::from(idx == 0 || idx == last);
+                println!("  tip: {}", tip_cases.tip.describe());
                 println!(
-                    "  {:>10.4} {:>12.5e} {:>12.5e} {:>12.5e} {:>12.5e} {:>9.1e}",
-                    el.station,
-                    k[(0, 0)],
-                    k[(1, 1)],
-                    k[(2, 2)],
-                    k[(3, 3)],
-                    el.asymmetry
+                    "  {:>4} {:>10} {:>6} {:>21} {:>9}",
+                    "node", "station", "grids", "read from stations", "condition"
                 );
-                let _ = writeln!(
+                for r in &red.readings {
+                    println!(
+                        "  {:>4} {:>10.4} {:>6} {:>10.4} {:>10.4} {:>9.1e}",
+                        r.node, r.station, r.grids, r.from, r.to, r.condition
+                    );
+                }
+                println!(
+                    "  {:>10} {:>12} {:>12} {:>12} {:>12} {:>9}",
+                    "station", "k11 (EA)", "k22 (GJ)", "k33 (EI out)", "k44 (EI in)", "asym"
+                );
+                let last = red.stiffness.len().saturating_sub(1);
+                for (idx, el) in red.stiffness.iter().enumerate() {
+                    let k = &el.k;
+                    // As written to the model: none when the recipe asks for shear-rigid elements.
+                    let shear = red.member.elements[idx].shear;
+                    let near_end = u8::from(idx == 0 || idx == last);
+                    println!(
+                        "  {:>10.4} {:>12.5e} {:>12.5e} {:>12.5e} {:>12.5e} {:>9.1e}",
+                        el.station,
+                        k[(0, 0)],
+                        k[(1, 1)],
+                        k[(2, 2)],
+                        k[(3, 3)],
+                        el.asymmetry
+                    );
+                    let _ = writeln!(
                     csv,
                     "{},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{},{},{:e},{}",
                     m.name,
@@ -137,30 +149,33 @@ pub fn reduce_into(
                     el.asymmetry,
                     near_end
                 );
-            }
-            // A slice runs half-way to each neighbour: its width is half the two elements'
-            // lengths beside its node (one at the ends).
-            let lengths: Vec<f64> = red.member.elements.iter().map(|e| e.length).collect();
-            let per_length: Vec<(f64, f64)> = red
-                .member
-                .nodes
-                .iter()
-                .zip(&red.member.inertia)
-                .enumerate()
-                .map(|(k, (node, i))| {
-                    let before = if k > 0 { lengths[k - 1] } else { 0.0 };
-                    let after = lengths.get(k).copied().unwrap_or(0.0);
-                    (node.station, i.mass / (0.5 * (before + after)))
-                })
-                .collect();
-            curves.entry(m.name.clone()).or_default().push((
-                n,
-                red.stiffness.iter().map(|e| e.station).collect(),
-                red.member.elements.iter().map(|e| e.stiffness).collect(),
-                per_length,
-            ));
-            summary.push(
-                json!({ "member": m.name, "nodes": n, "warnings": red.warnings,
+                }
+                // A slice runs half-way to each neighbour: its width is half the two elements'
+                // lengths beside its node (one at the ends).
+                let lengths: Vec<f64> = red.member.elements.iter().map(|e| e.length).collect();
+                let per_length: Vec<(f64, f64)> = red
+                    .member
+                    .nodes
+                    .iter()
+                    .zip(&red.member.inertia)
+                    .enumerate()
+                    .map(|(k, (node, i))| {
+                        let before = if k > 0 { lengths[k - 1] } else { 0.0 };
+                        let after = lengths.get(k).copied().unwrap_or(0.0);
+                        (node.station, i.mass / (0.5 * (before + after)))
+                    })
+                    .collect();
+                set_curves.push((
+                    m.name.clone(),
+                    (
+                        n,
+                        red.stiffness.iter().map(|e| e.station).collect(),
+                        red.member.elements.iter().map(|e| e.stiffness).collect(),
+                        per_length,
+                    ),
+                ));
+                set_summary.push(
+                    json!({ "member": m.name, "nodes": n, "warnings": red.warnings,
                 "interpolation": red.interpolation,
                 "tip": { "loading": tip_cases.tip.kind, "grids": tip_cases.tip.grids,
                          "note": tip_cases.tip.note, "described": tip_cases.tip.describe() },
@@ -169,12 +184,20 @@ pub fn reduce_into(
                 "stations": red.stiffness.iter().map(|e| e.station).collect::<Vec<_>>(),
                 "stiffness": red.member.elements.iter().map(|e| e.stiffness).collect::<Vec<_>>(),
                 "mass": red.member.inertia.iter().map(|i| i.mass).collect::<Vec<_>>() }),
-            );
-            members.push(red);
+                );
+                members.push(red);
+            }
+            Ok((members, csv))
+        })?;
+        let Some((members, csv)) = reduced else {
+            continue;
+        };
+        for (member, c) in set_curves {
+            curves.entry(member).or_default().push(c);
         }
+        summary.extend(set_summary);
         let model = fem2beam::reduce::model::join_reduced(super::header(prep, &a.recipe), members);
         println!("  total mass {:.6e} ({})", model.total_mass(), recipe.units);
-        let name = set.name();
         let path = out.join(format!("beam_{name}.json"));
         write_atomic(&path, model.to_json().as_bytes())
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
@@ -246,5 +269,10 @@ pub fn reduce_into(
         write_atomic(path, text.as_bytes())
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
-    Ok(written)
+    if written.is_empty() {
+        if let Some(f) = failed.first() {
+            return Err(super::Stop::Input(format!("node set {}: {}", f.set, f.why)));
+        }
+    }
+    Ok((written, failed))
 }

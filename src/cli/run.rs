@@ -79,7 +79,7 @@ fn job(
         out: Some(out.to_path_buf()),
         json: Some(out.join("reduction.json")),
     };
-    let models = reduce_into(prep, &reduce, out, &mut tips)?;
+    let (models, mut failed) = reduce_into(prep, &reduce, out, &mut tips)?;
     tick(clock, "reduce every node set (stiffness, inertia, plots)");
     bar.step("built-up modes");
     let fem_modes = fem2beam::fem::solve::modes(&prep.assembled, a.modes)?;
@@ -92,7 +92,7 @@ fn job(
         json: Some(out.join("validation.json")),
         modes: a.modes,
     };
-    let (tables, sets) = validate_into(
+    let (tables, sets, failed_here) = validate_into(
         prep,
         &validate,
         out,
@@ -106,7 +106,8 @@ fn job(
     );
     bar.finish();
     let total = start.elapsed().as_secs_f64();
-    let md = report(prep, a, out, &models, &tables, &sets, clock, total)?;
+    failed.extend(failed_here);
+    let md = report(prep, a, out, &models, &failed, &tables, &sets, clock, total)?;
     for (name, text) in [
         ("report.md", md.clone()),
         (
@@ -120,7 +121,7 @@ fn job(
     }
     print!("{}", summary(&sets));
     println!("wrote {} ({total:.2} s)", out.join("report.html").display());
-    Ok(())
+    super::sets_outcome(&failed)
 }
 
 /// The headline per node set: worst tip error over the members, mass and CG, worst
@@ -178,6 +179,7 @@ fn report(
     a: &RunArgs,
     out: &Path,
     models: &[super::WrittenModel],
+    failed: &[super::FailedSet],
     tables: &str,
     sets: &[SetValidation],
     clock: &[(&'static str, f64)],
@@ -212,6 +214,13 @@ fn report(
     let _ = writeln!(md, "## Beam models\n");
     for m in models {
         let _ = writeln!(md, "- node set {}: `{}`", m.set, file_name(&m.path));
+    }
+    for f in failed {
+        let _ = writeln!(
+            md,
+            "- **node set {}: failed**, no beam model: {}",
+            f.set, f.why
+        );
     }
     let _ = writeln!(md, "\n## Summary\n\nMass error is the beam's total against the deck's, relative; the CG offset is the distance between the two CGs, in the deck's length unit. {}\n\n{}", shear_note(prep), summary(sets));
     // The validation tables, less their own title.

@@ -73,13 +73,17 @@ pub fn run(a: ValidateArgs) -> Result<ExitCode, String> {
         .unwrap_or_else(|| super::default_out(&a.recipe));
     let mut tips = super::TipCache::new(&prep);
     super::finish(
-        validate_into(&prep, &a, &out, &mut tips, None, None).map(|(md, _)| print!("{md}")),
+        validate_into(&prep, &a, &out, &mut tips, None, None).and_then(|(md, _, failed)| {
+            print!("{md}");
+            super::sets_outcome(&failed)
+        }),
     )
 }
 
-/// Validates every node set into `out`; returns the Markdown tables and the numbers. With
-/// `reduced_models` (what `reduce_into` wrote for the same recipe and node sets) the sets are
-/// not reduced again.
+/// Validates every node set into `out`; returns the Markdown tables, the numbers and the
+/// sets that failed here (a set that cannot be reduced or validated is named, and the others
+/// go on). With `reduced_models` (what `reduce_into` wrote for the same recipe) the sets are
+/// not reduced again, and a set missing from them is skipped.
 pub fn validate_into(
     prep: &Prepared,
     a: &ValidateArgs,
@@ -87,7 +91,7 @@ pub fn validate_into(
     tips: &mut super::TipCache,
     fem_modes: Option<&fem2beam::fem::solve::ModalSolution>,
     reduced_models: Option<&[super::WrittenModel]>,
-) -> Result<(String, Vec<SetValidation>), super::Stop> {
+) -> Result<(String, Vec<SetValidation>, Vec<super::FailedSet>), super::Stop> {
     let (recipe, deck, asm, lumped) = (
         &prep.recipe,
         &prep.reading.deck,
@@ -144,52 +148,67 @@ pub fn validate_into(
         }
     };
     let mut all = Vec::new();
-    for (k, set) in recipe.node_sets(a.nodes).into_iter().enumerate() {
-        // The models `reduce` just wrote, when there are any; else reduce here.
-        let reduced;
-        let model = match reduced_models.and_then(|m| m.get(k)) {
-            Some(written) => &written.model,
-            None => {
-                let mut members = Vec::new();
-                for (mi, m) in recipe.members.iter().enumerate() {
-                    let (owned, cases) = (&prep.owners[mi], tips.get(prep, mi)?);
-                    let layout = set.layouts[mi].clone();
-                    let red = reduce_member(deck, asm, lumped, m, owned, cases, layout)?;
-                    for w in &red.warnings {
-                        println!("warning: {w}");
-                    }
-                    members.push(red);
-                }
-                reduced = join_reduced(super::header(prep, &a.recipe), members);
-                &reduced
-            }
-        };
-        let mut per_member = Vec::new();
-        for (mi, m) in recipe.members.iter().enumerate() {
-            if built[mi].is_none() {
-                let tip = &tips.get(prep, mi)?.tip;
-                built[mi] = Some(built_up_tip(deck, asm, &model.members[mi], tip)?);
-            }
-            let b = built[mi].as_ref().expect("solved above");
-            per_member.push(MemberValidation {
-                member: m.name.clone(),
-                nodes: set.layouts[mi].count(),
-                tip: tip_response(model, mi, b)?,
-                span: span_response(deck, asm, model, mi, &fitted[mi], b)?,
-            });
+    let mut failed = Vec::new();
+    for set in recipe.node_sets(a.nodes) {
+        let name = set.name();
+        let given = reduced_models.map(|m| m.iter().find(|w| w.set == name));
+        // A set that `reduce` could not reduce was named there; nothing to validate.
+        if matches!(given, Some(None)) {
+            continue;
         }
-        all.push(SetValidation {
-            set: set.name(),
-            members: per_member,
-            mass: mass(deck, lumped, model),
-            modes: fem2beam::validate::modes(deck, asm, model, &fitted, fem_modes)?,
-            flutter: match &flutter_case {
-                Some((aero, case)) => Some(fem2beam::validate::flutter::flutter(
-                    deck, asm, model, &fitted, fem_modes, aero, case,
-                )?),
-                None => None,
-            },
-        });
+        let done = super::per_set(&name, &mut failed, || {
+            // The models `reduce` just wrote, when there are any; else reduce here.
+            let reduced;
+            let model = match given.flatten() {
+                Some(written) => &written.model,
+                None => {
+                    let mut members = Vec::new();
+                    for (mi, m) in recipe.members.iter().enumerate() {
+                        let (owned, cases) = (&prep.owners[mi], tips.get(prep, mi)?);
+                        let layout = set.layouts[mi].clone();
+                        let red = reduce_member(deck, asm, lumped, m, owned, cases, layout)?;
+                        for w in &red.warnings {
+                            println!("warning: {w}");
+                        }
+                        members.push(red);
+                    }
+                    reduced = join_reduced(super::header(prep, &a.recipe), members);
+                    &reduced
+                }
+            };
+            let mut per_member = Vec::new();
+            for (mi, m) in recipe.members.iter().enumerate() {
+                if built[mi].is_none() {
+                    let tip = &tips.get(prep, mi)?.tip;
+                    built[mi] = Some(built_up_tip(deck, asm, &model.members[mi], tip)?);
+                }
+                let b = built[mi].as_ref().expect("solved above");
+                per_member.push(MemberValidation {
+                    member: m.name.clone(),
+                    nodes: set.layouts[mi].count(),
+                    tip: tip_response(model, mi, b)?,
+                    span: span_response(deck, asm, model, mi, &fitted[mi], b)?,
+                });
+            }
+            Ok(SetValidation {
+                set: name.clone(),
+                members: per_member,
+                mass: mass(deck, lumped, model),
+                modes: fem2beam::validate::modes(deck, asm, model, &fitted, fem_modes)?,
+                flutter: match &flutter_case {
+                    Some((aero, case)) => Some(fem2beam::validate::flutter::flutter(
+                        deck, asm, model, &fitted, fem_modes, aero, case,
+                    )?),
+                    None => None,
+                },
+            })
+        })?;
+        all.extend(done);
+    }
+    if all.is_empty() {
+        if let Some(f) = failed.first() {
+            return Err(super::Stop::Input(format!("node set {}: {}", f.set, f.why)));
+        }
     }
     md += &tables(&all);
     plots(out, &recipe.units, &all)?;
@@ -198,13 +217,13 @@ pub fn validate_into(
         .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     if let Some(path) = &a.json {
         let text = serde_json::to_string_pretty(
-            &json!({ "schema": "fem2beam-validate/2", "units": recipe.units, "validations": all }),
+            &json!({ "schema": "fem2beam-validate/2", "units": recipe.units, "validations": all, "failed": failed }),
         )
         .map_err(|e| e.to_string())?;
         write_atomic(path, text.as_bytes())
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
-    Ok((md, all))
+    Ok((md, all, failed))
 }
 
 /// Tables 2.1-2.3, one row per node set (and member, and load or mode).

@@ -155,6 +155,8 @@ fn thin(xr: &Vector3<f64>, x: &[Vector3<f64>], w: &[f64], split: usize, e1: &Vec
 /// interpolation of the sections' translations errs by +kappa h^2 t (1 - t) / 2 under a
 /// constant curvature kappa (h the sections' spacing) and moving each fully to the node by
 /// its rotation by the same with the other sign; the mean of the two is exact for it.
+// One per reference node, a few dozen at most: the variants' sizes do not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug)]
 pub enum NodeFit {
     One(RigidFit),

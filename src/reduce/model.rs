@@ -520,7 +520,7 @@ pub fn join_reduced(header: Header, reduced: Vec<ReducedMember>) -> BeamModel {
             if *c == (Constraint::Clamped { node: first.id }) {
                 *c = Constraint::Spring {
                     node: first.id,
-                    stiffness: root.stiffness,
+                    stiffness: Box::new(root.stiffness),
                 };
             }
         }

@@ -65,7 +65,7 @@ pub fn root_spring(
             share = share.max(scaled(at_tip, th) / whole);
         }
     }
-    if !(share >= RIGID_ROOT) {
+    if share.is_nan() || share < RIGID_ROOT {
         return None;
     }
     let c = s * q * r.try_inverse()? * s;
@@ -76,7 +76,7 @@ pub fn root_spring(
     // held stiff: a flexibility of 1e-9 of the largest.
     let lambda = eig.eigenvalues.map(|v| 1.0 / v.max(1e-9 * top));
     let k_scaled =
-        &eig.eigenvectors * Matrix6::from_diagonal(&lambda) * eig.eigenvectors.transpose();
+        eig.eigenvectors * Matrix6::from_diagonal(&lambda) * eig.eigenvectors.transpose();
     let k = s * k_scaled * s;
     let k = (k + k.transpose()) * 0.5;
     Some(RootSpring {

@@ -73,7 +73,7 @@ enum Loading {
     /// All six components of one grid, the load moved to it by statics.
     Grid(usize),
     /// Translations of several grids, spread as an RBE3 spider (see [`RigidFit::spread`]).
-    Spider(Vec<usize>, RigidFit),
+    Spider(Vec<usize>, Box<RigidFit>),
 }
 
 /// A member's tip: where its tip loads act and how they enter the structure.
@@ -316,17 +316,18 @@ pub fn find_tip(deck: &Deck, req: &TipRequest) -> Result<Tip, String> {
     let w = local_width(deck, axis, req.owned, end);
     let tol = 0.1 * w;
     let count = |gs: &[usize]| gs.iter().filter(|&&g| roles.structural[g]).count();
-    let spider = |grids: Vec<usize>, weights: Vec<f64>| -> Result<(Vec<usize>, RigidFit), String> {
-        let fit = RigidFit::weighted(xt, grids.iter().map(|&g| x[g]).collect(), weights)?;
-        if fit.condition() > ILL_CONDITIONED {
-            return Err(format!(
-                "its {} grids lie nearly on a line (condition {:.1e})",
-                grids.len(),
-                fit.condition()
-            ));
-        }
-        Ok((grids, fit))
-    };
+    let spider =
+        |grids: Vec<usize>, weights: Vec<f64>| -> Result<(Vec<usize>, Box<RigidFit>), String> {
+            let fit = RigidFit::weighted(xt, grids.iter().map(|&g| x[g]).collect(), weights)?;
+            if fit.condition() > ILL_CONDITIONED {
+                return Err(format!(
+                    "its {} grids lie nearly on a line (condition {:.1e})",
+                    grids.len(),
+                    fit.condition()
+                ));
+            }
+            Ok((grids, Box::new(fit)))
+        };
     let wants = |c: TipChoice| req.choice == c || req.choice == TipChoice::Auto;
     let mut notes: Vec<String> = Vec::new();
 
