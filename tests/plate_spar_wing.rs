@@ -187,3 +187,41 @@ fn tip_choices_are_found_or_refused_by_name() {
     .unwrap();
     assert_eq!(given.kind, TipKind::Grid { grid: 9012 });
 }
+
+/// A recipe that cannot load its tip still writes its set-up picture: the structure, the
+/// axis and its nodes, so the user sees why; `reduce` exits 1 naming the tip's trouble.
+#[test]
+fn the_set_up_picture_is_written_when_the_tip_fails() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::copy(
+        common::sample("plate_spar_wing/plate_spar_wing.bdf"),
+        dir.path().join("plate_spar_wing.bdf"),
+    )
+    .unwrap();
+    let recipe = std::fs::read_to_string(common::sample("plate_spar_wing/straight.toml")).unwrap()
+        + "tip = \"plane\"\n";
+    std::fs::write(dir.path().join("r.toml"), recipe).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_fem2beam"))
+        .args(["reduce", dir.path().join("r.toml").to_str().unwrap()])
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(1), "{stdout}");
+    assert!(
+        stdout.contains("tip = \"plane\": the end plane at station 550"),
+        "{stdout}"
+    );
+    let svg = std::fs::read_to_string(dir.path().join("reduced/setup.svg")).unwrap();
+    // Twelve nodes drawn in each of the two views, and no tip grid (none was found).
+    assert_eq!(
+        svg.matches("r=\"4\" fill=\"white\"").count(),
+        2 * 12 + 1,
+        "{svg}"
+    );
+    assert_eq!(
+        svg.matches("fill=\"#d62728\"").count(),
+        1,
+        "the legend's square alone"
+    );
+    assert!(!dir.path().join("reduced/beam_12.json").exists());
+}

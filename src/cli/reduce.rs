@@ -46,6 +46,77 @@ pub fn run(a: ReduceArgs) -> Result<ExitCode, String> {
     )
 }
 
+/// Writes `setup.svg` (see [`fem2beam::report::setup`]) for the recipe's first node set:
+/// the structure, each member's axis and nodes, the grids they read and the tip's grids.
+/// Returns the first member's tip error, if any, for the caller to stop on after the picture
+/// is written.
+fn write_setup(
+    prep: &fem2beam::reduce::prepare::Prepared,
+    a: &ReduceArgs,
+    out: &std::path::Path,
+    tips: &mut super::TipCache,
+) -> Result<Option<super::Stop>, super::Stop> {
+    use fem2beam::reduce::model::member_reading;
+    use fem2beam::reduce::reading::node_grids;
+    use fem2beam::report::setup::{setup_svg, SetupMember};
+    let (recipe, deck) = (&prep.recipe, &prep.reading.deck);
+    let x = &deck.frames.grid_basic;
+    let Some(set) = recipe.node_sets(a.nodes).into_iter().next() else {
+        return Ok(None);
+    };
+    let mut members = Vec::new();
+    let mut failure = None;
+    for (mi, m) in recipe.members.iter().enumerate() {
+        let axis = m.axis(&set.layouts[mi]).ok();
+        let read = axis
+            .as_ref()
+            .and_then(|ax| {
+                node_grids(deck, ax, &member_reading(deck, m, ax, &prep.owners[mi])).ok()
+            })
+            .map_or(Vec::new(), |(grids, _)| {
+                let mut g: Vec<usize> = grids.iter().flat_map(|n| n.iter().map(|r| r.0)).collect();
+                g.sort_unstable();
+                g.dedup();
+                g.into_iter().map(|g| x[g]).collect()
+            });
+        let tip = match tips.get(prep, mi) {
+            Ok(t) => t.tip.loaded_grids().into_iter().map(|g| x[g]).collect(),
+            Err(e) => {
+                failure.get_or_insert(e);
+                Vec::new()
+            }
+        };
+        members.push(SetupMember {
+            name: m.name.clone(),
+            nodes: axis.map_or(Vec::new(), |ax| ax.nodes),
+            read,
+            tip,
+        });
+    }
+    let edges: Vec<_> = fem2beam::reduce::selection::element_edges(deck)
+        .into_iter()
+        .map(|(i, j)| (x[i], x[j]))
+        .collect();
+    let frame = prep
+        .axes
+        .first()
+        .map_or(nalgebra::Matrix3::identity(), |ax| ax.frame);
+    let svg = setup_svg(
+        &format!(
+            "set-up of {} at node set {}",
+            a.recipe.display(),
+            set.name()
+        ),
+        &edges,
+        &members,
+        &frame,
+    );
+    let path = out.join("setup.svg");
+    write_atomic(&path, svg.as_bytes())
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    Ok(failure)
+}
+
 /// Reduces every node set into `out`: beam models, station tables, stiffness and mass plots.
 /// Returns the beam models written, one per node set that could be reduced, in the recipe's
 /// order, and the sets that could not (each named with why; the others go on). Every set
@@ -63,6 +134,10 @@ pub fn reduce_into(
         &prep.mass,
     );
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    // The set-up first, so that a recipe whose tip or nodes cannot be read still shows why.
+    if let Some(e) = write_setup(prep, a, out, tips)? {
+        return Err(e);
+    }
     let mut written = Vec::new();
     let owners = &prep.owners;
     let mut summary = Vec::new();
@@ -180,7 +255,6 @@ pub fn reduce_into(
                 "tip": { "loading": tip_cases.tip.kind, "grids": tip_cases.tip.grids,
                          "note": tip_cases.tip.note, "described": tip_cases.tip.describe() },
                 "readings": red.readings,
-                "root_spring": red.root,
                 "stations": red.stiffness.iter().map(|e| e.station).collect::<Vec<_>>(),
                 "stiffness": red.member.elements.iter().map(|e| e.stiffness).collect::<Vec<_>>(),
                 "mass": red.member.inertia.iter().map(|i| i.mass).collect::<Vec<_>>() }),
@@ -196,7 +270,11 @@ pub fn reduce_into(
             curves.entry(member).or_default().push(c);
         }
         summary.extend(set_summary);
-        let model = fem2beam::reduce::model::join_reduced(super::header(prep, &a.recipe), members);
+        let (model, joined) =
+            fem2beam::reduce::model::join_reduced(super::header(prep, &a.recipe), members);
+        for w in &joined {
+            println!("warning: {w}");
+        }
         println!("  total mass {:.6e} ({})", model.total_mass(), recipe.units);
         let path = out.join(format!("beam_{name}.json"));
         write_atomic(&path, model.to_json().as_bytes())

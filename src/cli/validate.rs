@@ -172,7 +172,11 @@ pub fn validate_into(
                         }
                         members.push(red);
                     }
-                    reduced = join_reduced(super::header(prep, &a.recipe), members);
+                    let joined;
+                    (reduced, joined) = join_reduced(super::header(prep, &a.recipe), members);
+                    for w in &joined {
+                        println!("warning: {w}");
+                    }
                     &reduced
                 }
             };

@@ -336,19 +336,6 @@ pub fn reduce_member(
         .collect();
     warnings.extend(health(&m.name, &stiffness, &fits.1));
     let root = root_spring(deck, a, &axis, &fits, tips);
-    if let Some(r) = &root {
-        warnings.push(format!(
-            "member {}: the built-up root is not rigid: under the tip loads the root section's motion makes {:.2}% of the tip's; the beam model holds the root by the spring measured there (flexibility {:.1}% asymmetric) instead of clamping it{}",
-            m.name,
-            100.0 * r.share,
-            100.0 * r.asymmetry,
-            if r.asymmetry > ASYMMETRIC {
-                "; the root section does not move as one body (its grids deform apart, as skins on springs beside a root fitting do), so the spring is uncertain: hold the root's structure in the deck, or move the axis's root to where the structure is held"
-            } else {
-                ""
-            }
-        ));
-    }
     let readings = fits
         .0
         .iter()
@@ -509,23 +496,38 @@ fn health(member: &str, stiffness: &[ElementStiffness], fits: &[NodeFit]) -> Vec
 /// Joins reduced members into one beam model (see [`join_members`]); a member whose root the
 /// built-up model does not hold rigidly is held by its measured root spring instead of a
 /// clamp.
-pub fn join_reduced(header: Header, reduced: Vec<ReducedMember>) -> BeamModel {
+/// Returns the model and a warning for each root spring used. (A member whose root stands on
+/// another member's node is tied to it, and what its root's motion measures there is the
+/// other member's flexibility, not a support's.)
+pub fn join_reduced(header: Header, reduced: Vec<ReducedMember>) -> (BeamModel, Vec<String>) {
     let roots: Vec<Option<RootSpring>> = reduced.iter().map(|r| r.root.clone()).collect();
     let mut model = join_members(header, reduced.into_iter().map(|r| r.member).collect());
+    let mut warnings = Vec::new();
     for (m, root) in model.members.iter().zip(roots) {
-        let (Some(first), Some(root)) = (m.nodes.first(), root) else {
+        let (Some(first), Some(r)) = (m.nodes.first(), root) else {
             continue;
         };
         for c in model.constraints.iter_mut() {
             if *c == (Constraint::Clamped { node: first.id }) {
                 *c = Constraint::Spring {
                     node: first.id,
-                    stiffness: Box::new(root.stiffness),
+                    stiffness: Box::new(r.stiffness),
                 };
+                warnings.push(format!(
+                    "member {}: the built-up root is not rigid: under the tip loads the root section's motion makes {:.2}% of the tip's; the beam model holds the root by the spring measured there (flexibility {:.1}% asymmetric) instead of clamping it{}",
+                    m.name,
+                    100.0 * r.share,
+                    100.0 * r.asymmetry,
+                    if r.asymmetry > ASYMMETRIC {
+                        "; the root section does not move as one body (its grids deform apart, as skins on springs beside a root fitting do), so the spring is uncertain: hold the root's structure in the deck, or move the axis's root to where the structure is held"
+                    } else {
+                        ""
+                    }
+                ));
             }
         }
     }
-    model
+    (model, warnings)
 }
 
 /// Joins reduced members into one beam model. Node ids run on through the members (each

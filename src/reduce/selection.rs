@@ -41,6 +41,24 @@ pub fn for_each_element(deck: &Deck, mut f: impl FnMut(u32, u32, &[u32])) {
     }
 }
 
+/// Every element's edges as pairs of grid indices, each once (a shell's sides, a line
+/// element's one edge), for pictures of the structure.
+pub fn element_edges(deck: &Deck) -> Vec<(usize, usize)> {
+    let mut edges = std::collections::BTreeSet::new();
+    for_each_element(deck, |_, _, nodes| {
+        let g: Vec<usize> = nodes.iter().filter_map(|&n| deck.grid_index(n)).collect();
+        let n = g.len();
+        let sides = if n > 2 { n } else { n.saturating_sub(1) };
+        for k in 0..sides {
+            let (a, b) = (g[k], g[(k + 1) % n]);
+            if a != b {
+                edges.insert((a.min(b), a.max(b)));
+            }
+        }
+    });
+    edges.into_iter().collect()
+}
+
 /// The grids that only springs (CBUSH, CELAS) touch: ground points, and masses hung on
 /// springs. They do not move with the section they stand in (a ground point beside a root
 /// grid on a bush reads zero and halved the root's measured motion), so no node reads them.

@@ -136,6 +136,14 @@ impl Tip {
         }
     }
 
+    /// The grids the tip loads act on (deck indices).
+    pub fn loaded_grids(&self) -> Vec<usize> {
+        match &self.loading {
+            Loading::Grid(g) => vec![*g],
+            Loading::Spider(grids, _) => grids.clone(),
+        }
+    }
+
     /// One line for the report: what carries the tip loads.
     pub fn describe(&self) -> String {
         let what = match &self.kind {

@@ -3,4 +3,5 @@
 pub mod atomic;
 pub mod html;
 pub mod progress;
+pub mod setup;
 pub mod svg;

@@ -1,0 +1,137 @@
+//! A picture of a reduction's set-up (issue 16): the structure as a wireframe in plan and in
+//! front view, with each member's reference axis, its nodes, the grids the nodes read and the
+//! grids that carry the tip loads, so that a user sees at once why a recipe reads what it
+//! reads. The views are in the first member's frame: plan over (e1, e2), front over (e1, e3).
+
+use std::fmt::Write;
+
+use nalgebra::{Matrix3, Vector3};
+
+use super::svg::escape;
+
+/// One member as the picture shows it.
+pub struct SetupMember {
+    pub name: String,
+    pub nodes: Vec<Vector3<f64>>,
+    /// The grids its nodes read.
+    pub read: Vec<Vector3<f64>>,
+    /// The grids that carry its tip loads (none when the tip could not be found).
+    pub tip: Vec<Vector3<f64>>,
+}
+
+const COLOURS: [&str; 6] = [
+    "#1f77b4", "#2ca02c", "#9467bd", "#8c564b", "#17becf", "#bcbd22",
+];
+
+/// The SVG: `edges` are the structure's element edges (basic), `frame` the view's rows e1,
+/// e2, e3 (basic), `title` its heading.
+pub fn setup_svg(
+    title: &str,
+    edges: &[(Vector3<f64>, Vector3<f64>)],
+    members: &[SetupMember],
+    frame: &Matrix3<f64>,
+) -> String {
+    let (w, panel_h, pad) = (900.0, 330.0, 30.0);
+    let h = 2.0 * panel_h + 80.0;
+    let mut svg = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"{pad}\" y=\"20\" font-size=\"14\">{}</text>\n",
+        escape(title)
+    );
+    let all = edges
+        .iter()
+        .flat_map(|(a, b)| [*a, *b])
+        .chain(members.iter().flat_map(|m| m.nodes.iter().copied()));
+    let local: Vec<Vector3<f64>> = all.map(|p| frame * p).collect();
+    for (k, (row, name)) in [
+        (1usize, "plan: e1 across, e2 up"),
+        (2, "front: e1 across, e3 up"),
+    ]
+    .iter()
+    .enumerate()
+    {
+        let top = 30.0 + k as f64 * (panel_h + 15.0);
+        let (x0, x1) = range(local.iter().map(|p| p.x));
+        let (y0, y1) = range(local.iter().map(|p| p[*row]));
+        // One scale for both directions, so that shapes are true.
+        let scale = ((w - 2.0 * pad) / (x1 - x0).max(1e-300))
+            .min((panel_h - 2.0 * pad) / (y1 - y0).max(1e-300));
+        let cx = pad + 0.5 * (w - 2.0 * pad - scale * (x1 - x0));
+        let cy = top + panel_h - pad - 0.5 * (panel_h - 2.0 * pad - scale * (y1 - y0));
+        let at = |p: &Vector3<f64>| {
+            let q = frame * p;
+            (cx + scale * (q.x - x0), cy - scale * (q[*row] - y0))
+        };
+        let _ = writeln!(
+            svg,
+            "<rect x=\"{pad}\" y=\"{top}\" width=\"{}\" height=\"{panel_h}\" fill=\"none\" stroke=\"#ccc\"/>\n<text x=\"{}\" y=\"{}\" fill=\"#555\">{name}</text>",
+            w - 2.0 * pad,
+            pad + 6.0,
+            top + 16.0
+        );
+        let mut path = String::new();
+        for (a, b) in edges {
+            let ((ax, ay), (bx, by)) = (at(a), at(b));
+            let _ = write!(path, "M{ax:.1} {ay:.1}L{bx:.1} {by:.1}");
+        }
+        let _ = writeln!(
+            svg,
+            "<path d=\"{path}\" stroke=\"#bbb\" stroke-width=\"0.5\" fill=\"none\"/>"
+        );
+        for (mi, m) in members.iter().enumerate() {
+            let colour = COLOURS[mi % COLOURS.len()];
+            for p in &m.read {
+                let (x, y) = at(p);
+                let _ = writeln!(svg, "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"1.5\" fill=\"{colour}\" fill-opacity=\"0.5\"/>");
+            }
+            let pts: Vec<String> = m
+                .nodes
+                .iter()
+                .map(|p| {
+                    let (x, y) = at(p);
+                    format!("{x:.1},{y:.1}")
+                })
+                .collect();
+            let _ = writeln!(
+                svg,
+                "<polyline points=\"{}\" stroke=\"{colour}\" stroke-width=\"2\" fill=\"none\"/>",
+                pts.join(" ")
+            );
+            for p in &m.nodes {
+                let (x, y) = at(p);
+                let _ = writeln!(svg, "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"4\" fill=\"white\" stroke=\"{colour}\" stroke-width=\"2\"/>");
+            }
+            for p in &m.tip {
+                let (x, y) = at(p);
+                let _ = writeln!(
+                    svg,
+                    "<rect x=\"{:.1}\" y=\"{:.1}\" width=\"5\" height=\"5\" fill=\"#d62728\"/>",
+                    x - 2.5,
+                    y - 2.5
+                );
+            }
+        }
+    }
+    // The legend.
+    let mut x = pad;
+    let y = h - 12.0;
+    for (mi, m) in members.iter().enumerate() {
+        let colour = COLOURS[mi % COLOURS.len()];
+        let text = format!("{}: axis, nodes, grids read", m.name);
+        let _ = writeln!(svg, "<circle cx=\"{x}\" cy=\"{}\" r=\"4\" fill=\"white\" stroke=\"{colour}\" stroke-width=\"2\"/><text x=\"{}\" y=\"{y}\">{}</text>", y - 4.0, x + 10.0, escape(&text));
+        // About 7 px a character at this size.
+        x += 30.0 + 7.0 * text.chars().count() as f64;
+    }
+    let _ = writeln!(svg, "<rect x=\"{x}\" y=\"{}\" width=\"5\" height=\"5\" fill=\"#d62728\"/><text x=\"{}\" y=\"{y}\">grids that carry the tip loads</text>\n</svg>", y - 7.0, x + 10.0);
+    svg
+}
+
+fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = v
+        .filter(|x| x.is_finite())
+        .fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(x), b.max(x)));
+    if lo > hi {
+        (0.0, 1.0)
+    } else {
+        (lo, hi)
+    }
+}
