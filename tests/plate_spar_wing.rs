@@ -46,10 +46,11 @@ fn check(recipe: &str) -> Vec<[[f64; 4]; 4]> {
     let v = &val["validations"][0];
     // Issue 16 asks tip errors under 1%: the vertical force and the torque are (measured
     // +0.11% and +0.06% at the rib stations, +0.10% and +0.05% at 16 nodes). The in-plane
-    // force is not: +6.4% at both. In the chord plane the edge members act with the plate
-    // only through the soft ribs (E = 1.7 GPa), a frame rather than a beam section, and the
-    // shear stiffness read bay by bay is lower than the wing's as a whole; with aluminium ribs
-    // the same recipe gives +2.6%. Held here to 7% so that a change is seen.
+    // force is not: +6.5% at the rib stations, +5.7% at 16 nodes. In the chord plane the
+    // edge members act with the plate only through the soft ribs (E = 1.7 GPa), a frame
+    // rather than a beam section, and the shear stiffness read bay by bay is lower than the
+    // wing's as a whole; with aluminium ribs the same recipe gives +2.6%. Held here to 7% so
+    // that a change is seen.
     for t in v["members"][0]["tip"].as_array().unwrap() {
         let (case, e) = (t["case"].as_str().unwrap(), t["error"].as_f64().unwrap());
         let bound = if case == "in-plane force" { 0.07 } else { 0.01 };

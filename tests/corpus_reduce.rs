@@ -1,0 +1,136 @@
+//! The reduction on public decks nobody here wrote (FEM2BEAM_CORPUS; issue 16): what it gets
+//! right there, and that what it cannot answer well it says, naming the element or the root
+//! and the cause, instead of passing silently. The references are the built-up models as
+//! fem2beam solves them (whose solver tests/corpus.rs checks against the decks' published
+//! NASTRAN results).
+
+mod common;
+
+use std::path::Path;
+use std::process::Command;
+
+/// `fem2beam ARGS...`: exit code and stdout.
+fn fem2beam(args: &[&str]) -> (Option<i32>, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_fem2beam"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stdout).to_string(),
+    )
+}
+
+fn recipe(dir: &Path, text: &str) -> String {
+    let p = dir.join("fem2beam.toml");
+    std::fs::write(&p, text).unwrap();
+    p.to_str().unwrap().to_string()
+}
+
+/// wingbox_stitched (lbf, in): the skins hang on CBUSH springs and the root RBE2 holds only
+/// the spar webs, so the root section moves under the tip loads. The beam is held by the
+/// root spring measured from the tip cases, and the warning says the spring is uncertain (the
+/// root section's grids do not move as one body). The in-plane tip force now agrees (-0.57%;
+/// -74% with the root clamped, as before); the vertical force (+22%) and the torque (+40%)
+/// do not, and issue 16 stays open on them.
+#[test]
+fn wingbox_stitched_is_held_by_its_measured_root_spring() {
+    let Some(corpus) = common::corpus("wingbox_stitched_is_held_by_its_measured_root_spring")
+    else {
+        return;
+    };
+    let corpus = corpus.canonicalize().unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let deck = corpus.join("wingbox_stitched/wingbox_stitched_together-000.bdf");
+    let r = recipe(
+        dir.path(),
+        &format!(
+            "deck = {:?}\nunits = \"lbf, in, lbf s^2/in, s\"\n[[member]]\nname = \"wing\"\nstart = [123.1638, 0.0, 23.08594]\nend = [123.1638, 96.0, 23.08594]\nnodes = [17]\n",
+            deck.to_str().unwrap()
+        ),
+    );
+    let out = dir.path().join("out");
+    let (code, stdout) = fem2beam(&["run", &r, "--out", out.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{stdout}");
+    assert!(
+        stdout.contains("member wing: the built-up root is not rigid")
+            && stdout.contains("so the spring is uncertain"),
+        "{stdout}"
+    );
+    let model = common::read_json(out.join("beam_17.json"));
+    assert!(
+        model["constraints"][0]["spring"].is_object(),
+        "{}",
+        model["constraints"]
+    );
+    let v = common::read_json(out.join("validation.json"));
+    let tip = &v["validations"][0]["members"][0]["tip"];
+    assert_eq!(tip[1]["case"], "in-plane force");
+    let e = tip[1]["error"].as_f64().unwrap();
+    assert!(e.abs() < 0.01, "{e}");
+}
+
+/// bwb (lbf, in): a half model flying free, held here at its symmetry plane by an SPC1 on
+/// the grids at y = 0 (the corpus README's recipe; grid 10028, an RBE2 dependent there, left
+/// out). Read along a straight axis through streamwise ribs, its centre body gives sections
+/// that are not a beam's: the reduction names each such element (not positive definite,
+/// asymmetric, EA jumping), and the node set whose beam cannot be solved is named as failed
+/// instead of being validated into numbers (before: no warning, and "not finite").
+#[test]
+fn bwb_centre_body_is_named_not_passed() {
+    let Some(corpus) = common::corpus("bwb_centre_body_is_named_not_passed") else {
+        return;
+    };
+    let corpus = corpus.canonicalize().unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let main = corpus.join("bwb/bwb_freq.bdf");
+    let r = fem2beam::bdf::read_deck(&main, &fem2beam::bdf::ReadOptions::default());
+    let root: Vec<String> = r
+        .deck
+        .grids
+        .items
+        .iter()
+        .zip(&r.deck.frames.grid_basic)
+        .filter(|(g, x)| x.y.abs() < 1e-6 && g.id != 10028)
+        .map(|(g, _)| g.id.to_string())
+        .collect();
+    assert!(root.len() > 100, "{}", root.len());
+    // Free field: nine fields on the first line, eight on each continuation.
+    let (first, rest) = root.split_at(6);
+    let spc: String = rest
+        .chunks(8)
+        .map(|c| format!(",{}\n", c.join(",")))
+        .collect();
+    std::fs::write(
+        dir.path().join("root.bdf"),
+        format!("SPC1,100,123456,{}\n{spc}", first.join(",")),
+    )
+    .unwrap();
+    let rp = recipe(
+        dir.path(),
+        &format!(
+            "deck = {:?}\nunits = \"lbf, in, lbf s^2/in, s\"\nbulk = [\"root.bdf\"]\n[[member]]\nname = \"body\"\nstart = [1250.0, 0.0, 60.0]\nend = [1250.0, 270.0, 60.0]\nstations = [[0.0, 65.5, 184.0, 221.5, 270.0]]\n[[member]]\nname = \"wing\"\nstart = [1250.0, 270.0, 60.0]\nend = [1250.0, 1262.0, 60.0]\nstations = [[0.0, 100.0, 282.2, 450.6, 618.6, 786.6, 992.0]]\n",
+            main.to_str().unwrap()
+        ),
+    );
+    let out = dir.path().join("out");
+    let (code, stdout) = fem2beam(&["run", &rp, "--out", out.to_str().unwrap()]);
+    assert_eq!(code, Some(1), "{stdout}");
+    assert!(
+        stdout.contains(
+            "member body: element 1 (station 32.7500): the stiffness is not positive definite"
+        ),
+        "{stdout}"
+    );
+    assert!(stdout.contains("member body: element 4 (station 245.7500): the stiffness is"));
+    assert!(
+        stdout.contains("node set 5-7: error: member body: element 1-2: the stiffness has a number that is not finite or a diagonal term that is not positive"),
+        "{stdout}"
+    );
+    // The wing's root stands on the body's tip: no root spring is said for it.
+    assert!(
+        !stdout.contains("member wing: the built-up root is not rigid"),
+        "{stdout}"
+    );
+    assert!(out.join("setup.svg").exists());
+}
