@@ -4,6 +4,7 @@
 use nalgebra::Vector3;
 
 use super::inertia::inertia_of;
+use super::interpolation::{NodeFit, ILL_CONDITIONED};
 use super::reading::{closest_spacing, crowded, element_width, node_grids, NodeReading};
 use super::recipe::{Interpolation, MemberRecipe};
 use super::root::{root_spring, RootSpring};
@@ -20,8 +21,6 @@ use fem2beam_converters::beam_model::{
     BeamModel, Constraint, Element, LumpedInertia, Member, Node,
 };
 use fem2beam_converters::Header;
-
-use super::interpolation::{NodeFit, ILL_CONDITIONED};
 
 /// A reduced member with its warnings.
 pub struct ReducedMember {
@@ -493,12 +492,11 @@ fn health(member: &str, stiffness: &[ElementStiffness], fits: &[NodeFit]) -> Vec
     out
 }
 
-/// Joins reduced members into one beam model (see [`join_members`]); a member whose root the
-/// built-up model does not hold rigidly is held by its measured root spring instead of a
-/// clamp.
-/// Returns the model and a warning for each root spring used. (A member whose root stands on
-/// another member's node is tied to it, and what its root's motion measures there is the
-/// other member's flexibility, not a support's.)
+/// Joins reduced members into one beam model (see [`join_members`]); a member clamped at its
+/// root whose built-up root is not rigid is held by its measured root spring instead, with a
+/// warning, returned beside the model. A member whose root stands on another member's node
+/// stays tied to it: what its root's motion measures there is the other member's
+/// flexibility, not a support's.
 pub fn join_reduced(header: Header, reduced: Vec<ReducedMember>) -> (BeamModel, Vec<String>) {
     let roots: Vec<Option<RootSpring>> = reduced.iter().map(|r| r.root.clone()).collect();
     let mut model = join_members(header, reduced.into_iter().map(|r| r.member).collect());

@@ -1,8 +1,8 @@
 //! Sections normal to the axis: the runs of grids that stand at one station, as a mesh built
 //! section by section has them (skins and webs meshed between ribs, spanwise rows of grids).
-//! A node between two sections reads both: each section's rigid motion at the node,
-//! interpolated linearly to it, so that a rotation varying linearly along the axis is
-//! reproduced exactly there.
+//! A node between two sections reads both, weighted by linear interpolation to the node: one
+//! fit over both, or, where the sections are thin across, each section's rigid motion at the
+//! node interpolated (see [`super::interpolation::NodeFit`]).
 //!
 //! Reading the sections either side of each node, rather than every grid of its slice, keeps
 //! the reading of a node free of where the slice boundaries fall against the mesh. Measured
