@@ -187,6 +187,7 @@ fn the_45_degree_bend_of_bathe_and_bolourchi() {
             }),
             asymmetry: 0.0,
             shear: None,
+            shear_centre: None,
         })
         .collect();
     let bend = model(

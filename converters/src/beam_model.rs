@@ -36,6 +36,11 @@ pub struct Element {
     /// the element is shear-rigid (Euler-Bernoulli).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub shear: Option<[f64; 2]>,
+    /// Where the section's shear centre lies off the element's axis, along e2 and e3: a
+    /// transverse force through the axis twists the section by the torque it makes about
+    /// the shear centre (format 0.4). Absent, the shear centre is on the axis.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shear_centre: Option<[f64; 2]>,
 }
 
 /// The inertia lumped at a node: the mass of its span slice.
@@ -162,6 +167,7 @@ mod tests {
                     ],
                     asymmetry: 0.0,
                     shear: Some([5.0, 6.0]),
+                    shear_centre: Some([0.1, -0.2]),
                 }],
                 inertia: vec![LumpedInertia {
                     node: 1,

@@ -50,6 +50,9 @@ pub fn check_model(model: &BeamModel) -> Result<(), String> {
                     return Err(at(format!("{name}: a shear stiffness is not positive")));
                 }
             }
+            if e.shear_centre.is_some_and(|c| !finite(&c)) {
+                return Err(at(format!("{name}: the shear centre is not finite")));
+            }
             if e.nodes[0] == e.nodes[1] {
                 return Err(at(format!("{name}: both ends are the same node")));
             }

@@ -10,11 +10,78 @@
 //!   shear it is the Timoshenko element; without, it equals the Hermite element for an
 //!   uncoupled section and is exact where the coupled one is not.
 //!
+//! A section's shear centre may lie off the element's axis (the axis is where the user put
+//! it, not where the structure's shear centre is): a transverse force through the axis then
+//! twists the section by the torque it makes about the shear centre, T_sc = T - y_s V3 + z_s V2
+//! (docs/method.md, "Shear centre"), which enters the compliance in T's place.
+//!
 //! Curvatures are the rates of the rotations about the local axes, as the reduction measures
 //! them: k2 = d(phi2)/dx with phi2 = -w', k3 = d(phi3)/dx with phi3 = v'; shear strains
 //! g2 = v' - phi3, g3 = w' + phi2.
 
 use nalgebra::{DMatrix, Matrix3, Matrix4, Matrix6, SMatrix};
+
+use fem2beam_converters::beam_model::Element;
+
+/// What an element's section carries: the coupled 4x4 over (extension, torsion, out-of-plane
+/// bending, in-plane bending) about the axis, the transverse shear stiffness (GA along e2,
+/// GA along e3; none for shear-rigid) and where the shear centre lies off the axis (along e2,
+/// e3).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Section {
+    pub k: Matrix4<f64>,
+    pub shear: Option<[f64; 2]>,
+    pub shear_centre: [f64; 2],
+}
+
+impl Section {
+    /// A section with its shear centre on the axis.
+    pub fn new(k: Matrix4<f64>, shear: Option<[f64; 2]>) -> Self {
+        Section {
+            k,
+            shear,
+            shear_centre: [0.0; 2],
+        }
+    }
+
+    /// The section of a beam-model element.
+    pub fn of(e: &Element) -> Self {
+        Section {
+            k: Matrix4::from_fn(|i, j| e.stiffness[i][j]),
+            shear: e.shear,
+            shear_centre: e.shear_centre.unwrap_or([0.0; 2]),
+        }
+    }
+
+    /// The map from section forces about the axis (N, T, M2, M3, V2, V3) to the loads the
+    /// 4x4 takes (N, T_sc, M2, M3): the torque about the shear centre, T - y_s V3 + z_s V2.
+    pub fn torque_about_shear_centre(&self) -> SMatrix<f64, 4, 6> {
+        let [ys, zs] = self.shear_centre;
+        let mut a = SMatrix::<f64, 4, 6>::zeros();
+        for i in 0..4 {
+            a[(i, i)] = 1.0;
+        }
+        a[(1, 4)] = zs;
+        a[(1, 5)] = -ys;
+        a
+    }
+
+    /// The section compliance over (N, T, M2, M3, V2, V3): A^T K^-1 A with A
+    /// [`Self::torque_about_shear_centre`], plus 1/GA on the shear forces. None when K is
+    /// singular or a shear stiffness is not positive.
+    pub fn compliance(&self) -> Option<Matrix6<f64>> {
+        let a = self.torque_about_shear_centre();
+        let mut s = a.transpose() * self.k.try_inverse()? * a;
+        if let Some([ga2, ga3]) = self.shear {
+            if ga2 <= 0.0 || ga3 <= 0.0 {
+                return None;
+            }
+            s[(4, 4)] += 1.0 / ga2;
+            s[(5, 5)] += 1.0 / ga3;
+        }
+        Some(s)
+    }
+}
 
 /// The element stiffness over (u, v, w, phi1, phi2, phi3) at both ends, in basic, for
 /// section stiffness `k`, length `l` and local axes `frame` (rows e1, e2, e3 in basic).
@@ -51,34 +118,19 @@ pub fn beam_stiffness(k: &Matrix4<f64>, l: f64, frame: &Matrix3<f64>) -> DMatrix
     to_basic(&ke, frame)
 }
 
-/// The exact stiffness of a uniform element with section stiffness `k` (4x4) and shear
-/// stiffness `shear` = (GA along e2, GA along e3), none for shear-rigid; basic components.
+/// The exact stiffness of a uniform element of `section`; basic components.
 pub fn flexibility_stiffness(
-    k: &Matrix4<f64>,
-    shear: Option<[f64; 2]>,
+    section: &Section,
     l: f64,
     frame: &Matrix3<f64>,
 ) -> Option<DMatrix<f64>> {
-    Some(to_basic(&local_flexibility_stiffness(k, shear, l)?, frame))
+    Some(to_basic(&local_flexibility_stiffness(section, l)?, frame))
 }
 
 /// [`flexibility_stiffness`] in the element's own frame.
-pub fn local_flexibility_stiffness(
-    k: &Matrix4<f64>,
-    shear: Option<[f64; 2]>,
-    l: f64,
-) -> Option<SMatrix<f64, 12, 12>> {
+pub fn local_flexibility_stiffness(section: &Section, l: f64) -> Option<SMatrix<f64, 12, 12>> {
     // Section compliance over (N, T, M2, M3, V2, V3).
-    let c4 = k.try_inverse()?;
-    let mut s = Matrix6::zeros();
-    s.fixed_view_mut::<4, 4>(0, 0).copy_from(&c4);
-    if let Some([ga2, ga3]) = shear {
-        if ga2 <= 0.0 || ga3 <= 0.0 {
-            return None;
-        }
-        s[(4, 4)] = 1.0 / ga2;
-        s[(5, 5)] = 1.0 / ga3;
-    }
+    let s = section.compliance()?;
     // Section forces at x from end loads (F1, F2, F3, M1, M2, M3) at b = L e1: the force
     // itself and M = M_b + (L - x) e1 x F, e1 x F = (0, -F3, F2).
     let phi = |x: f64| {
@@ -156,11 +208,11 @@ mod tests {
         let k = Matrix4::from_diagonal(&nalgebra::Vector4::new(ea, gj, ei2, ei3));
         let frame = Matrix3::identity();
         let h = beam_stiffness(&k, l, &frame);
-        let f = flexibility_stiffness(&k, None, l, &frame).unwrap();
+        let f = flexibility_stiffness(&Section::new(k, None), l, &frame).unwrap();
         assert!((&h - &f).norm() < 1e-9 * h.norm());
         // Timoshenko cantilever: w = P L^3 / 3 EI + P L / GA; the slope is unchanged.
         let (ga2, ga3) = (7e3, 4e3);
-        let t = flexibility_stiffness(&k, Some([ga2, ga3]), l, &frame).unwrap();
+        let t = flexibility_stiffness(&Section::new(k, Some([ga2, ga3])), l, &frame).unwrap();
         let free: Vec<usize> = (6..12).collect();
         let flex = t
             .select_rows(&free)
@@ -181,5 +233,41 @@ mod tests {
                 .count(),
             6
         );
+    }
+
+    #[test]
+    fn a_force_off_the_shear_centre_twists_the_cantilever_by_its_torque() {
+        // Shear centre at (ys, zs) off the axis; a tip force P along e3 through the axis makes
+        // the torque -ys P about the shear centre: phi1 = -ys P L / GJ, and the axis, a
+        // distance -ys from the shear centre along e2, rises by ys^2 P L / GJ beyond the
+        // bending and shear w = P L^3 / 3 EI2 + P L / GA3. Along e2, the torque is zs P.
+        let (ea, gj, ei2, ei3, l) = (1e6, 2e3, 3e3, 5e3, 2.0);
+        let (ga2, ga3, ys, zs) = (7e3, 4e3, 0.3, -0.1);
+        let k = Matrix4::from_diagonal(&nalgebra::Vector4::new(ea, gj, ei2, ei3));
+        let section = Section {
+            k,
+            shear: Some([ga2, ga3]),
+            shear_centre: [ys, zs],
+        };
+        let t = flexibility_stiffness(&section, l, &Matrix3::identity()).unwrap();
+        let free: Vec<usize> = (6..12).collect();
+        let flex = t
+            .select_rows(&free)
+            .select_columns(&free)
+            .try_inverse()
+            .unwrap();
+        let near = |a: f64, b: f64| (a - b).abs() < 1e-9 * b.abs().max(1e-12);
+        assert!(near(flex[(3, 2)], -ys * l / gj));
+        assert!(near(
+            flex[(2, 2)],
+            l.powi(3) / (3.0 * ei2) + l / ga3 + ys * ys * l / gj
+        ));
+        assert!(near(flex[(3, 1)], zs * l / gj));
+        assert!(near(
+            flex[(1, 1)],
+            l.powi(3) / (3.0 * ei3) + l / ga2 + zs * zs * l / gj
+        ));
+        // A pure torque twists it as if the shear centre were on the axis.
+        assert!(near(flex[(3, 3)], l / gj));
     }
 }

@@ -13,7 +13,7 @@
 
 use nalgebra::{DMatrix, DVector, Matrix3, Rotation3, SMatrix, SVector, Vector3};
 
-use super::element::local_flexibility_stiffness;
+use super::element::{local_flexibility_stiffness, Section};
 use super::statics::assemble;
 use fem2beam_converters::beam_model::BeamModel;
 
@@ -96,8 +96,7 @@ impl CoRotational {
         (a, b): (usize, usize),
         (xa, xb): (Vector3<f64>, Vector3<f64>),
         frame: Matrix3<f64>,
-        k: &nalgebra::Matrix4<f64>,
-        shear: Option<[f64; 2]>,
+        section: &Section,
     ) -> Result<Self, String> {
         let chord = xb - xa;
         let l0 = chord.norm();
@@ -110,7 +109,7 @@ impl CoRotational {
         let e2 = (e2 - e1 * e1.dot(&e2)).normalize();
         let e3 = e1.cross(&e2);
         let e0 = Matrix3::from_columns(&[e1, e2, e3]);
-        let full = local_flexibility_stiffness(k, shear, l0)
+        let full = local_flexibility_stiffness(section, l0)
             .ok_or("the section stiffness is singular or a shear stiffness is not positive")?;
         let kl = SMatrix::<f64, 7, 7>::from_fn(|i, j| full[(DEFORMATIONAL[i], DEFORMATIONAL[j])]);
         Ok(CoRotational {
@@ -256,9 +255,8 @@ fn corotational(
             ))?;
             let (a, b) = (asm.index(e.nodes[0])?, asm.index(e.nodes[1])?);
             let frame = Matrix3::from_fn(|i, j| node.frame[i][j]);
-            let k = nalgebra::Matrix4::from_fn(|i, j| e.stiffness[i][j]);
             elements.push(
-                CoRotational::new((a, b), (x0[a], x0[b]), frame, &k, e.shear)
+                CoRotational::new((a, b), (x0[a], x0[b]), frame, &Section::of(e))
                     .map_err(|err| format!("member {}: {err}", m.name))?,
             );
         }
@@ -476,7 +474,7 @@ mod tests {
         let e2 = Vector3::z().cross(&e1).normalize();
         let e3 = e1.cross(&e2);
         let frame = Matrix3::from_rows(&[e1.transpose(), e2.transpose(), e3.transpose()]);
-        let e = CoRotational::new((0, 1), (xa, xb), frame, &k, None).unwrap();
+        let e = CoRotational::new((0, 1), (xa, xb), frame, &Section::new(k, None)).unwrap();
         let s = [Vector3::zeros(); 2];
         let r = [Matrix3::identity(); 2];
         assert!(e.deformation(&s, &r).norm() < 1e-14);

@@ -9,10 +9,10 @@
 
 use std::collections::HashMap;
 
-use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Matrix6};
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix6};
 
 use super::constraints::{constraint_rows, describe, null_space, ConstraintRows, COMPONENT};
-use super::element::flexibility_stiffness;
+use super::element::{flexibility_stiffness, Section};
 use fem2beam_converters::beam_model::{BeamModel, Constraint};
 
 /// The assembled beam model: node ids (each once, in order of first appearance; members
@@ -101,8 +101,7 @@ pub fn assemble(model: &BeamModel) -> Result<BeamAssembly, String> {
                 m.name, e.nodes[0]
             ))?;
             let frame = Matrix3::from_fn(|i, j| a.frame[i][j]);
-            let ks = Matrix4::from_fn(|i, j| e.stiffness[i][j]);
-            let ke = flexibility_stiffness(&ks, e.shear, e.length, &frame).ok_or(format!(
+            let ke = flexibility_stiffness(&Section::of(e), e.length, &frame).ok_or(format!(
                 "member {}: element {}-{}: the section stiffness is singular or a shear stiffness is not positive",
                 m.name, e.nodes[0], e.nodes[1]
             ))?;

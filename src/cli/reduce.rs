@@ -1,7 +1,8 @@
 //! `fem2beam reduce RECIPE [--nodes N] [--out DIR] [--json FILE]`: one beam model per node
 //! count (`beam_<N>.json`, the converters crate's format) and a station table
 //! (`stations_<N>.csv`: member, station, length, k11..k44 and the couplings, the shear
-//! stiffness GA2, GA3 (empty when shear-rigid), asymmetry, and 1 for an end element).
+//! stiffness GA2, GA3 (empty when shear-rigid), the shear centre's offsets ys, zs along e2, e3
+//! (empty where none is carried), asymmetry, and 1 for an end element).
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -153,7 +154,7 @@ pub fn reduce_into(
         let reduced = super::per_set(&name, &mut failed, || {
             let mut members = Vec::new();
             let mut csv = String::from(
-            "member,station,length,k11,k22,k33,k44,k12,k13,k14,k23,k24,k34,ga2,ga3,asymmetry,end_element\n",
+            "member,station,length,k11,k22,k33,k44,k12,k13,k14,k23,k24,k34,ga2,ga3,ys,zs,asymmetry,end_element\n",
         );
             for (mi, m) in recipe.members.iter().enumerate() {
                 let layout = &set.layouts[mi];
@@ -185,27 +186,37 @@ pub fn reduce_into(
                     );
                 }
                 println!(
-                    "  {:>10} {:>12} {:>12} {:>12} {:>12} {:>9}",
-                    "station", "k11 (EA)", "k22 (GJ)", "k33 (EI out)", "k44 (EI in)", "asym"
+                    "  {:>10} {:>12} {:>12} {:>12} {:>12} {:>10} {:>10} {:>9}",
+                    "station",
+                    "k11 (EA)",
+                    "k22 (GJ)",
+                    "k33 (EI out)",
+                    "k44 (EI in)",
+                    "sc e2",
+                    "sc e3",
+                    "asym"
                 );
                 let last = red.stiffness.len().saturating_sub(1);
                 for (idx, el) in red.stiffness.iter().enumerate() {
                     let k = &el.k;
                     // As written to the model: none when the recipe asks for shear-rigid elements.
                     let shear = red.member.elements[idx].shear;
+                    let centre = red.member.elements[idx].shear_centre;
                     let near_end = u8::from(idx == 0 || idx == last);
                     println!(
-                        "  {:>10.4} {:>12.5e} {:>12.5e} {:>12.5e} {:>12.5e} {:>9.1e}",
+                        "  {:>10.4} {:>12.5e} {:>12.5e} {:>12.5e} {:>12.5e} {:>10} {:>10} {:>9.1e}",
                         el.station,
                         k[(0, 0)],
                         k[(1, 1)],
                         k[(2, 2)],
                         k[(3, 3)],
+                        centre.map_or("-".into(), |c| format!("{:.4}", c[0])),
+                        centre.map_or("-".into(), |c| format!("{:.4}", c[1])),
                         el.asymmetry
                     );
                     let _ = writeln!(
                     csv,
-                    "{},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{},{},{:e},{}",
+                    "{},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{},{},{},{},{:e},{}",
                     m.name,
                     el.station,
                     el.length,
@@ -221,6 +232,8 @@ pub fn reduce_into(
                     k[(2, 3)],
                     shear.map_or("".into(), |g| format!("{:e}", g[0])),
                     shear.map_or("".into(), |g| format!("{:e}", g[1])),
+                    centre.map_or("".into(), |c| format!("{:e}", c[0])),
+                    centre.map_or("".into(), |c| format!("{:e}", c[1])),
                     el.asymmetry,
                     near_end
                 );

@@ -16,14 +16,28 @@ fn s_matrix(d: &Vector3<f64>) -> Matrix3x6<f64> {
     s
 }
 
-/// The 2-norm condition number of D A D with D = diag(1, 1, 1, 1/r, 1/r, 1/r), r the RMS
-/// distance of the weighted grids from `xr`: the rotations measured over r.
-fn scaled_condition(a: &Matrix6<f64>, x: &[Vector3<f64>], w: &[f64], xr: &Vector3<f64>) -> f64 {
+/// The 2-norm condition number of D A D with A the fit's normal matrix about the weighted
+/// grids' centroid c and D = diag(1, 1, 1, 1/r, 1/r, 1/r), r their RMS distance from c: the
+/// rotations measured over r. About the centroid, so that it is the grids' geometry alone:
+/// the fitted rigid motion does not depend on where the node stands, nor should its quality.
+/// Returns the condition and r.
+fn scaled_condition(x: &[Vector3<f64>], w: &[f64]) -> (f64, f64) {
     let wsum: f64 = w.iter().sum();
+    let c = x
+        .iter()
+        .zip(w)
+        .map(|(xi, wi)| xi * *wi)
+        .sum::<Vector3<f64>>()
+        / wsum;
+    let mut a = Matrix6::zeros();
+    for (xi, wi) in x.iter().zip(w) {
+        let s = s_matrix(&(xi - c));
+        a += s.transpose() * s * *wi;
+    }
     let r2: f64 = x
         .iter()
         .zip(w)
-        .map(|(xi, wi)| wi * (xi - xr).norm_squared())
+        .map(|(xi, wi)| wi * (xi - c).norm_squared())
         .sum::<f64>()
         / wsum;
     let r = r2.sqrt().max(f64::MIN_POSITIVE);
@@ -32,7 +46,7 @@ fn scaled_condition(a: &Matrix6<f64>, x: &[Vector3<f64>], w: &[f64], xr: &Vector
     let (lo, hi) = eig.iter().fold((f64::MAX, 0.0f64), |(lo, hi), &v| {
         (lo.min(v.abs()), hi.max(v.abs()))
     });
-    hi / lo
+    (hi / lo, r)
 }
 
 /// The condition number of a fit (see [`RigidFit::condition`]) above which its rotations are
@@ -48,6 +62,7 @@ pub struct RigidFit {
     w: Vec<f64>,
     a_inv: Matrix6<f64>,
     condition: f64,
+    radius: f64,
 }
 
 impl RigidFit {
@@ -73,22 +88,29 @@ impl RigidFit {
         if a_inv.norm() * scale > 1e12 {
             return Err("the interpolation is ill-conditioned (grids nearly collinear)".into());
         }
-        let condition = scaled_condition(&a, &x, &w, &xr);
+        let (condition, radius) = scaled_condition(&x, &w);
         Ok(RigidFit {
             xr,
             x,
             w,
             a_inv,
             condition,
+            radius,
         })
     }
 
     /// The condition number of the fit's normal matrix with the rotations measured over the
-    /// grids' RMS distance from the node, so that it does not depend on the length unit: near
+    /// grids' RMS distance from their centroid, so that it does not depend on the length unit
+    /// or on where the node stands: near
     /// 1 for grids spread round the node, large when they lie nearly on a line (the rotation
     /// about it is then read from noise).
     pub fn condition(&self) -> f64 {
         self.condition
+    }
+
+    /// The weighted grids' RMS distance from their centroid: the size of what the fit reads.
+    pub fn radius(&self) -> f64 {
+        self.radius
     }
 
     /// (u_r, theta_r) from the grids' translations (basic).
@@ -126,13 +148,19 @@ fn thin(xr: &Vector3<f64>, x: &[Vector3<f64>], w: &[f64], split: usize, e1: &Vec
     let station =
         |xs: &[Vector3<f64>]| xs.iter().map(|xi| (xi - xr).dot(e1)).sum::<f64>() / xs.len() as f64;
     let h = station(&x[split..]) - station(&x[..split]);
+    // About the grids' own centroid: thinness is the section's, not the axis's offset from it.
+    let weight: f64 = w.iter().sum();
+    let centroid = x
+        .iter()
+        .zip(w)
+        .map(|(xi, wi)| xi * *wi)
+        .sum::<Vector3<f64>>()
+        / weight;
     let mut across = Matrix3::zeros();
-    let mut weight = 0.0;
     for (xi, wi) in x.iter().zip(w) {
-        let d = xi - xr;
+        let d = xi - centroid;
         let c = d - e1 * d.dot(e1);
         across += c * c.transpose() * *wi;
-        weight += wi;
     }
     let mut eig: Vec<f64> = across.symmetric_eigenvalues().iter().copied().collect();
     eig.sort_by(f64::total_cmp);
@@ -226,6 +254,15 @@ impl NodeFit {
                 };
                 part(below, &u[..*split]) * (1.0 - t) + part(above, &u[*split..]) * *t
             }
+        }
+    }
+
+    /// The size of the section it reads (see [`RigidFit::radius`]); between two sections, the
+    /// larger.
+    pub fn radius(&self) -> f64 {
+        match self {
+            NodeFit::One(f) => f.radius(),
+            NodeFit::Between { below, above, .. } => below.0.radius().max(above.0.radius()),
         }
     }
 

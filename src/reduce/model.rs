@@ -10,7 +10,9 @@ use super::recipe::{Interpolation, MemberRecipe};
 use super::root::{root_spring, RootSpring};
 use super::selection::interpolated_grids;
 use super::slices::grid_slices;
-use super::stiffness::{node_fits, section_stiffness, solve_tip_cases, ElementStiffness, TipCases};
+use super::stiffness::{
+    node_fits, readings_agree, section_stiffness, solve_tip_cases, ElementStiffness, TipCases,
+};
 use super::tip::{find_tip, Tip, TipRequest};
 use super::{Layout, ReferenceAxis};
 use crate::bdf::Deck;
@@ -123,7 +125,9 @@ fn shear_from_sections(
     let Some(mut at) = super::reading::section_stations(deck, axis, &reading.grids) else {
         return Vec::new();
     };
-    at.retain(|&s| s > 1e-6 * l && s < l * (1.0 - 1e-6));
+    // A section within a thousandth of the length of an end makes a bay of no length (a
+    // tip plane a rounding away from the axis end), whose strains are noise.
+    at.retain(|&s| s > 1e-3 * l && s < l * (1.0 - 1e-3));
     at.insert(0, 0.0);
     at.push(l);
     let measured = (|| {
@@ -149,7 +153,14 @@ fn shear_from_sections(
             .collect();
         let ratio = (|| {
             let ga = median(known.iter().map(|k| k.1).collect())?;
-            let ei = median(bays.iter().map(|b| b.k[(bending, bending)]).collect())?;
+            // The bending stiffness with the other loads held, 1 / (K^-1)_bb: the section's
+            // own, whatever the axis's offset from its tension centre.
+            let ei = median(
+                bays.iter()
+                    .filter_map(|b| b.k.try_inverse().map(|c| 1.0 / c[(bending, bending)]))
+                    .filter(|ei| ei.is_finite() && *ei > 0.0)
+                    .collect(),
+            )?;
             let h = median(bays.iter().map(|b| b.length).collect())?;
             Some(h * h * ga / ei)
         })();
@@ -353,6 +364,24 @@ pub fn reduce_member(
             }
         })
         .collect();
+    // A direction that nearly no element can read is not filled from the few that did: those
+    // are as likely the noise (wingbox_stitched: one element of 16 along e3; swept_wing at 10
+    // nodes reads 4 of 9 along e3, and filling from them is right, as its tips show).
+    let n_el = stiffness.len();
+    for (d, name) in ["e2", "e3"].iter().enumerate() {
+        let measured = stiffness.iter().filter(|e| e.shear[d].is_some()).count();
+        if m.shear && measured > 0 && 4 * measured < n_el {
+            warnings.push(format!(
+                "member {}: only {measured} of {n_el} elements measure a positive shear strain along {name}, too few to fill the others from; the member is shear-rigid",
+                m.name
+            ));
+            for e in stiffness.iter_mut() {
+                e.shear[d] = None;
+            }
+        }
+    }
+    let (centres, centre_warnings) = shear_centres(&m.name, &stiffness);
+    warnings.extend(centre_warnings);
     let mut elements = Vec::new();
     for (k, el) in stiffness.iter().enumerate() {
         let shear = if m.shear {
@@ -391,6 +420,7 @@ pub fn reduce_member(
             stiffness: std::array::from_fn(|i| std::array::from_fn(|j| el.k[(i, j)])),
             asymmetry: el.asymmetry,
             shear,
+            shear_centre: centres[k],
         });
     }
     let inertia = all
@@ -425,6 +455,53 @@ pub fn reduce_member(
         root,
         warnings,
     })
+}
+
+/// Each element's shear-centre offsets as the beam model carries them: its reading where its
+/// two readings agree (see [`readings_agree`]), else the offset interpolated in station from
+/// the elements that agree (held beyond the first and last); zero along a direction where
+/// none agree. One warning per direction names the elements whose readings disagree.
+fn shear_centres(
+    member: &str,
+    stiffness: &[ElementStiffness],
+) -> (Vec<Option<[f64; 2]>>, Vec<String>) {
+    let mut offsets = vec![[0.0; 2]; stiffness.len()];
+    let mut warnings = Vec::new();
+    for (d, name) in ["e2", "e3"].iter().enumerate() {
+        let known: Vec<(f64, f64)> = stiffness
+            .iter()
+            .filter_map(|e| e.shear_centre[d].map(|c| (e.station, c)))
+            .collect();
+        for (k, e) in stiffness.iter().enumerate() {
+            offsets[k][d] = e.shear_centre[d]
+                .or_else(|| interpolate(&known, e.station))
+                .unwrap_or(0.0);
+        }
+        let disagree: Vec<(usize, (f64, f64), f64)> = stiffness
+            .iter()
+            .enumerate()
+            .filter_map(|(k, e)| e.shear_centre_readings[d].map(|r| (k, r, e.section_size)))
+            .filter(|&(_, (a, b), size)| !readings_agree(a, b, size))
+            .collect();
+        if let Some(&(k, (twist, shear), size)) = disagree.first() {
+            let list: Vec<String> = disagree.iter().map(|(k, ..)| (k + 1).to_string()).collect();
+            warnings.push(format!(
+                "member {member}: element(s) {} read the shear centre's offset along {name} differently from the twist under a transverse force and from the shear under a torque (element {}: {twist:.4e} and {shear:.4e} on a section {size:.4e} in size; a beam's compliance is symmetric, so a section that reads two is not a beam's there: load introduction, warping restraint, or a section that is not rigid in its plane); {}",
+                list.join(", "),
+                k + 1,
+                if known.is_empty() {
+                    "no offset is carried along it"
+                } else {
+                    "they take the offset of the elements that agree, interpolated in station"
+                }
+            ));
+        }
+    }
+    let carried = offsets
+        .into_iter()
+        .map(|c| (c != [0.0; 2]).then_some(c))
+        .collect();
+    (carried, warnings)
 }
 
 /// The asymmetry |K - K^T| / |K| above which a section's stiffness is not a beam's.

@@ -75,6 +75,7 @@ pub fn uniform_member(
             stiffness: k4,
             asymmetry: 0.0,
             shear: None,
+            shear_centre: None,
         })
         .collect();
     let inertia = if s.mass > 0.0 || s.polar > 0.0 {

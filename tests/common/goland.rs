@@ -50,6 +50,7 @@ pub fn uniform_wing(
             ],
             asymmetry: 0.0,
             shear: None,
+            shear_centre: None,
         })
         .collect();
     let inertia = (0..=elements)
