@@ -81,7 +81,7 @@ fn wingbox_stitched_is_held_by_its_measured_root_spring() {
 /// at the root to 7.7-8.6 at the tip, read along straight axes along Z that miss it. The
 /// shear centre's offset carried per element makes the beam the same wherever the axis is put
 /// (issue 16: positions 20% of the chord apart within 1%). Measured at x = 4.8 and 6.0 (1.2 m
-/// apart, 44% of the root box's chord), 10 nodes: frequencies +2.08%, +0.92%, +2.25%, -3.85%
+/// apart, 44% of the root box's chord), 10 nodes: frequencies +2.08%, +0.92%, +2.25%, -3.84%
 /// against the built-up model's (before: mode 2 -29.7% at x = 5.4 and MAC 0.89) and within
 /// 0.05% of each other; tips within 1.2%. The fourth mode (first torsion) is not within the
 /// issue's 3%: held to 5%.

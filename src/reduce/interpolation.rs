@@ -16,6 +16,15 @@ fn s_matrix(d: &Vector3<f64>) -> Matrix3x6<f64> {
     s
 }
 
+/// The centroid of grid positions `x` with weights `w`.
+fn weighted_centroid(x: &[Vector3<f64>], w: &[f64]) -> Vector3<f64> {
+    x.iter()
+        .zip(w)
+        .map(|(xi, wi)| xi * *wi)
+        .sum::<Vector3<f64>>()
+        / w.iter().sum::<f64>()
+}
+
 /// The 2-norm condition number of D A D with A the fit's normal matrix about the weighted
 /// grids' centroid c and D = diag(1, 1, 1, 1/r, 1/r, 1/r), r their RMS distance from c: the
 /// rotations measured over r. About the centroid, so that it is the grids' geometry alone:
@@ -23,12 +32,7 @@ fn s_matrix(d: &Vector3<f64>) -> Matrix3x6<f64> {
 /// Returns the condition and r.
 fn scaled_condition(x: &[Vector3<f64>], w: &[f64]) -> (f64, f64) {
     let wsum: f64 = w.iter().sum();
-    let c = x
-        .iter()
-        .zip(w)
-        .map(|(xi, wi)| xi * *wi)
-        .sum::<Vector3<f64>>()
-        / wsum;
+    let c = weighted_centroid(x, w);
     let mut a = Matrix6::zeros();
     for (xi, wi) in x.iter().zip(w) {
         let s = s_matrix(&(xi - c));
@@ -150,12 +154,7 @@ fn thin(xr: &Vector3<f64>, x: &[Vector3<f64>], w: &[f64], split: usize, e1: &Vec
     let h = station(&x[split..]) - station(&x[..split]);
     // About the grids' own centroid: thinness is the section's, not the axis's offset from it.
     let weight: f64 = w.iter().sum();
-    let centroid = x
-        .iter()
-        .zip(w)
-        .map(|(xi, wi)| xi * *wi)
-        .sum::<Vector3<f64>>()
-        / weight;
+    let centroid = weighted_centroid(x, w);
     let mut across = Matrix3::zeros();
     for (xi, wi) in x.iter().zip(w) {
         let d = xi - centroid;
