@@ -255,6 +255,73 @@ fn validate_the_box_beam_recipe() {
     assert!((v["validations"][0]["mass"]["beam_mass"].as_f64().unwrap() - 8.748e-3).abs() < 1e-12);
 }
 
+/// Issue 24: `--require` gates. On box_beam, 21 nodes meet tip 1%, frequencies 2%, MAC 0.99
+/// and mass 0.01% (measured: tips +0.09% at most, modes -0.01% to +0.78%, MAC 0.9967 at
+/// least, the mass exact), so the run exits 0; 3 nodes miss freq 2% on the second vertical
+/// bending (measured -11.8%) and exit 1 naming it. The sixth built-up mode (323 Hz) has no
+/// beam counterpart (best MAC 0.0006 at 21 nodes): it is reported as no match, not as a
+/// frequency error, and misses freq.
+#[test]
+fn require_gates_exit_1_naming_each_missed_check() {
+    let recipe = common::sample("box_beam/fem2beam.toml");
+    let validate = |nodes: &str, extra: &[&str]| {
+        let dir = tempfile::tempdir().unwrap();
+        let json = dir.path().join("v.json");
+        let out = fem2beam()
+            .args([
+                "validate",
+                recipe.to_str().unwrap(),
+                "--nodes",
+                nodes,
+                "--out",
+            ])
+            .arg(dir.path())
+            .arg("--json")
+            .arg(&json)
+            .args(extra)
+            .output()
+            .unwrap();
+        let stdout = String::from_utf8_lossy(&out.stdout).to_string();
+        (out.status.code(), stdout, common::read_json(&json))
+    };
+    let (code, stdout, _) = validate("21", &["--require", "tip=1%,freq=2%,mac=0.99,mass=0.01%"]);
+    assert_eq!(code, Some(0), "{stdout}");
+    let (code, stdout, v) = validate("3", &["--require", "freq=2%"]);
+    assert_eq!(code, Some(1), "{stdout}");
+    assert!(
+        stdout.contains("node set 3: missed --require freq: built-up mode 3")
+            && stdout.contains("check")
+            && stdout.contains("the files were written"),
+        "{stdout}"
+    );
+    assert!(v["validations"][0]["missed"][0]
+        .as_str()
+        .unwrap()
+        .starts_with("freq:"));
+    let (code, stdout, v) = validate("21", &["--modes", "6"]);
+    assert_eq!(code, Some(0), "{stdout}");
+    let sixth = &v["validations"][0]["modes"][5];
+    assert_eq!(sixth["matched"], false, "{sixth}");
+    assert!(
+        sixth["error"].is_null() && sixth["mac"].as_f64().unwrap() < 0.1,
+        "{sixth}"
+    );
+    assert!(stdout.contains("| 21 | 6 | 323."), "{stdout}");
+    let (code, stdout, _) = validate("21", &["--modes", "6", "--require", "freq=2%"]);
+    assert_eq!(code, Some(1), "{stdout}");
+    assert!(
+        stdout.contains("built-up mode 6 (323.") && stdout.contains("has no matching beam mode"),
+        "{stdout}"
+    );
+    // A check it cannot read is bad usage, before any work.
+    let out = fem2beam()
+        .args(["validate", recipe.to_str().unwrap(), "--require", "freq=2"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("give a percentage"));
+}
+
 #[test]
 fn run_the_main_job_on_the_box_beam() {
     let dir = tempfile::tempdir().unwrap();
@@ -262,12 +329,15 @@ fn run_the_main_job_on_the_box_beam() {
         .args([
             "run",
             common::sample("box_beam/fem2beam.toml").to_str().unwrap(),
+            "--require",
+            "tip=1%",
             "--out",
         ])
         .arg(dir.path())
         .output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
+    // Every set's tips within 1% (measured +0.13% at most): --require passes.
     assert_eq!(out.status.code(), Some(0), "{stdout}");
     // Every node set's beam model, the validation of each, and the report.
     for n in [11, 21, 41] {

@@ -75,6 +75,37 @@ fn wingbox_stitched_is_held_by_its_measured_root_spring() {
     assert_eq!(tip[1]["case"], "in-plane force");
     let e = tip[1]["error"].as_f64().unwrap();
     assert!(e.abs() < 0.2, "{e}");
+    // Issue 24: the modes are paired one to one, and a pair below MAC 0.8 is reported as no
+    // match, without a frequency error. Measured: built-up mode 3 (14.96 Hz) is nearest beam
+    // mode 1 (MAC 0.80), which mode 1 holds at 0.95; its own assignment, beam mode 5, has
+    // MAC 0.65: no match, and the summary counts it.
+    let modes = v["validations"][0]["modes"].as_array().unwrap();
+    let mut used: Vec<u64> = modes
+        .iter()
+        .map(|p| p["beam_mode"].as_u64().unwrap())
+        .collect();
+    used.sort_unstable();
+    used.dedup();
+    assert_eq!(
+        used.len(),
+        modes.len(),
+        "one beam mode per built-up mode: {modes:?}"
+    );
+    let mut unmatched = 0;
+    for p in modes {
+        let mac = p["mac"].as_f64().unwrap();
+        assert_eq!(p["matched"].as_bool().unwrap(), mac >= 0.8, "{p}");
+        assert_eq!(p["error"].is_null(), mac < 0.8, "{p}");
+        unmatched += usize::from(mac < 0.8);
+    }
+    assert!(unmatched >= 1, "{modes:?}");
+    let md = std::fs::read_to_string(out.join("validation.md")).unwrap();
+    assert!(md.contains("no match (best beam modes: "), "{md}");
+    assert!(
+        stdout.contains(&format!("| {unmatched} of 4 |")),
+        "{stdout}"
+    );
+    assert!(out.join("wing_17_mac.svg").exists());
 }
 
 /// The coarse MDO wingbox (N, m, kg; span along basic Z, up along Y): a swept box, x 1.25-4.0

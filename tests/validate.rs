@@ -124,17 +124,20 @@ fn box_beam_modes_pair_with_the_built_up_modes() {
     };
     let fem = fem2beam::fem::solve::modes(&a, 4).unwrap();
     let reading = fem2beam::reduce::reading::NodeReading::all(d.grids.len());
-    let pairs =
-        fem2beam::validate::modes(d, &a, &model, std::slice::from_ref(&reading), &fem).unwrap();
-    for p in &pairs {
+    let modal = fem2beam::validate::modes(
+        d,
+        &a,
+        &model,
+        std::slice::from_ref(&reading),
+        &fem,
+        fem2beam::validate::pairing::MATCH_MAC,
+    )
+    .unwrap();
+    let pairs = &modal.modes;
+    for p in pairs {
         eprintln!(
-            "mode {}: built-up {:.4} Hz, beam mode {} {:.4} Hz, error {:+.2}%, MAC {:.4}",
-            p.mode,
-            p.built_up_hz,
-            p.beam_mode,
-            p.beam_hz,
-            100.0 * p.error,
-            p.mac
+            "mode {}: built-up {:.4} Hz, beam mode {:?} {:?} Hz, error {:?}, MAC {:.4}",
+            p.mode, p.built_up_hz, p.beam_mode, p.beam_hz, p.error, p.mac
         );
     }
     // Issue 5: the first four frequency errors under 2% with MAC above 0.95. All four pair
@@ -145,9 +148,58 @@ fn box_beam_modes_pair_with_the_built_up_modes() {
     // +5.8% without shear) while the shear stiffness took every element's measurement as
     // it came: measured per element it alternated with the rib positions, and the outliers
     // the reduction now sets aside (beyond three times the member's median) stiffened it.
-    for p in &pairs {
-        assert_eq!(p.beam_mode, p.mode, "{p:?}");
-        assert!(p.mac > 0.99, "{p:?}");
-        assert!(p.error.abs() < 0.02, "{p:?}");
+    for p in pairs {
+        assert_eq!(p.beam_mode, Some(p.mode), "{p:?}");
+        assert!(p.mac > 0.99 && p.matched, "{p:?}");
+        assert!(p.error.unwrap().abs() < 0.02, "{p:?}");
     }
+    // Every beam mode among the first four is matched, and the cross-MAC matrix is the
+    // pairs' own.
+    assert!(modal.unpaired_beam_modes.is_empty(), "{modal:?}");
+    for p in pairs {
+        assert_eq!(modal.cross_mac[p.mode - 1][p.mode - 1], p.mac);
+    }
+}
+
+/// Issue 24: two built-up modes at close frequencies whose shapes are both nearest the
+/// same beam mode. Best-MAC-per-mode pairing gives beam mode 1 to both; the one-to-one
+/// pairing (greatest total MAC) gives the second its own beam mode and its own frequency
+/// error. The shapes are built so that the MACs are, by hand, (a.b)^2/(|a|^2|b|^2):
+/// MAC(f1, b1) = 0.9^2/(0.9^2+0.2^2) = 0.9529, MAC(f2, b1) = 0.85, MAC(f2, b2) =
+/// cos^2(24.21 deg) = 0.8319, with b2 not orthogonal to b1 (beam modes are orthogonal in the mass, not in the plain dot
+/// product over the nodes).
+#[test]
+fn two_built_up_modes_nearest_one_beam_mode_are_paired_one_to_one() {
+    use fem2beam::validate::{cross_mac, mac, pair_modes};
+    let b1 = vec![1.0, 0.0, 0.0];
+    // b2 at 47 degrees to b1 in the same plane.
+    let b2 = vec![47f64.to_radians().cos(), 47f64.to_radians().sin(), 0.0];
+    let b3 = vec![0.0, 0.0, 1.0];
+    let f1 = vec![0.9, -0.2, 0.0];
+    // |f2| = 1 and f2 . b1 = x with x^2 = 0.85: f2 at 22.79 degrees to b1, 24.21 to b2.
+    let x = 0.85f64.sqrt();
+    let y = (1.0 - x * x).sqrt();
+    let f2 = vec![x, y, 0.0];
+    assert!((mac(&f1, &b1) - 0.81 / 0.85).abs() < 1e-12);
+    assert!((mac(&f2, &b1) - 0.85).abs() < 1e-12);
+    let m22 = (24.21f64.to_radians().cos()).powi(2);
+    assert!((mac(&f2, &b2) - m22).abs() < 1e-4, "{}", mac(&f2, &b2));
+    let cross = cross_mac(&[f1, f2], &[b1, b2, b3]);
+    // Greedy would give beam mode 1 to both.
+    assert!(cross[0][0] > cross[0][1] && cross[1][0] > cross[1][1]);
+    let (pairs, unpaired) = pair_modes(&cross, &[10.0, 10.4], &[10.1, 10.6, 30.0], 0.8);
+    assert_eq!(pairs[0].beam_mode, Some(1));
+    assert_eq!(pairs[1].beam_mode, Some(2));
+    assert!(pairs.iter().all(|p| p.matched));
+    assert!((pairs[0].error.unwrap() - 0.01).abs() < 1e-12);
+    assert!((pairs[1].error.unwrap() - 0.2 / 10.4).abs() < 1e-12);
+    assert!(unpaired.is_empty());
+    // With a stricter match MAC the second pair is no match: no frequency error, its best
+    // candidates named, and its beam mode listed as unpaired.
+    let (pairs, unpaired) = pair_modes(&cross, &[10.0, 10.4], &[10.1, 10.6, 30.0], 0.845);
+    assert!(!pairs[1].matched && pairs[1].error.is_none());
+    assert_eq!(pairs[1].candidates[0].beam_mode, 1);
+    assert_eq!(pairs[1].candidates[1].beam_mode, 2);
+    assert_eq!(unpaired.len(), 1);
+    assert_eq!(unpaired[0].beam_mode, 2);
 }

@@ -1,10 +1,11 @@
-//! `fem2beam run RECIPE [--out DIR] [--modes N]`: the main job. Reads the deck, solves the
+//! `fem2beam run RECIPE [--out DIR] [--modes N] [--match-mac M] [--require CHECKS]`: the
+//! main job. Reads the deck, solves the
 //! built-up model, reduces every node set of the recipe, validates each against the built-up
 //! model, and writes into DIR (default reduced/ beside the recipe): the beam models
 //! (`beam_<N>.json`), station tables, stiffness, mass, span and mode-shape plots,
 //! `validation.md`, `reduction.json`, `validation.json`, and a short report as `report.md`
 //! and `report.html` (opens in a browser; the plots are beside it). The report ends with
-//! where the time went.
+//! where the time went. With --require, exits 1 naming every check a node set misses.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -29,6 +30,13 @@ pub struct RunArgs {
     /// How many built-up modes to pair with beam modes.
     #[arg(long, default_value_t = 4)]
     pub modes: usize,
+    /// The MAC below which a pair of modes is "no match" rather than a frequency error.
+    #[arg(long, default_value_t = fem2beam::validate::pairing::MATCH_MAC, value_parser = super::validate::match_mac)]
+    pub match_mac: f64,
+    /// Exit 1 when a node set misses any of these, each named: `tip=1%,freq=2%,mac=0.9,mass=0.1%`
+    /// (any subset). A built-up mode with no matching beam mode misses `freq`.
+    #[arg(long, value_parser = fem2beam::validate::gates::Requirements::parse)]
+    pub require: Option<fem2beam::validate::gates::Requirements>,
 }
 
 pub fn run(a: RunArgs) -> Result<ExitCode, String> {
@@ -91,6 +99,8 @@ fn job(
         out: Some(out.to_path_buf()),
         json: Some(out.join("validation.json")),
         modes: a.modes,
+        match_mac: a.match_mac,
+        require: a.require.clone(),
     };
     let (tables, sets, failed_here) = validate_into(
         prep,
@@ -121,14 +131,16 @@ fn job(
     }
     print!("{}", summary(&sets));
     println!("wrote {} ({total:.2} s)", out.join("report.html").display());
-    super::sets_outcome(&failed)
+    super::sets_outcome(&failed)?;
+    super::validate::requirements_outcome(&sets)
 }
 
 /// The headline per node set: worst tip error over the members, mass and CG, worst
-/// frequency error and lowest MAC over the paired modes.
+/// frequency error over the matched pairs with the count of built-up modes no beam mode
+/// matches, and the lowest MAC over the pairs.
 fn summary(sets: &[SetValidation]) -> String {
     let mut md = String::from(
-        "| set | worst tip error | mass error | CG offset | worst frequency error | lowest MAC |\n|---|---|---|---|---|---|\n",
+        "| set | worst tip error | mass error | CG offset | worst frequency error (matched) | unmatched modes | lowest MAC |\n|---|---|---|---|---|---|---|\n",
     );
     for s in sets {
         let tip = s
@@ -136,11 +148,8 @@ fn summary(sets: &[SetValidation]) -> String {
             .iter()
             .flat_map(|m| m.tip.iter().map(move |t| (m, t)))
             .max_by(|a, b| a.1.error.abs().total_cmp(&b.1.error.abs()));
-        let freq = s
-            .modes
-            .iter()
-            .max_by(|a, b| a.error.abs().total_cmp(&b.error.abs()));
-        let mac = s.modes.iter().map(|p| p.mac).fold(f64::INFINITY, f64::min);
+        let freq = s.modal.worst_matched();
+        let unmatched = s.modal.unmatched();
         let m = &s.mass;
         let cg = (0..3)
             .map(|k| (m.beam_cg[k] - m.deck_cg[k]).powi(2))
@@ -148,7 +157,7 @@ fn summary(sets: &[SetValidation]) -> String {
             .sqrt();
         let _ = writeln!(
             md,
-            "| {} | {} | {:+.2e} | {:.3e} | {} | {} |",
+            "| {} | {} | {:+.2e} | {:.3e} | {} | {} of {} | {} |",
             s.set,
             tip.map_or("-".into(), |(m, t)| format!(
                 "{:+.2}% ({}, {})",
@@ -160,14 +169,14 @@ fn summary(sets: &[SetValidation]) -> String {
             cg,
             freq.map_or("-".into(), |p| format!(
                 "{:+.2}% (mode {})",
-                100.0 * p.error,
+                100.0 * p.error.unwrap_or(0.0),
                 p.mode
             )),
-            if mac.is_finite() {
-                format!("{mac:.4}")
-            } else {
-                "-".into()
-            },
+            unmatched,
+            s.modal.modes.len(),
+            s.modal
+                .lowest_mac()
+                .map_or("-".into(), |mac| format!("{mac:.4}")),
         );
     }
     md
@@ -222,7 +231,7 @@ fn report(
             f.set, f.why
         );
     }
-    let _ = writeln!(md, "\n## Summary\n\nMass error is the beam's total against the deck's, relative; the CG offset is the distance between the two CGs, in the deck's length unit. {}\n\n{}", shear_note(prep), summary(sets));
+    let _ = writeln!(md, "\n## Summary\n\nMass error is the beam's total against the deck's, relative; the CG offset is the distance between the two CGs, in the deck's length unit. The frequency error is over the built-up modes a beam mode matches one to one (MAC at least {}); the others are counted as unmatched, and the lowest MAC is over every pair. {}\n\n{}", a.match_mac, shear_note(prep), summary(sets));
     // The validation tables, less their own title.
     md += tables.split_once('\n').map_or(tables, |x| x.1);
     let _ = writeln!(md, "\n## Plots\n");

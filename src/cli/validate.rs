@@ -1,9 +1,12 @@
-//! `fem2beam validate RECIPE [--nodes N] [--out DIR] [--json FILE] [--modes N]`: reduces as
-//! the recipe says and compares each beam model with the built-up model (the dissertation's
-//! Tables 2.1-2.3): tip deflection and twist under a vertical force, an in-plane force and a
-//! torque, and the displacement along the span; the total mass and CG; the first modes paired
-//! by MAC. Writes `validation.md`, SVG plots (`<member>_span_<case>.svg`,
-//! `<member>_<N>_mode<k>.svg`) and, with --json, every number.
+//! `fem2beam validate RECIPE [--nodes N] [--out DIR] [--json FILE] [--modes N]
+//! [--match-mac M] [--require CHECKS]`: reduces as the recipe says and compares each beam
+//! model with the built-up model (the dissertation's Tables 2.1-2.3): tip deflection and
+//! twist under a vertical force, an in-plane force and a torque, and the displacement along
+//! the span; the total mass and CG; the first modes paired one to one by MAC, a pair below
+//! the match MAC reported as no match. Writes `validation.md`, SVG plots
+//! (`<member>_span_<case>.svg`, `<member>_<N>_mode<k>.svg`, the cross-MAC `<member>_<N>_mac.svg`)
+//! and, with --json, every number. With --require, exits 1 naming every check a node set
+//! misses (after writing everything).
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -16,10 +19,11 @@ use fem2beam::reduce::model::{join_reduced, member_reading, reduce_member};
 use fem2beam::reduce::prepare::Prepared;
 use fem2beam::reduce::reading::NodeReading;
 use fem2beam::report::atomic::write_atomic;
-use fem2beam::report::svg::{line_plot, Series};
+use fem2beam::report::svg::{line_plot, matrix_plot, Series};
+use fem2beam::validate::gates::Requirements;
 use fem2beam::validate::span::{span_response, SpanCurve};
 use fem2beam::validate::{
-    built_up_tip, mass, tip_response, BuiltUpTip, MassComparison, ModePair, TipComparison,
+    built_up_tip, mass, tip_response, BuiltUpTip, MassComparison, ModeComparison, TipComparison,
 };
 
 #[derive(Args, Debug)]
@@ -38,6 +42,21 @@ pub struct ValidateArgs {
     /// How many built-up modes to pair with beam modes (Table 2.3).
     #[arg(long, default_value_t = 4)]
     pub modes: usize,
+    /// The MAC below which a pair of modes is "no match" rather than a frequency error.
+    #[arg(long, default_value_t = fem2beam::validate::pairing::MATCH_MAC, value_parser = match_mac)]
+    pub match_mac: f64,
+    /// Exit 1 when a node set misses any of these, each named: `tip=1%,freq=2%,mac=0.9,mass=0.1%`
+    /// (any subset). A built-up mode with no matching beam mode misses `freq`.
+    #[arg(long, value_parser = Requirements::parse)]
+    pub require: Option<Requirements>,
+}
+
+/// `--match-mac`: a MAC in (0, 1].
+pub fn match_mac(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(m) if m > 0.0 && m <= 1.0 => Ok(m),
+        _ => Err(format!("{text:?}: a MAC is a number in (0, 1], as 0.8")),
+    }
 }
 
 /// One member's tip loads in a node set, beam against built-up.
@@ -57,7 +76,12 @@ pub struct SetValidation {
     pub set: String,
     pub members: Vec<MemberValidation>,
     pub mass: MassComparison,
-    pub modes: Vec<ModePair>,
+    /// The mode pairs (`modes`), the cross-MAC matrices and the unpaired beam modes.
+    #[serde(flatten)]
+    pub modal: ModeComparison,
+    /// The checks of `--require` this set missed (empty when none was asked or all passed).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub missed: Vec<String>,
     /// The recipe's `[flutter]`, beam and built-up side by side.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub flutter: Option<fem2beam::validate::flutter::FlutterComparison>,
@@ -73,11 +97,37 @@ pub fn run(a: ValidateArgs) -> Result<ExitCode, String> {
         .unwrap_or_else(|| super::default_out(&a.recipe));
     let mut tips = super::TipCache::new(&prep);
     super::finish(
-        validate_into(&prep, &a, &out, &mut tips, None, None).and_then(|(md, _, failed)| {
+        validate_into(&prep, &a, &out, &mut tips, None, None).and_then(|(md, sets, failed)| {
             print!("{md}");
-            super::sets_outcome(&failed)
+            super::sets_outcome(&failed)?;
+            requirements_outcome(&sets)
         }),
     )
+}
+
+/// Exit 1 when a node set missed a check of `--require`, after every file is written; each
+/// missed check is printed on its own line.
+pub fn requirements_outcome(sets: &[SetValidation]) -> Result<(), super::Stop> {
+    let missed: usize = sets.iter().map(|s| s.missed.len()).sum();
+    if missed == 0 {
+        return Ok(());
+    }
+    for s in sets {
+        for m in &s.missed {
+            println!("node set {}: missed --require {m}", s.set);
+        }
+    }
+    let names: Vec<&str> = sets
+        .iter()
+        .filter(|s| !s.missed.is_empty())
+        .map(|s| s.set.as_str())
+        .collect();
+    Err(super::Stop::Input(format!(
+        "{missed} check{} of --require missed in node set{} {} (above); the files were written",
+        if missed > 1 { "s" } else { "" },
+        if names.len() > 1 { "s" } else { "" },
+        names.join(", ")
+    )))
 }
 
 /// Validates every node set into `out`; returns the Markdown tables, the numbers and the
@@ -194,11 +244,22 @@ pub fn validate_into(
                     span: span_response(deck, asm, model, mi, &fitted[mi], b)?,
                 });
             }
+            let mass = mass(deck, lumped, model);
+            let modal =
+                fem2beam::validate::modes(deck, asm, model, &fitted, fem_modes, a.match_mac)?;
+            let missed = a.require.as_ref().map_or(Vec::new(), |r| {
+                let tips: Vec<(&str, &[TipComparison])> = per_member
+                    .iter()
+                    .map(|m| (m.member.as_str(), m.tip.as_slice()))
+                    .collect();
+                r.check(&tips, &mass, &modal)
+            });
             Ok(SetValidation {
                 set: name.clone(),
                 members: per_member,
-                mass: mass(deck, lumped, model),
-                modes: fem2beam::validate::modes(deck, asm, model, &fitted, fem_modes)?,
+                mass,
+                modal,
+                missed,
                 flutter: match &flutter_case {
                     Some((aero, case)) => Some(fem2beam::validate::flutter::flutter(
                         deck, asm, model, &fitted, fem_modes, aero, case,
@@ -221,7 +282,7 @@ pub fn validate_into(
         .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     if let Some(path) = &a.json {
         let text = serde_json::to_string_pretty(
-            &json!({ "schema": "fem2beam-validate/2", "units": recipe.units, "validations": all, "failed": failed }),
+            &json!({ "schema": "fem2beam-validate/3", "units": recipe.units, "validations": all, "failed": failed }),
         )
         .map_err(|e| e.to_string())?;
         write_atomic(path, text.as_bytes())
@@ -251,22 +312,7 @@ fn tables(sets: &[SetValidation]) -> String {
             }
         }
     }
-    let _ = writeln!(md, "\n## Modes (Table 2.3)\n\n| set | built-up mode | Hz | beam mode | Hz | error | MAC |\n|---|---|---|---|---|---|---|");
-    for s in sets {
-        for p in &s.modes {
-            let _ = writeln!(
-                md,
-                "| {} | {} | {:.4} | {} | {:.4} | {:+.2}% | {:.4} |",
-                s.set,
-                p.mode,
-                p.built_up_hz,
-                p.beam_mode,
-                p.beam_hz,
-                100.0 * p.error,
-                p.mac
-            );
-        }
-    }
+    md += &modes_table(sets);
     if sets.iter().any(|s| s.flutter.is_some()) {
         let _ = writeln!(md, "\n## Flutter\n\nThe recipe's strips on both models: the beam's modes, and the built-up model's read at the same nodes.\n\n| set | beam speed | built-up speed | error | beam Hz | built-up Hz | error |\n|---|---|---|---|---|---|---|");
         let cell = |c: &Option<fem2beam::aeroelastic::flutter::Crossing>,
@@ -307,6 +353,69 @@ fn tables(sets: &[SetValidation]) -> String {
             mc.deck_cg[1],
             mc.deck_cg[2]
         );
+    }
+    md
+}
+
+/// Table 2.3: each built-up mode against the beam mode the one-to-one pairing gave it; a
+/// pair below the match MAC is "no match" with its best candidates, and the beam modes no
+/// match uses are listed.
+fn modes_table(sets: &[SetValidation]) -> String {
+    let mut md = String::new();
+    let threshold = sets.first().map_or(0.8, |s| s.modal.match_mac);
+    let _ = writeln!(md, "\n## Modes (Table 2.3)\n\nEach built-up mode is paired with a different beam mode, the pairing of greatest total MAC over the nodes' six components; a pair of MAC below {threshold} is not the same mode and has no frequency error.\n\n| set | built-up mode | Hz | beam mode | Hz | error | MAC |\n|---|---|---|---|---|---|---|");
+    for s in sets {
+        for p in &s.modal.modes {
+            let beam = p.beam_mode.map_or("-".into(), |j| j.to_string());
+            let hz = p.beam_hz.map_or("-".into(), |f| format!("{f:.4}"));
+            let error = match p.error {
+                Some(e) => format!("{:+.2}%", 100.0 * e),
+                None => {
+                    let best: Vec<String> = p
+                        .candidates
+                        .iter()
+                        .map(|c| format!("{} at {:.2}", c.beam_mode, c.mac))
+                        .collect();
+                    format!("no match (best beam modes: {})", best.join(", "))
+                }
+            };
+            let _ = writeln!(
+                md,
+                "| {} | {} | {:.4} | {beam} | {hz} | {error} | {:.4} |",
+                s.set, p.mode, p.built_up_hz, p.mac
+            );
+        }
+    }
+    for s in sets
+        .iter()
+        .filter(|s| !s.modal.unpaired_beam_modes.is_empty())
+    {
+        let list: Vec<String> = s
+            .modal
+            .unpaired_beam_modes
+            .iter()
+            .map(|u| {
+                format!(
+                    "{} ({:.4} Hz, best MAC {:.2})",
+                    u.beam_mode, u.beam_hz, u.best_mac
+                )
+            })
+            .collect();
+        let _ = writeln!(
+            md,
+            "\nSet {}: beam modes among the first {} that match no built-up mode: {}.",
+            s.set,
+            s.modal.modes.len(),
+            list.join(", ")
+        );
+    }
+    if sets.iter().any(|s| !s.missed.is_empty()) {
+        let _ = writeln!(md, "\n## Requirements missed\n");
+        for s in sets {
+            for m in &s.missed {
+                let _ = writeln!(md, "- set {}: {m}", s.set);
+            }
+        }
     }
     md
 }
@@ -371,14 +480,48 @@ fn plots(out: &Path, units: &str, sets: &[SetValidation]) -> Result<(), String> 
             let m = &s.members[mi];
             let stations: Vec<f64> = m.span.first().map_or(Vec::new(), |c| c.stations.clone());
             let length = stations.last().copied().unwrap_or(1.0);
-            for p in &s.modes {
+            let cross = &s.modal.member_cross_mac[mi];
+            let rows: Vec<String> = s
+                .modal
+                .modes
+                .iter()
+                .map(|p| format!("{}: {:.4} Hz", p.mode, p.built_up_hz))
+                .collect();
+            let cols: Vec<String> = s
+                .modal
+                .beam_hz
+                .iter()
+                .enumerate()
+                .map(|(j, f)| format!("{}\n{f:.4}", j + 1))
+                .collect();
+            let marked: Vec<Option<usize>> = s
+                .modal
+                .modes
+                .iter()
+                .map(|p| p.beam_mode.filter(|_| p.matched).map(|j| j - 1))
+                .collect();
+            write(
+                format!("{member}_{}_mac.svg", s.set),
+                matrix_plot(
+                    &format!(
+                        "{member}, set {}: MAC of the modes (matched pairs outlined)",
+                        s.set
+                    ),
+                    "built-up mode",
+                    "beam mode (Hz)",
+                    &rows,
+                    &cols,
+                    cross,
+                    &marked,
+                ),
+            )?;
+            for p in &s.modal.modes {
                 let mut series = Vec::new();
                 for (c, label) in [(2, "w"), (1, "v"), (3, "twist x L")] {
                     let scale = if c >= 3 { length } else { 1.0 };
-                    for (who, shape) in [
-                        ("built-up", &p.built_up_shape[mi]),
-                        ("beam", &p.beam_shape[mi]),
-                    ] {
+                    let beam = p.beam_shape.get(mi);
+                    for (who, shape) in [("built-up", p.built_up_shape.get(mi)), ("beam", beam)] {
+                        let Some(shape) = shape else { continue };
                         series.push(Series {
                             name: format!("{who} {label}"),
                             points: stations
@@ -389,10 +532,19 @@ fn plots(out: &Path, units: &str, sets: &[SetValidation]) -> Result<(), String> 
                         });
                     }
                 }
+                let beam = match (p.beam_mode, p.beam_hz) {
+                    (Some(j), Some(f)) if p.matched => {
+                        format!("beam {j} {f:.2} Hz, MAC {:.3}", p.mac)
+                    }
+                    (Some(j), Some(f)) => {
+                        format!("no match: assigned beam {j} {f:.2} Hz, MAC {:.3}", p.mac)
+                    }
+                    _ => "no beam mode".into(),
+                };
                 let svg = line_plot(
                     &format!(
-                        "{member}, set {}: mode {} {:.2} Hz, beam {} {:.2} Hz, MAC {:.3}",
-                        s.set, p.mode, p.built_up_hz, p.beam_mode, p.beam_hz, p.mac
+                        "{member}, set {}: mode {} {:.2} Hz, {beam}",
+                        s.set, p.mode, p.built_up_hz
                     ),
                     &format!("station ({units})"),
                     "shape (largest motion 1)",

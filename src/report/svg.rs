@@ -153,6 +153,149 @@ pub fn line_plot(title: &str, x_label: &str, y_label: &str, series: &[Series]) -
     s
 }
 
+/// A colour of the viridis map (perceptually uniform, readable in grey) at `t` in [0, 1],
+/// interpolated between nine of its samples.
+fn viridis(t: f64) -> (u8, u8, u8, bool) {
+    const STOPS: [(u8, u8, u8); 9] = [
+        (68, 1, 84),
+        (71, 44, 122),
+        (59, 81, 139),
+        (44, 113, 142),
+        (33, 144, 141),
+        (39, 173, 129),
+        (92, 200, 99),
+        (170, 220, 50),
+        (253, 231, 37),
+    ];
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let x = t * (STOPS.len() - 1) as f64;
+    let k = (x.floor() as usize).min(STOPS.len() - 2);
+    let f = x - k as f64;
+    let mix = |a: u8, b: u8| (a as f64 + f * (b as f64 - a as f64)).round() as u8;
+    let (a, b) = (STOPS[k], STOPS[k + 1]);
+    // Dark text on the light end of the map, light text on the dark end.
+    (mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2), t > 0.6)
+}
+
+/// A matrix in [0, 1] as coloured cells with their values written in them (a cross-MAC
+/// matrix): rows top to bottom, columns left to right, the cells of `marked` (a column per
+/// row, or none) outlined.
+pub fn matrix_plot(
+    title: &str,
+    row_label: &str,
+    col_label: &str,
+    rows: &[String],
+    cols: &[String],
+    values: &[Vec<f64>],
+    marked: &[Option<usize>],
+) -> String {
+    let cell = 46.0;
+    let (l, t, r, b) = (130.0, 50.0, 90.0, 80.0);
+    let (w, h) = (
+        l + r + cell * cols.len().max(1) as f64,
+        t + b + cell * rows.len().max(1) as f64,
+    );
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif" font-size="12">"#
+    );
+    let _ = writeln!(s, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
+    let _ = writeln!(
+        s,
+        r#"<text x="{}" y="24" text-anchor="middle" font-size="15">{}</text>"#,
+        w / 2.0,
+        escape(title)
+    );
+    for (i, row) in values.iter().enumerate() {
+        let y = t + cell * i as f64;
+        for (j, v) in row.iter().enumerate() {
+            let x = l + cell * j as f64;
+            let (cr, cg, cb, dark_text) = viridis(*v);
+            let ink = if dark_text { "black" } else { "white" };
+            let _ = writeln!(
+                s,
+                r#"<rect x="{x}" y="{y}" width="{cell}" height="{cell}" fill="rgb({cr},{cg},{cb})"/><text x="{}" y="{}" text-anchor="middle" fill="{ink}">{:.2}</text>"#,
+                x + cell / 2.0,
+                y + cell / 2.0 + 4.0,
+                v
+            );
+        }
+        if let Some(Some(j)) = marked.get(i) {
+            let _ = writeln!(
+                s,
+                r##"<rect x="{}" y="{}" width="{}" height="{}" fill="none" stroke="#d62728" stroke-width="3"/>"##,
+                l + cell * *j as f64 + 1.5,
+                y + 1.5,
+                cell - 3.0,
+                cell - 3.0
+            );
+        }
+    }
+    for (i, name) in rows.iter().enumerate() {
+        let _ = writeln!(
+            s,
+            r#"<text x="{}" y="{}" text-anchor="end">{}</text>"#,
+            l - 6.0,
+            t + cell * (i as f64 + 0.5) + 4.0,
+            escape(name)
+        );
+    }
+    // A column's name may take two lines ("3\n25.3 Hz").
+    for (j, name) in cols.iter().enumerate() {
+        for (k, line) in name.lines().enumerate() {
+            let _ = writeln!(
+                s,
+                r#"<text x="{}" y="{}" text-anchor="middle" font-size="{}">{}</text>"#,
+                l + cell * (j as f64 + 0.5),
+                h - b + 16.0 + 14.0 * k as f64,
+                if k == 0 { 12 } else { 10 },
+                escape(line)
+            );
+        }
+    }
+    let _ = writeln!(
+        s,
+        r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
+        l + cell * cols.len() as f64 / 2.0,
+        h - b + 50.0,
+        escape(col_label)
+    );
+    let _ = writeln!(
+        s,
+        r#"<text x="18" y="{}" text-anchor="middle" transform="rotate(-90 18 {})">{}</text>"#,
+        t + cell * rows.len() as f64 / 2.0,
+        t + cell * rows.len() as f64 / 2.0,
+        escape(row_label)
+    );
+    // The colour scale.
+    let (sx, sh) = (w - r + 20.0, cell * rows.len().max(1) as f64);
+    for k in 0..20 {
+        let f = k as f64 / 19.0;
+        let (cr, cg, cb, _) = viridis(1.0 - f);
+        let _ = writeln!(
+            s,
+            r#"<rect x="{sx}" y="{}" width="14" height="{}" fill="rgb({cr},{cg},{cb})"/>"#,
+            t + f * sh * 19.0 / 20.0,
+            sh / 20.0 + 0.5
+        );
+    }
+    for (v, y) in [(1.0, t), (0.0, t + sh)] {
+        let _ = writeln!(
+            s,
+            r#"<text x="{}" y="{}">{v:.0}</text>"#,
+            sx + 20.0,
+            y + 4.0
+        );
+    }
+    s.push_str("</svg>\n");
+    s
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -187,5 +330,24 @@ mod tests {
         assert!(s.starts_with("<svg") && s.trim_end().ends_with("</svg>"));
         assert_eq!(s.matches("<polyline").count(), 2);
         assert!(s.contains("k11 &lt;EA&gt;"));
+    }
+
+    #[test]
+    fn a_matrix_plot_has_a_cell_per_value_and_outlines_the_marked_ones() {
+        let s = matrix_plot(
+            "MAC",
+            "built-up",
+            "beam",
+            &["1".into(), "2".into()],
+            &["1".into(), "2".into(), "3".into()],
+            &[vec![0.99, 0.1, 0.0], vec![0.2, 0.85, 0.3]],
+            &[Some(0), None],
+        );
+        assert!(s.starts_with("<svg") && s.trim_end().ends_with("</svg>"));
+        assert!(s.contains(">0.99<") && s.contains(">0.85<"));
+        assert_eq!(s.matches("stroke=\"#d62728\"").count(), 1);
+        // The ends of the map are viridis's own.
+        assert_eq!(viridis(0.0), (68, 1, 84, false));
+        assert_eq!(viridis(1.0), (253, 231, 37, true));
     }
 }

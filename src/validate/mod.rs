@@ -4,6 +4,8 @@
 use nalgebra::{Vector3, Vector6};
 
 pub mod flutter;
+pub mod gates;
+pub mod pairing;
 pub mod span;
 
 use span::to_local;
@@ -156,20 +158,88 @@ pub fn mass(deck: &Deck, lumped: &LumpedMass, model: &BeamModel) -> MassComparis
     }
 }
 
-/// One built-up mode and the beam mode that pairs with it (Table 2.3).
+/// One built-up mode and the beam mode assigned to it (Table 2.3).
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct ModePair {
     pub mode: usize,
     pub built_up_hz: f64,
-    pub beam_mode: usize,
-    pub beam_hz: f64,
-    pub error: f64,
+    /// The beam mode the one-to-one assignment gave it (1-based; none when the beam has
+    /// fewer modes than the built-up modes asked for).
+    pub beam_mode: Option<usize>,
+    pub beam_hz: Option<f64>,
+    /// The assigned pair's MAC (0 without a beam mode).
     pub mac: f64,
+    /// Whether the pair is the same mode: its MAC at least the threshold. A pair that is
+    /// not has no frequency error.
+    pub matched: bool,
+    /// (beam - built-up) / built-up, for a matched pair only.
+    pub error: Option<f64>,
+    /// The beam modes of highest MAC with this one, best first (what a "no match" names).
+    pub candidates: Vec<Candidate>,
     /// Both shapes per member at its nodes, (u, theta) in the member's local frame, each
     /// scaled to a largest translation (or twist times the member's length) of 1, the
-    /// beam's sign matched to the built-up's.
+    /// beam's sign matched to the built-up's (empty without a beam mode).
     pub built_up_shape: Vec<Vec<[f64; 6]>>,
     pub beam_shape: Vec<Vec<[f64; 6]>>,
+}
+
+/// A beam mode near a built-up one.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Candidate {
+    pub beam_mode: usize,
+    pub beam_hz: f64,
+    pub mac: f64,
+}
+
+/// A beam mode among the first N that no matched pair uses: a mode the built-up model may
+/// not have (or has beyond the modes compared), which a reviewer should see.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct UnpairedBeamMode {
+    pub beam_mode: usize,
+    pub beam_hz: f64,
+    /// Its highest MAC with any built-up mode compared.
+    pub best_mac: f64,
+}
+
+/// Table 2.3: the built-up modes paired one to one with the beam's, and the cross-MAC
+/// matrices the pairing was made from.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct ModeComparison {
+    pub modes: Vec<ModePair>,
+    /// The MAC below which a pair is "no match".
+    pub match_mac: f64,
+    pub unpaired_beam_modes: Vec<UnpairedBeamMode>,
+    /// The beam modes' frequencies, the columns of the cross-MAC matrices.
+    pub beam_hz: Vec<f64>,
+    /// MAC[built-up mode][beam mode] over every member's nodes (what the pairing uses), for
+    /// the N built-up modes and the N + 4 lowest beam modes.
+    pub cross_mac: Vec<Vec<f64>>,
+    /// The same per member, over that member's nodes only: where a mismatch lives.
+    pub member_cross_mac: Vec<Vec<Vec<f64>>>,
+}
+
+impl ModeComparison {
+    /// The matched pair of largest frequency error.
+    pub fn worst_matched(&self) -> Option<&ModePair> {
+        self.modes
+            .iter()
+            .filter(|p| p.error.is_some())
+            .max_by(|a, b| {
+                a.error
+                    .unwrap_or(0.0)
+                    .abs()
+                    .total_cmp(&b.error.unwrap_or(0.0).abs())
+            })
+    }
+
+    pub fn unmatched(&self) -> usize {
+        self.modes.iter().filter(|p| !p.matched).count()
+    }
+
+    /// The lowest MAC over the assigned pairs.
+    pub fn lowest_mac(&self) -> Option<f64> {
+        self.modes.iter().map(|p| p.mac).reduce(f64::min)
+    }
 }
 
 /// MAC(a, b) = (a . b)^2 / ((a . a)(b . b)) (docs/method.md).
@@ -177,24 +247,89 @@ pub fn mac(a: &[f64], b: &[f64]) -> f64 {
     let ab: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
     let aa: f64 = a.iter().map(|x| x * x).sum();
     let bb: f64 = b.iter().map(|x| x * x).sum();
-    if aa == 0.0 || bb == 0.0 {
+    if aa == 0.0 || bb == 0.0 || !(ab.is_finite() && aa.is_finite() && bb.is_finite()) {
         0.0
     } else {
         ab * ab / (aa * bb)
     }
 }
 
+/// The cross-MAC matrix of `built` (rows) against `beam` (columns).
+pub fn cross_mac(built: &[Vec<f64>], beam: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    built
+        .iter()
+        .map(|a| beam.iter().map(|b| mac(a, b)).collect())
+        .collect()
+}
+
+/// The one-to-one pairs from a cross-MAC matrix and both models' frequencies: the
+/// assignment of greatest total MAC ([`pairing::assign`]), each pair matched when its MAC
+/// is at least `match_mac`, and the beam modes among the first N that no matched pair uses.
+/// The shapes are left empty for the caller.
+pub fn pair_modes(
+    cross: &[Vec<f64>],
+    built_up_hz: &[f64],
+    beam_hz: &[f64],
+    match_mac: f64,
+) -> (Vec<ModePair>, Vec<UnpairedBeamMode>) {
+    let assigned = pairing::assign(cross);
+    let pairs: Vec<ModePair> = assigned
+        .iter()
+        .enumerate()
+        .map(|(i, j)| {
+            let mac = j.map_or(0.0, |j| cross[i][j]);
+            let matched = j.is_some() && mac >= match_mac;
+            ModePair {
+                mode: i + 1,
+                built_up_hz: built_up_hz[i],
+                beam_mode: j.map(|j| j + 1),
+                beam_hz: j.map(|j| beam_hz[j]),
+                mac,
+                matched,
+                error: j
+                    .filter(|_| matched)
+                    .map(|j| (beam_hz[j] - built_up_hz[i]) / built_up_hz[i]),
+                candidates: pairing::best_candidates(&cross[i], 3)
+                    .into_iter()
+                    .map(|j| Candidate {
+                        beam_mode: j + 1,
+                        beam_hz: beam_hz[j],
+                        mac: cross[i][j],
+                    })
+                    .collect(),
+                built_up_shape: Vec::new(),
+                beam_shape: Vec::new(),
+            }
+        })
+        .collect();
+    let n = built_up_hz.len().min(beam_hz.len());
+    let unpaired = (0..n)
+        .filter(|&j| {
+            !pairs
+                .iter()
+                .any(|p| p.matched && p.beam_mode == Some(j + 1))
+        })
+        .map(|j| UnpairedBeamMode {
+            beam_mode: j + 1,
+            beam_hz: beam_hz[j],
+            best_mac: cross.iter().map(|r| r[j]).fold(0.0, f64::max),
+        })
+        .collect();
+    (pairs, unpaired)
+}
+
 /// The built-up model's modes `fem` (from [`crate::fem::solve::modes`], solved once),
 /// interpolated at every member's nodes with the reduction's own fits (`readings`: what each
-/// member's nodes read), paired with the beam's by highest MAC over all the nodes' six
-/// components.
+/// member's nodes read), paired one to one with the beam's by MAC over all the nodes' six
+/// components ([`pair_modes`]).
 pub fn modes(
     deck: &Deck,
     a: &Assembled,
     model: &BeamModel,
     readings: &[crate::reduce::reading::NodeReading],
     fem: &crate::fem::solve::ModalSolution,
-) -> Result<Vec<ModePair>, FemError> {
+    match_mac: f64,
+) -> Result<ModeComparison, FemError> {
     let vectors: Vec<&[f64]> = fem.shapes_g.iter().map(|v| v.as_slice()).collect();
     // [member][mode][node]: (u, theta) in basic.
     let built: Vec<Vec<Vec<[f64; 6]>>> = model
@@ -226,36 +361,46 @@ pub fn modes(
                 .collect()
         })
         .collect();
-    let flat = |per_member: &mut dyn Iterator<Item = &Vec<[f64; 6]>>| -> Vec<f64> {
-        per_member
-            .flat_map(|v| v.iter().flatten().copied())
-            .collect()
+    let flat = |nodes: &[[f64; 6]]| -> Vec<f64> { nodes.iter().flatten().copied().collect() };
+    let whole = |per_member: &[Vec<[f64; 6]>]| -> Vec<f64> {
+        per_member.iter().flat_map(|v| flat(v)).collect()
     };
-    let beam_flat: Vec<Vec<f64>> = beam_at.iter().map(|b| flat(&mut b.iter())).collect();
-    let mut out = Vec::new();
-    for (i, f) in fem.modes.iter().enumerate() {
-        let shape = flat(&mut built.iter().map(|m| &m[i]));
-        let (j, best) = beam_flat
-            .iter()
-            .enumerate()
-            .map(|(j, b)| (j, mac(&shape, b)))
-            .fold((0, -1.0), |acc, x| if x.1 > acc.1 { x } else { acc });
-        let bhz = beam[j].frequency_hz;
-        let dot: f64 = shape.iter().zip(&beam_flat[j]).map(|(a, b)| a * b).sum();
-        let sign = if dot < 0.0 { -1.0 } else { 1.0 };
+    let built_flat: Vec<Vec<f64>> = (0..fem.modes.len())
+        .map(|i| built.iter().flat_map(|m| flat(&m[i])).collect())
+        .collect();
+    let beam_flat: Vec<Vec<f64>> = beam_at.iter().map(|b| whole(b)).collect();
+    let cross = cross_mac(&built_flat, &beam_flat);
+    let member_cross_mac = (0..model.members.len())
+        .map(|mi| {
+            let rows: Vec<Vec<f64>> = (0..fem.modes.len()).map(|i| flat(&built[mi][i])).collect();
+            let cols: Vec<Vec<f64>> = beam_at.iter().map(|b| flat(&b[mi])).collect();
+            cross_mac(&rows, &cols)
+        })
+        .collect();
+    let built_hz: Vec<f64> = fem.modes.iter().map(|m| m.frequency_hz).collect();
+    let beam_hz: Vec<f64> = beam.iter().map(|b| b.frequency_hz).collect();
+    let (mut pairs, unpaired_beam_modes) = pair_modes(&cross, &built_hz, &beam_hz, match_mac);
+    for (i, p) in pairs.iter_mut().enumerate() {
         let fem_i: Vec<Vec<[f64; 6]>> = built.iter().map(|m| m[i].clone()).collect();
-        out.push(ModePair {
-            mode: i + 1,
-            built_up_hz: f.frequency_hz,
-            beam_mode: j + 1,
-            beam_hz: bhz,
-            error: (bhz - f.frequency_hz) / f.frequency_hz,
-            mac: best,
-            built_up_shape: local_shapes(model, &fem_i, 1.0),
-            beam_shape: local_shapes(model, &beam_at[j], sign),
-        });
+        p.built_up_shape = local_shapes(model, &fem_i, 1.0);
+        if let Some(j) = p.beam_mode.map(|j| j - 1) {
+            let dot: f64 = built_flat[i]
+                .iter()
+                .zip(&beam_flat[j])
+                .map(|(a, b)| a * b)
+                .sum();
+            let sign = if dot < 0.0 { -1.0 } else { 1.0 };
+            p.beam_shape = local_shapes(model, &beam_at[j], sign);
+        }
     }
-    Ok(out)
+    Ok(ModeComparison {
+        modes: pairs,
+        match_mac,
+        unpaired_beam_modes,
+        beam_hz,
+        cross_mac: cross,
+        member_cross_mac,
+    })
 }
 
 /// A mode's shape per member (six basic components per node) in each member's local frame,
