@@ -200,6 +200,7 @@ fn the_aero_file_written_gives_trim_the_corrected_coefficients() {
             alpha: Some(2f64.to_radians()),
             delta: None,
             thrust: None,
+            flight_path: Default::default(),
             nonlinear: false,
         },
     )

@@ -674,16 +674,32 @@ fn trim_a_beam_model_file_and_refuse_an_unknown_control() {
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert_eq!(out.status.code(), Some(0), "{stdout}");
     let v = common::read_json(&json);
-    assert_eq!(v["schema"], "fem2beam-trim/1");
+    assert_eq!(v["schema"], "fem2beam-trim/2");
     assert_eq!(
         v["enforced"],
         serde_json::json!([true, true, false, false, false])
     );
-    // Lift = weight: the weight of the Goland wing's 35.71 kg/m over 6.096 m.
+    // Level flight: lift plus the thrust's vertical part is the weight of the Goland wing's
+    // 35.71 kg/m over 6.096 m, and the thrust is the drag over cos alpha.
     let w = 35.71 * 6.096 * 9.81;
     assert!((v["weight"].as_f64().unwrap() / w - 1.0).abs() < 1e-9);
-    assert!((v["aero"]["up"].as_f64().unwrap() / w - 1.0).abs() < 1e-9);
-    assert!(v["thrust"].as_f64().unwrap() > 0.0);
+    let (alpha, thrust) = (
+        v["alpha_deg"].as_f64().unwrap().to_radians(),
+        v["thrust"].as_f64().unwrap(),
+    );
+    let (lift, drag) = (
+        v["aero"]["lift"].as_f64().unwrap(),
+        v["aero"]["drag"].as_f64().unwrap(),
+    );
+    assert!(((lift + thrust * alpha.sin()) / w - 1.0).abs() < 1e-9);
+    assert!(thrust > 0.0 && (thrust * alpha.cos() / drag - 1.0).abs() < 1e-9);
+    assert_eq!(v["flight_path_deg"], 0.0);
+    let md = std::fs::read_to_string(dir.path().join("trim.md")).unwrap();
+    assert!(
+        md.contains("theta = alpha + gamma")
+            && md.contains("| flight-path angle gamma (deg) | 0.000000 |"),
+        "{md}"
+    );
     for f in ["trim.md", "lift.svg"] {
         assert!(dir.path().join(f).is_file(), "{f}");
     }
@@ -698,6 +714,51 @@ fn trim_a_beam_model_file_and_refuse_an_unknown_control() {
         .unwrap();
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stdout).contains("control elevator"));
+    // Gliding: the thrust held at zero, the flight path free; tan gamma = -D / L.
+    let out = fem2beam()
+        .arg("trim")
+        .arg(&model)
+        .arg("--aero")
+        .arg(&aero)
+        .args(args)
+        .args(["--thrust", "0", "--flight-path", "free", "--json"])
+        .arg(&json)
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+    let v = common::read_json(&json);
+    let gamma = v["flight_path_deg"].as_f64().unwrap().to_radians();
+    let (lift, drag) = (
+        v["aero"]["lift"].as_f64().unwrap(),
+        v["aero"]["drag"].as_f64().unwrap(),
+    );
+    assert!(
+        gamma < 0.0 && (gamma.tan() * lift / -drag - 1.0).abs() < 1e-8,
+        "{v}"
+    );
+    // A descent given as a negative angle reads; a steep one is refused as bad usage.
+    for (path, code) in [("-2.5", Some(0)), ("95", Some(2))] {
+        let out = fem2beam()
+            .arg("trim")
+            .arg(&model)
+            .arg("--aero")
+            .arg(&aero)
+            .args(args)
+            .args(["--flight-path", path])
+            .output()
+            .unwrap();
+        assert_eq!(
+            out.status.code(),
+            code,
+            "{path}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
 }
 
 /// `fem2beam aero` on the swept_wing sample's recipe (its 30-node beam model reduced

@@ -1,6 +1,8 @@
-//! Aeroelastic trim against closed forms: a rigid wing, a wing twisting under its own lift
-//! (the torsional closed form of Hodges and Pierce, eq. 4.52), and the swept_wing sample's
-//! balance of lift, weight and pitching moment.
+//! Aeroelastic trim against closed forms, in steady flight along a straight path with the
+//! weight along the earth's vertical (the body pitched by theta = alpha + gamma): a rigid
+//! wing in level flight and gliding, a wing twisting under its own lift (the torsional
+//! closed form of Hodges and Pierce, eq. 4.52), and the swept_wing sample's balance of
+//! lift, weight, thrust, drag and pitching moment.
 
 mod common;
 #[path = "common/goland.rs"]
@@ -8,7 +10,7 @@ mod goland;
 
 use fem2beam::aeroelastic::beam_strips::{modal_system, AeroFile};
 use fem2beam::aeroelastic::system::AeroelasticSystem;
-use fem2beam::aeroelastic::trim::{trim, Flight, TrimSetup};
+use fem2beam::aeroelastic::trim::{trim, Flight, FlightPath, TrimSetup};
 use fem2beam_converters::BeamModel;
 
 /// The root of f on [a, b] by bisection (f(a), f(b) of opposite signs).
@@ -37,36 +39,52 @@ fn flight(speed: f64) -> Flight {
     }
 }
 
-#[test]
-fn a_rigid_wing_trims_at_the_closed_form_angle_and_thrust() {
-    // Span 10 m, chord 1 m, axis at the quarter chord: lift makes no moment there.
+/// Span 10 m, chord 1 m, 20 kg/m, rigid, the axis at the quarter chord (lift makes no
+/// moment there), alpha0 -2 deg, cd0 0.012: lift L = q S cla (alpha - alpha0) normal to the
+/// flight path, drag D = q S cd0 along it.
+fn rigid_wing() -> (BeamModel, AeroFile) {
     let wing = goland::uniform_wing(20, 10.0, 20.0, 2.0, 0.0, 1e13, 1e13);
     let aero = AeroFile::parse(
         "[[surface]]\nmember = \"wing\"\nchord = 1.0\naxis = 0.25\nalpha0 = -2.0\ncd0 = 0.012\n",
         "rigid.toml",
     )
     .unwrap();
+    (wing, aero)
+}
+
+#[test]
+fn a_rigid_wing_in_level_flight_trims_at_the_closed_form_angle_and_thrust() {
+    let (wing, aero) = rigid_wing();
     let v = 40.0;
     let setup = TrimSetup {
         thrust_node: Some(1),
         ..TrimSetup::default()
     };
     let t = trim(&wing, &aero, &flight(v), &setup).unwrap();
-    // Level flight: lift L = q S cla (alpha - alpha0) normal to the stream, drag
-    // D = q S cd0 along it, W = L cos alpha + D sin alpha, T = D cos alpha - L sin alpha.
+    // Level flight: the path horizontal, the body pitched nose up by alpha. Along the path
+    // T cos alpha = D; normal to it L + T sin alpha = W; so L(alpha) + D tan alpha = W, and
+    // in the body's forward axis T = D cos alpha + (W - L) sin alpha.
     let (q, s, w) = (0.5 * 1.225 * v * v, 10.0, wing.total_mass() * 9.81);
     let a0 = (-2.0f64).to_radians();
     let lift = |a: f64| q * s * CLA * (a - a0);
     let drag = q * s * 0.012;
-    let alpha = bisect(|a| lift(a) * a.cos() + drag * a.sin() - w, -0.2, 0.3);
-    let thrust = drag * alpha.cos() - lift(alpha) * alpha.sin();
+    let alpha = bisect(|a| lift(a) + drag * a.tan() - w, -0.2, 0.3);
+    let thrust = drag * alpha.cos() + (w - lift(alpha)) * alpha.sin();
     assert!((t.alpha - alpha).abs() < 1e-9, "{} vs {alpha}", t.alpha);
     assert!(
-        (t.thrust / thrust - 1.0).abs() < 1e-7,
+        (t.thrust / thrust - 1.0).abs() < 1e-8,
         "{} vs {thrust}",
         t.thrust
     );
-    assert!((t.aero_up / w - 1.0).abs() < 1e-9);
+    assert!(t.thrust > 0.0 && (t.thrust / drag - 1.0).abs() < 1e-3);
+    // Lift plus the thrust's vertical part is the weight; the air loads are the closed
+    // form's lift and drag.
+    assert!(((t.lift + t.thrust * t.alpha.sin()) / w - 1.0).abs() < 1e-8);
+    assert!((t.lift / lift(alpha) - 1.0).abs() < 1e-8);
+    assert!((t.drag / drag - 1.0).abs() < 1e-8);
+    assert_eq!((t.flight_path, t.pitch_attitude), (0.0, t.alpha));
+    // The weight in the body axes, -W (sin theta, cos theta).
+    assert!((t.weight_body[0] + w * alpha.sin()).abs() < 1e-8 * w);
     // The pitching moment is left to itself without a control: not enforced, reported.
     assert_eq!(t.enforced, [true, true, false, false, false]);
     // Geometric nonlinearity changes nothing on a rigid wing.
@@ -76,7 +94,7 @@ fn a_rigid_wing_trims_at_the_closed_form_angle_and_thrust() {
         &flight(v),
         &TrimSetup {
             nonlinear: true,
-            ..setup
+            ..setup.clone()
         },
     )
     .unwrap();
@@ -86,6 +104,86 @@ fn a_rigid_wing_trims_at_the_closed_form_angle_and_thrust() {
         nl.alpha,
         t.alpha
     );
+    assert!((nl.thrust / thrust - 1.0).abs() < 1e-7, "{}", nl.thrust);
+    // A steady climb at 3 deg: along the path T cos alpha = D + W sin gamma, normal to it
+    // L + T sin alpha = W cos gamma.
+    let gamma = 3f64.to_radians();
+    let climb = trim(
+        &wing,
+        &aero,
+        &flight(v),
+        &TrimSetup {
+            flight_path: FlightPath::Fixed(gamma),
+            ..setup
+        },
+    )
+    .unwrap();
+    let thrust_of = |a: f64| (drag + w * gamma.sin()) / a.cos();
+    let alpha = bisect(
+        |a| lift(a) + thrust_of(a) * a.sin() - w * gamma.cos(),
+        -0.2,
+        0.3,
+    );
+    assert!(
+        (climb.alpha - alpha).abs() < 1e-9,
+        "{} vs {alpha}",
+        climb.alpha
+    );
+    assert!((climb.thrust / thrust_of(alpha) - 1.0).abs() < 1e-8);
+    assert!((climb.pitch_attitude - climb.alpha - gamma).abs() < 1e-15);
+}
+
+#[test]
+fn a_rigid_wing_glides_at_the_closed_form_angle() {
+    // Thrust fixed at zero, the flight path free: along the path D = -W sin gamma, normal
+    // to it L = W cos gamma, so tan gamma = -D / L and L = sqrt(W^2 - D^2).
+    let (wing, aero) = rigid_wing();
+    let v = 40.0;
+    let (q, s, w) = (0.5 * 1.225 * v * v, 10.0, wing.total_mass() * 9.81);
+    let drag = q * s * 0.012;
+    let lift = (w * w - drag * drag).sqrt();
+    let alpha = (-2.0f64).to_radians() + lift / (q * s * CLA);
+    let gamma = (-drag / lift).atan();
+    for setup in [
+        TrimSetup {
+            thrust_node: Some(1),
+            thrust: Some(0.0),
+            flight_path: FlightPath::Free,
+            ..TrimSetup::default()
+        },
+        TrimSetup {
+            flight_path: FlightPath::Free,
+            ..TrimSetup::default()
+        },
+    ] {
+        let t = trim(&wing, &aero, &flight(v), &setup).unwrap();
+        assert!(
+            (t.flight_path.tan() / (-t.drag / t.lift) - 1.0).abs() < 1e-8,
+            "{} vs {}",
+            t.flight_path.tan(),
+            -t.drag / t.lift
+        );
+        assert!(
+            (t.flight_path - gamma).abs() < 1e-9,
+            "{} vs {gamma}",
+            t.flight_path
+        );
+        assert!((t.alpha - alpha).abs() < 1e-9, "{} vs {alpha}", t.alpha);
+        assert_eq!(t.thrust, 0.0);
+        assert!(
+            t.residual[..2].iter().all(|r| r.abs() < 1e-10),
+            "{:?}",
+            t.residual
+        );
+    }
+    // A free flight path and a free thrust answer the same balance: refused.
+    let both = TrimSetup {
+        thrust_node: Some(1),
+        flight_path: FlightPath::Free,
+        ..TrimSetup::default()
+    };
+    let e = trim(&wing, &aero, &flight(v), &both).unwrap_err();
+    assert!(e.contains("same forward balance"), "{e}");
 }
 
 /// Span 6 m, chord 1 m, 30 kg/m, GJ 2e5 N m^2, the axis 10% of chord behind the
@@ -121,8 +219,9 @@ fn a_flexible_wing_trims_where_the_torsional_closed_form_says() {
         let (wing, aero) = twisting_wing(n);
         let w = wing.total_mass() * 9.81;
         let t = trim(&wing, &aero, &flight(v), &TrimSetup::default()).unwrap();
-        // Level flight, no drag: W = L cos alpha, every strip's lift tilted by alpha.
-        let alpha = bisect(|a| q * c * CLA * span * gain * a * a.cos() - w, 0.0, 0.3);
+        // Level flight, no drag, no thrust: the lift, normal to the horizontal path, is the
+        // weight.
+        let alpha = w / (q * c * CLA * span * gain);
         errors.push((t.alpha / alpha - 1.0).abs());
         // The tip twist the closed form gives.
         let tip = t
@@ -157,7 +256,7 @@ fn the_flexible_wing_diverges_at_the_closed_form_speed() {
 }
 
 #[test]
-fn the_swept_wing_sample_trims_lift_weight_and_pitching_moment_to_1e8() {
+fn the_swept_wing_sample_trims_lift_weight_thrust_and_pitching_moment_to_1e8() {
     let dir = tempfile::tempdir().unwrap();
     let recipe = common::sample("swept_wing/fem2beam.toml");
     let run = std::process::Command::new(env!("CARGO_BIN_EXE_fem2beam"))
@@ -189,10 +288,35 @@ fn the_swept_wing_sample_trims_lift_weight_and_pitching_moment_to_1e8() {
     };
     let t = trim(&model, &aero, &fl, &setup).unwrap();
     assert_eq!(t.enforced, [true, true, true, false, false]);
-    // The weight from the model's masses, the lift from the strips' forces.
+    // The weight from the model's masses, the air loads from the strips' forces. Basic x is
+    // aft and z up (the aero file's body), so forward is -x. Level flight: the weight along
+    // the earth's vertical, z cos alpha - x sin alpha in the body axes; the air loads' up
+    // part balances the weight's, W cos alpha; lift (normal to the path) and drag (along
+    // it) give the thrust T = D cos alpha + (W - L) sin alpha.
     let w = model.total_mass() * 9810.0;
+    let (sa, ca) = t.alpha.sin_cos();
     let up: f64 = t.strips.iter().map(|s| s.force[2]).sum();
-    assert!((up / w - 1.0).abs() < 1e-8, "lift {up} vs weight {w}");
+    let aft: f64 = t.strips.iter().map(|s| s.force[0]).sum();
+    assert!(
+        (up / (w * ca) - 1.0).abs() < 1e-8,
+        "up {up} vs weight's {}",
+        w * ca
+    );
+    let (lift, drag) = (up * ca - aft * sa, up * sa + aft * ca);
+    assert!((lift / t.lift - 1.0).abs() < 1e-12 && (drag / t.drag - 1.0).abs() < 1e-12);
+    let thrust = drag * ca + (w - lift) * sa;
+    assert!(
+        (t.thrust / thrust - 1.0).abs() < 1e-8,
+        "{} vs {thrust}",
+        t.thrust
+    );
+    // Issue 23: the thrust pulls forward and is the drag, within 5% (T cos alpha = D:
+    // measured 14.748 N against 14.747 N at alpha 0.71 deg).
+    assert!(
+        t.thrust > 0.0 && (t.thrust / drag - 1.0).abs() < 0.05,
+        "{} vs {drag}",
+        t.thrust
+    );
     // The pitching moment about the root (basic y is the pitch axis for x aft, z up):
     // strips' forces and moments, weights at their CGs, the thrust on the root node.
     let mut pitch = 0.0;
@@ -223,7 +347,9 @@ fn the_swept_wing_sample_trims_lift_weight_and_pitching_moment_to_1e8() {
             let cg: Vec<f64> = (0..3)
                 .map(|k| n.position[k] + (0..3).map(|j| f[j][k] * i.cg_offset[j]).sum::<f64>())
                 .collect();
-            pitch -= (cg[0] - root[0]) * (-i.mass * 9810.0);
+            // The weight -m g (cos alpha e_z - sin alpha e_x): M_y = z F_x - x F_z.
+            let (fx, fz) = (i.mass * 9810.0 * sa, -i.mass * 9810.0 * ca);
+            pitch += (cg[2] - root[2]) * fx - (cg[0] - root[0]) * fz;
         }
     }
     // Small rotations taken linearly here limit this check, not the trim.
@@ -236,8 +362,6 @@ fn the_swept_wing_sample_trims_lift_weight_and_pitching_moment_to_1e8() {
         t.residual
     );
     assert!(t.alpha > 0.0 && t.alpha < 0.2, "alpha {}", t.alpha);
-    // With drag, the thrust pulls forward.
-    assert!(t.thrust > 0.0, "thrust {}", t.thrust);
     // With the co-rotational structure (the wing bends less than 1% of its span here) the
     // trim moves by under 0.1%, balanced to 1e-8 as well.
     let nl = trim(
@@ -250,6 +374,7 @@ fn the_swept_wing_sample_trims_lift_weight_and_pitching_moment_to_1e8() {
         },
     )
     .unwrap();
+    assert!(nl.thrust > 0.0 && (nl.thrust / nl.drag - 1.0).abs() < 0.05);
     assert!(
         nl.residual[..3].iter().all(|r| r.abs() < 1e-8),
         "{:?}",
@@ -276,7 +401,7 @@ fn a_heavy_wingtip_is_held_level_by_differential_ailerons() {
     // linked as a pair (right down, left up). The lift trims the weight; the rolling moment
     // of the ailerons' lift, q c cl_delta delta cos(alpha) sum(x w) on each side (the
     // strips' own sum: nodes at 6..10 m, 0.5 m apart, the tip's half as wide), balances
-    // the tip mass's 5 g 10 m.
+    // the tip mass's 5 g 10 m cos(alpha).
     let half = goland::uniform_wing(20, 10.0, 20.0, 2.0, 0.0, 1e13, 1e13);
     let mut wing = goland::full_span(half, 0.0, 0.0);
     wing.constraints = vec![fem2beam_converters::beam_model::Constraint::Clamped { node: 1 }];
@@ -310,11 +435,15 @@ fn a_heavy_wingtip_is_held_level_by_differential_ailerons() {
     let q = 0.5 * 1.225 * v * v;
     let w = wing.total_mass() * 9.81;
     let a0 = (-2.0f64).to_radians();
-    let alpha = bisect(|a| q * 20.0 * CLA * (a - a0) * a.cos() - w, -0.2, 0.3);
+    // Level flight without drag or thrust: the lift, normal to the horizontal path, is the
+    // weight.
+    let alpha = a0 + w / (q * 20.0 * CLA);
     let sum_xw: f64 = (12..=20)
         .map(|i| 0.5 * i as f64 * if i == 20 { 0.25 } else { 0.5 })
         .sum();
-    let delta = 5.0 * 9.81 * 10.0 / (2.0 * q * 3.5 * alpha.cos() * sum_xw);
+    // About the body's forward axis the ailerons' lift and the tip mass's weight both act
+    // through cos alpha (the lift normal to the path, the weight along the vertical).
+    let delta = 5.0 * 9.81 * 10.0 / (2.0 * q * 3.5 * sum_xw);
     assert!((t.alpha - alpha).abs() < 1e-9, "{} vs {alpha}", t.alpha);
     assert!(
         (t.roll_delta / delta - 1.0).abs() < 1e-7,

@@ -1,16 +1,25 @@
-//! Aeroelastic trim of a beam model in steady level flight (the dissertation's Section 2.6,
-//! Tables 2.5 and 2.8). The model is held at one clamped node, the body; trimmed, the air
-//! loads, the weight and the thrust balance there, so that the clamp carries nothing in the
-//! trimmed directions:
+//! Aeroelastic trim of a beam model in steady flight along a straight path (the
+//! dissertation's Section 2.6, Tables 2.5 and 2.8; docs/method.md, "Trim in steady
+//! flight"). The model is held at one clamped node, the body; trimmed, the air loads, the
+//! weight and the thrust balance there, so that the clamp carries nothing in the trimmed
+//! directions.
 //!
-//!   sum F . up = 0 (lift = weight),  sum F . forward = 0 (thrust = drag),
+//! The flight path climbs at gamma (0: level flight) and the body is pitched nose up by
+//! theta = alpha + gamma, so in the body axes (forward, up, pitch = forward x up) the earth's
+//! vertical is z = up cos theta + forward sin theta and the horizontal along the path's
+//! plane is h = forward cos theta - up sin theta. The weight acts along -z, the thrust along
+//! forward. The balances:
+//!
+//!   sum F . z = 0 (lift and thrust's vertical part = weight),
+//!   sum F . h = 0 (level flight: T cos alpha = D; gliding with T = 0: tan gamma = -D / L),
 //!   sum M . pitch = 0, sum M . forward = 0 (roll), sum M . up = 0 (yaw)
 //!
-//! (moments about the clamp; pitch = forward x up). The unknowns answering them are the
-//! body's angle of attack, the thrust, a control deflection (several surfaces may be linked
-//! to it), and the deflections of a roll group and a yaw group (differential: a surface
-//! may be named to deflect the other way). Any may be fixed or left out, and its equation
-//! is then left out too: a pseudo-trim with fixed parameters (Table 2.8).
+//! (moments about the clamp). The unknowns answering them are the body's angle of attack,
+//! the thrust (or, with the thrust fixed, the flight-path angle: a glide), a control
+//! deflection (several surfaces may be linked to it), and the deflections of a roll group
+//! and a yaw group (differential: a surface may be named to deflect the other way). Any may
+//! be fixed or left out, and its equation is then left out too: a pseudo-trim with fixed
+//! parameters (Table 2.8).
 //!
 //! Each strip sees the free stream v = V (-forward cos alpha + up sin alpha) in its deformed
 //! section plane (e2 toward the leading edge, e3 up): the angle of attack is
@@ -35,10 +44,25 @@ use fem2beam_converters::BeamModel;
 pub struct Flight {
     pub speed: f64,
     pub density: f64,
-    /// Gravity's acceleration, acting along -up.
+    /// Gravity's acceleration, acting along the earth's downward vertical (see the module).
     pub gravity: f64,
     /// Multiplies the model's masses (PARAM WTMASS of its deck).
     pub wtmass: f64,
+}
+
+/// The flight path's climb angle gamma (radians, positive climbing): held, or solved for
+/// against the forward balance with the thrust fixed (a glide at T = 0).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FlightPath {
+    Fixed(f64),
+    Free,
+}
+
+impl Default for FlightPath {
+    /// Level flight.
+    fn default() -> Self {
+        FlightPath::Fixed(0.0)
+    }
 }
 
 /// What trim solves for, and what it holds.
@@ -57,6 +81,8 @@ pub struct TrimSetup {
     pub alpha: Option<f64>,
     pub delta: Option<f64>,
     pub thrust: Option<f64>,
+    /// The flight path: level (the default), a fixed climb or glide angle, or free.
+    pub flight_path: FlightPath,
     /// Geometrically nonlinear structure (co-rotational, [`crate::beam::nonlinear`]).
     pub nonlinear: bool,
 }
@@ -84,23 +110,34 @@ pub struct StripState {
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct Trimmed {
     pub alpha: f64,
+    /// The flight path's climb angle gamma and the body's pitch attitude theta = alpha +
+    /// gamma (radians).
+    pub flight_path: f64,
+    pub pitch_attitude: f64,
     pub delta: f64,
     pub thrust: f64,
     /// The roll and yaw groups' deflections (radians).
     pub roll_delta: f64,
     pub yaw_delta: f64,
-    /// The three balances (up force, forward force, pitch moment), each over its scale
-    /// (weight, weight, weight times mean chord); zero where trimmed.
+    /// The three balances (vertical force, horizontal force, pitch moment), each over its
+    /// scale (weight, weight, weight times mean chord); zero where trimmed.
     /// Then the rolling and yawing moments over weight times mean chord.
     pub residual: [f64; 5],
     /// Which of the five the trim enforced.
     pub enforced: [bool; 5],
     pub weight: f64,
+    /// The weight's components along the body's forward and up axes:
+    /// -W (sin theta, cos theta).
+    pub weight_body: [f64; 2],
     /// The air loads' resultant along up and along forward, and their pitching moment
     /// about the clamp.
     pub aero_up: f64,
     pub aero_forward: f64,
     pub aero_pitch: f64,
+    /// The air loads' resultant in the wind axes: lift normal to the flight path (in the
+    /// pitch plane), drag along it (the strips' drag polars).
+    pub lift: f64,
+    pub drag: f64,
     pub strips: Vec<StripState>,
     /// Node displacements and rotation vectors, basic.
     pub displacements: Vec<(u32, [f64; 6])>,
@@ -275,9 +312,9 @@ impl<'a> Plant<'a> {
         s: &State,
         flight: &Flight,
         setup: &TrimSetup,
-        x: [f64; 5],
+        x: [f64; 6],
     ) -> (Vec<[f64; 6]>, Vec<StripState>) {
-        // x: alpha, the pitch group's deflection, thrust, the roll and yaw groups'.
+        // x: alpha, the pitch group's deflection, thrust, the roll and yaw groups', gamma.
         let (alpha, thrust) = (x[0], x[2]);
         let delta = [x[1], x[3], x[4]];
         let mut p = vec![[0.0; 6]; self.ids.len()];
@@ -333,8 +370,9 @@ impl<'a> Plant<'a> {
                 force: force.into(),
             });
         }
+        let vertical = self.earth(x).0;
         for (k, m, e) in &self.masses {
-            let w = -self.up * (m * flight.gravity);
+            let w = -vertical * (m * flight.gravity);
             let arm = s.r[*k] * e;
             let mw = arm.cross(&w);
             for i in 0..3 {
@@ -353,6 +391,16 @@ impl<'a> Plant<'a> {
             }
         }
         (p, out)
+    }
+
+    /// The earth's vertical z and the horizontal h in the pitch plane, in the body axes, at
+    /// the body pitch theta = alpha + gamma (the module's equations).
+    fn earth(&self, x: [f64; 6]) -> (Vector3<f64>, Vector3<f64>) {
+        let theta = x[0] + x[5];
+        (
+            self.up * theta.cos() + self.forward * theta.sin(),
+            self.forward * theta.cos() - self.up * theta.sin(),
+        )
     }
 
     /// The structure's answer to loads, from the state `from` (nonlinear).
@@ -436,7 +484,7 @@ impl<'a> Plant<'a> {
         &self,
         flight: &Flight,
         setup: &TrimSetup,
-        x: [f64; 5],
+        x: [f64; 6],
     ) -> Result<Equilibrium, String> {
         let n = self.ids.len();
         // Nonlinear: start from the last equilibrium found (the trim's unknowns move little
@@ -481,16 +529,18 @@ impl<'a> Plant<'a> {
         Err("the static aeroelastic iteration does not converge: is the speed near or above divergence?".into())
     }
 
-    /// The five balances over their scales (up and forward force over the weight; pitch,
-    /// roll and yaw moments over weight times mean chord), and the air loads' own force
-    /// resultants and pitching moment.
+    /// The five balances over their scales (vertical and horizontal force over the weight;
+    /// pitch, roll and yaw moments over weight times mean chord), and the air loads' own
+    /// resultants: along up, along forward, their pitching moment, and lift and drag in
+    /// the wind axes.
     fn balances(
         &self,
         s: &State,
         p: &[[f64; 6]],
         strips: &[StripState],
         nonlinear: bool,
-    ) -> ([f64; 5], [f64; 3]) {
+        x: [f64; 6],
+    ) -> ([f64; 5], [f64; 5]) {
         let at = |k: usize| {
             if nonlinear {
                 self.x0[k] + s.u[k]
@@ -513,15 +563,27 @@ impl<'a> Plant<'a> {
             ma += (at(*k) - origin).cross(&fk) + f.column(0) * (st.moment * ns.width);
         }
         let w = self.weight.max(f64::MIN_POSITIVE);
+        let (vertical, horizontal) = self.earth(x);
+        // The wind axes: drag along the stream v / |v| = up sin alpha - forward cos alpha,
+        // lift normal to it in the pitch plane.
+        let (sa, ca) = x[0].sin_cos();
+        let along = self.up * sa - self.forward * ca;
+        let normal = self.up * ca + self.forward * sa;
         (
             [
-                f.dot(&self.up) / w,
-                f.dot(&self.forward) / w,
+                f.dot(&vertical) / w,
+                f.dot(&horizontal) / w,
                 m.dot(&self.pitch) / (w * self.chord),
                 m.dot(&self.forward) / (w * self.chord),
                 m.dot(&self.up) / (w * self.chord),
             ],
-            [fa.dot(&self.up), fa.dot(&self.forward), ma.dot(&self.pitch)],
+            [
+                fa.dot(&self.up),
+                fa.dot(&self.forward),
+                ma.dot(&self.pitch),
+                fa.dot(&normal),
+                fa.dot(&along),
+            ],
         )
     }
 }
@@ -540,32 +602,57 @@ pub fn trim(
         return Err("trim needs a positive speed and density and a non-negative gravity".into());
     }
     let plant = Plant::new(model, aero, setup, flight)?;
-    // Unknowns: alpha <-> up force, delta <-> pitch moment, thrust <-> forward force, the
-    // roll group's deflection <-> rolling moment, the yaw group's <-> yawing moment.
+    // Unknowns: alpha <-> vertical force, delta <-> pitch moment, thrust <-> horizontal
+    // force, the roll group's deflection <-> rolling moment, the yaw group's <-> yawing
+    // moment, and a free flight path <-> the horizontal force (the thrust then fixed).
+    let gamma_free = setup.flight_path == FlightPath::Free;
+    let thrust_free = setup.thrust.is_none() && setup.thrust_node.is_some();
+    if gamma_free && thrust_free {
+        return Err("a free flight path and a free thrust answer the same forward balance: fix the thrust (0 for a glide) or the flight path".into());
+    }
+    let gamma = match setup.flight_path {
+        FlightPath::Fixed(g) if !g.is_finite() || g.abs() >= std::f64::consts::FRAC_PI_2 => {
+            return Err(format!(
+                "the flight-path angle {:.3} deg is not between -90 and 90 deg",
+                g.to_degrees()
+            ))
+        }
+        FlightPath::Fixed(g) => g,
+        FlightPath::Free => 0.0,
+    };
     let mut x = [
         setup.alpha.unwrap_or(0.0),
         setup.delta.unwrap_or(0.0),
         setup.thrust.unwrap_or(0.0),
         0.0,
         0.0,
+        gamma,
     ];
     let free = [
         setup.alpha.is_none(),
         setup.delta.is_none() && !setup.controls.is_empty(),
-        setup.thrust.is_none() && setup.thrust_node.is_some(),
+        thrust_free,
         !setup.roll_controls.is_empty(),
         !setup.yaw_controls.is_empty(),
+        gamma_free,
     ];
-    let equation = [0usize, 2, 1, 3, 4];
-    let unknowns: Vec<usize> = (0..5).filter(|&i| free[i]).collect();
+    let equation = [0usize, 2, 1, 3, 4, 1];
+    let unknowns: Vec<usize> = (0..6).filter(|&i| free[i]).collect();
     // The enforced balances at x, and the equilibrium they were taken from.
-    let residual = |x: [f64; 5]| -> Result<(DVector<f64>, Equilibrium), String> {
+    let residual = |x: [f64; 6]| -> Result<(DVector<f64>, Equilibrium), String> {
         let e = plant.equilibrium(flight, setup, x)?;
-        let (b, _) = plant.balances(&e.0, &e.1, &e.2, setup.nonlinear);
+        let (b, _) = plant.balances(&e.0, &e.1, &e.2, setup.nonlinear, x);
         let r = DVector::from_iterator(unknowns.len(), unknowns.iter().map(|&i| b[equation[i]]));
         Ok((r, e))
     };
-    let step = [1e-6, 1e-6, 1e-6 * plant.weight.max(1e-300), 1e-6, 1e-6];
+    let step = [
+        1e-6,
+        1e-6,
+        1e-6 * plant.weight.max(1e-300),
+        1e-6,
+        1e-6,
+        1e-6,
+    ];
     let mut iterations = 0;
     let (mut r, mut found) = residual(x)?;
     if !unknowns.is_empty() {
@@ -631,7 +718,7 @@ pub fn trim(
         }
     }
     let (s, p, strips) = found;
-    let (b, aero_b) = plant.balances(&s, &p, &strips, setup.nonlinear);
+    let (b, aero_b) = plant.balances(&s, &p, &strips, setup.nonlinear, x);
     let mut enforced = [false; 5];
     for &i in &unknowns {
         enforced[equation[i]] = true;
@@ -645,8 +732,11 @@ pub fn trim(
             (*id, [s.u[k].x, s.u[k].y, s.u[k].z, rv.x, rv.y, rv.z])
         })
         .collect();
+    let theta = x[0] + x[5];
     Ok(Trimmed {
         alpha: x[0],
+        flight_path: x[5],
+        pitch_attitude: theta,
         delta: x[1],
         thrust: x[2],
         roll_delta: x[3],
@@ -654,9 +744,12 @@ pub fn trim(
         residual: b,
         enforced,
         weight: plant.weight,
+        weight_body: [-plant.weight * theta.sin(), -plant.weight * theta.cos()],
         aero_up: aero_b[0],
         aero_forward: aero_b[1],
         aero_pitch: aero_b[2],
+        lift: aero_b[3],
+        drag: aero_b[4],
         strips,
         displacements,
         newton_iterations: iterations,

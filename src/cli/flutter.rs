@@ -1,7 +1,7 @@
 //! `fem2beam flutter MODEL --aero AERO.toml --speeds A:B:N --density RHO [--modes N]
 //! [--track N] [--inflow N | --theodorsen | --quasi-steady] [--free] [--wtmass W]
 //! [--about-trim --gravity G [--control NAME]... [--thrust-node N] [--alpha DEG]
-//! [--delta DEG] [--thrust T]] [--json FILE] [--out DIR]`: the flutter and divergence
+//! [--delta DEG] [--thrust T] [--flight-path DEG|free]] [--json FILE] [--out DIR]`: the flutter and divergence
 //! boundaries of a beam-model file with unsteady strip aerodynamics at its nodes
 //! ([`fem2beam::aeroelastic`]), linearised about the undeformed state or, with
 //! `--about-trim`, about the nonlinear trim at each speed (the trim options as
@@ -74,7 +74,8 @@ pub struct FlutterArgs {
     /// Linearise about the geometrically nonlinear trim at each speed.
     #[arg(long, requires = "gravity")]
     pub about_trim: bool,
-    /// With --about-trim: gravity's acceleration, along the aero file's -up.
+    /// With --about-trim: gravity's acceleration, along the earth's vertical (the aero
+    /// file's -up turned by the body pitch, as `fem2beam trim` takes it).
     #[arg(long)]
     pub gravity: Option<f64>,
     /// With --about-trim: a control the trim deflects (repeat to link several).
@@ -92,6 +93,10 @@ pub struct FlutterArgs {
     /// With --about-trim: fix the thrust.
     #[arg(long, requires = "about_trim")]
     pub thrust: Option<f64>,
+    /// With --about-trim: the flight path's climb angle (degrees; 0, level flight, by
+    /// default) or `free` (a glide, the thrust fixed).
+    #[arg(long, requires = "about_trim", value_parser = super::trim::flight_path, allow_hyphen_values = true)]
+    pub flight_path: Option<fem2beam::aeroelastic::trim::FlightPath>,
     /// Write every number as JSON to this file.
     #[arg(long)]
     pub json: Option<PathBuf>,
@@ -180,6 +185,7 @@ pub fn run(a: FlutterArgs) -> Result<ExitCode, String> {
             alpha: a.alpha.map(f64::to_radians),
             delta: a.delta.map(f64::to_radians),
             thrust: a.thrust,
+            flight_path: a.flight_path.unwrap_or_default(),
             nonlinear: true,
             ..TrimSetup::default()
         },

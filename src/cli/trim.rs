@@ -1,19 +1,24 @@
 //! `fem2beam trim MODEL --aero AERO.toml --speed V --density RHO --gravity G
 //! [--control NAME]... [--roll-control [-]NAME]... [--yaw-control [-]NAME]...
-//! [--thrust-node N] [--alpha DEG] [--delta DEG] [--thrust T]
-//! [--nonlinear] [--wtmass W] [--json FILE] [--out DIR]`: trims a beam-model file in level
-//! flight ([`fem2beam::aeroelastic::trim`]): body angle of attack against lift = weight,
-//! thrust against drag, the linked controls' deflection against the pitching moment. A
-//! value given fixes that unknown and drops its balance (pseudo-trim). Units are the
-//! model's; angles in degrees.
+//! [--thrust-node N] [--alpha DEG] [--delta DEG] [--thrust T] [--flight-path DEG|free]
+//! [--nonlinear] [--wtmass W] [--json FILE] [--out DIR]`: trims a beam-model file in steady
+//! flight, level unless --flight-path says otherwise ([`fem2beam::aeroelastic::trim`]): body
+//! angle of attack against the vertical balance, thrust against the horizontal one (or,
+//! with the thrust fixed and `--flight-path free`, the glide angle), the linked controls'
+//! deflection against the pitching moment. The weight acts along the earth's vertical,
+//! turned into the body axes by the body pitch theta = alpha + gamma. A value given fixes
+//! that unknown and drops its balance (pseudo-trim). Units are the model's; angles in
+//! degrees.
 //!
-//! JSON schema (version 1):
+//! JSON schema (version 2):
 //! ```text
-//! { "schema": "fem2beam-trim/1", "units": "...", "speed": v, "density": rho,
-//!   "alpha_deg": a, "delta_deg": d, "thrust": t, "weight": w,
+//! { "schema": "fem2beam-trim/2", "units": "...", "speed": v, "density": rho,
+//!   "alpha_deg": a, "flight_path_deg": g, "pitch_attitude_deg": a + g,
+//!   "delta_deg": d, "thrust": t, "weight": w, "weight_body": [forward, up],
 //!   "roll_delta_deg": r, "yaw_delta_deg": y,
-//!   "residual": [up, forward, pitch, roll, yaw], "enforced": [true, true, false, false, false],
-//!   "aero": { "up": l, "forward": f, "pitch": m },
+//!   "residual": [vertical, horizontal, pitch, roll, yaw],
+//!   "enforced": [true, true, false, false, false],
+//!   "aero": { "up": l, "forward": f, "pitch": m, "lift": L, "drag": D },
 //!   "strips": [ { "node": 3, "station": s, "width": w, "alpha": a (rad), "cl": c, "cd": c,
 //!                 "cm": c, "lift": l, "drag": d, "moment": m, "force": [fx, fy, fz] } ],
 //!   "displacements": [ { "node": 3, "t": [..], "r": [..] } ] }
@@ -26,7 +31,7 @@ use std::process::ExitCode;
 use clap::Args;
 use serde_json::json;
 
-use fem2beam::aeroelastic::trim::{trim, Flight, TrimSetup, Trimmed};
+use fem2beam::aeroelastic::trim::{trim, Flight, FlightPath, TrimSetup, Trimmed};
 use fem2beam::report::atomic::write_atomic;
 use fem2beam::report::svg::{line_plot, Series};
 
@@ -41,7 +46,7 @@ pub struct TrimArgs {
     pub speed: f64,
     #[arg(long)]
     pub density: f64,
-    /// Gravity's acceleration (9.81 in m/s^2, 9810 in mm/s^2), acting along -up.
+    /// Gravity's acceleration (9.81 in m/s^2, 9810 in mm/s^2), along the earth's vertical.
     #[arg(long)]
     pub gravity: f64,
     /// A control deflected by the trim (repeat to link several to one deflection).
@@ -66,6 +71,11 @@ pub struct TrimArgs {
     /// Fix the thrust instead of trimming the forward force.
     #[arg(long)]
     pub thrust: Option<f64>,
+    /// The flight path's climb angle in degrees (0: level flight, negative: descending), or
+    /// `free` to solve it against the forward balance with the thrust fixed (`--thrust 0`,
+    /// or no thrust node: a glide).
+    #[arg(long, default_value = "0", value_parser = flight_path, allow_hyphen_values = true)]
+    pub flight_path: FlightPath,
     /// Geometrically nonlinear structure.
     #[arg(long)]
     pub nonlinear: bool,
@@ -77,16 +87,42 @@ pub struct TrimArgs {
     pub out: Option<PathBuf>,
 }
 
-/// The Markdown summary.
+/// `--flight-path`: degrees, or `free`.
+pub fn flight_path(text: &str) -> Result<FlightPath, String> {
+    if text.trim().eq_ignore_ascii_case("free") {
+        return Ok(FlightPath::Free);
+    }
+    match text.trim().parse::<f64>() {
+        Ok(g) if g.is_finite() && g.abs() < 90.0 => Ok(FlightPath::Fixed(g.to_radians())),
+        _ => Err(format!(
+            "{text:?}: a climb angle in degrees between -90 and 90, or free"
+        )),
+    }
+}
+
+/// The Markdown summary: the unknowns, the convention they are in, the balances, and the
+/// strips.
 pub fn table(t: &Trimmed, units: &str) -> String {
     let mark = |i: usize| if t.enforced[i] { "trimmed" } else { "free" };
     let mut s = format!(
-        "# Trim\n\nUnits {units}.\n\n| unknown | value |\n|---|---:|\n| angle of attack (deg) | {:.6} |\n| control deflection (deg) | {:.6} |\n| thrust | {:.6e} |\n| roll control deflection (deg) | {:.6} |\n| yaw control deflection (deg) | {:.6} |\n\n| balance | residual / scale | |\n|---|---:|---|\n| up force / weight | {:+.3e} | {} |\n| forward force / weight | {:+.3e} | {} |\n| pitch moment / (weight x mean chord) | {:+.3e} | {} |\n| roll moment / (weight x mean chord) | {:+.3e} | {} |\n| yaw moment / (weight x mean chord) | {:+.3e} | {} |\n\nWeight {:.6e}; air loads: up {:.6e}, forward {:.6e}, pitch {:.6e}.\n\n| node | station | alpha (deg) | cl | lift per span |\n|---:|---:|---:|---:|---:|\n",
+        "# Trim\n\nUnits {units}. The flight path climbs at gamma (0: level flight); the body is pitched nose up by theta = alpha + gamma, so the weight W acts in the body axes as -W (sin theta, cos theta) along (forward, up), and the thrust along forward. Lift is normal to the flight path, drag along it.\n\n| unknown | value |\n|---|---:|\n| angle of attack alpha (deg) | {:.6} |\n| flight-path angle gamma (deg) | {:.6} |\n| body pitch theta (deg) | {:.6} |\n| control deflection (deg) | {:.6} |\n| thrust | {:.6e} |\n| roll control deflection (deg) | {:.6} |\n| yaw control deflection (deg) | {:.6} |\n\n| force | value |\n|---|---:|\n| weight W | {:.6e} |\n| weight along forward, up | {:.6e}, {:.6e} |\n| lift L (air loads, normal to the path) | {:.6e} |\n| drag D (air loads along the path: the strips' drag polars) | {:.6e} |\n| L / D | {} |\n\n| balance | residual / scale | |\n|---|---:|---|\n| vertical force / weight | {:+.3e} | {} |\n| horizontal force / weight | {:+.3e} | {} |\n| pitch moment / (weight x mean chord) | {:+.3e} | {} |\n| roll moment / (weight x mean chord) | {:+.3e} | {} |\n| yaw moment / (weight x mean chord) | {:+.3e} | {} |\n\nAir loads in the body axes: up {:.6e}, forward {:.6e}, pitch {:.6e}.\n\n| node | station | alpha (deg) | cl | lift per span |\n|---:|---:|---:|---:|---:|\n",
         t.alpha.to_degrees(),
+        t.flight_path.to_degrees(),
+        t.pitch_attitude.to_degrees(),
         t.delta.to_degrees(),
         t.thrust,
         t.roll_delta.to_degrees(),
         t.yaw_delta.to_degrees(),
+        t.weight,
+        t.weight_body[0],
+        t.weight_body[1],
+        t.lift,
+        t.drag,
+        if t.drag != 0.0 {
+            format!("{:.3}", t.lift / t.drag)
+        } else {
+            "-".into()
+        },
         t.residual[0],
         mark(0),
         t.residual[1],
@@ -97,7 +133,6 @@ pub fn table(t: &Trimmed, units: &str) -> String {
         mark(3),
         t.residual[4],
         mark(4),
-        t.weight,
         t.aero_up,
         t.aero_forward,
         t.aero_pitch
@@ -138,6 +173,7 @@ pub fn run(a: TrimArgs) -> Result<ExitCode, String> {
         alpha: a.alpha.map(f64::to_radians),
         delta: a.delta.map(f64::to_radians),
         thrust: a.thrust,
+        flight_path: a.flight_path,
         nonlinear: a.nonlinear,
     };
     let t = match trim(&model, &aero, &flight, &setup) {
@@ -172,19 +208,22 @@ pub fn run(a: TrimArgs) -> Result<ExitCode, String> {
             .map(|(id, d)| json!({ "node": id, "t": [d[0], d[1], d[2]], "r": [d[3], d[4], d[5]] }))
             .collect();
         let out = json!({
-            "schema": "fem2beam-trim/1",
+            "schema": "fem2beam-trim/2",
             "units": units,
             "speed": a.speed,
             "density": a.density,
             "alpha_deg": t.alpha.to_degrees(),
+            "flight_path_deg": t.flight_path.to_degrees(),
+            "pitch_attitude_deg": t.pitch_attitude.to_degrees(),
             "delta_deg": t.delta.to_degrees(),
             "thrust": t.thrust,
             "roll_delta_deg": t.roll_delta.to_degrees(),
             "yaw_delta_deg": t.yaw_delta.to_degrees(),
             "weight": t.weight,
+            "weight_body": t.weight_body,
             "residual": t.residual,
             "enforced": t.enforced,
-            "aero": { "up": t.aero_up, "forward": t.aero_forward, "pitch": t.aero_pitch },
+            "aero": { "up": t.aero_up, "forward": t.aero_forward, "pitch": t.aero_pitch, "lift": t.lift, "drag": t.drag },
             "strips": t.strips,
             "displacements": disp,
         });
