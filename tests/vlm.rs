@@ -229,7 +229,7 @@ fn camber_sets_the_zero_lift_angle_of_thin_airfoil_theory() {
             },
         ],
         span_panels: 20,
-        span_spacing: Spacing::Sine,
+        span_spacing: Spacing::NegativeSine,
         chord_panels: 20,
         chord_spacing: Spacing::Uniform,
         mirror: true,

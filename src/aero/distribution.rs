@@ -86,6 +86,9 @@ pub struct AngleLoads {
     /// The lattice's section lift coefficients and totals (lift = "vlm").
     pub vlm_cl: Option<Vec<f64>>,
     pub vlm_totals: Option<Totals>,
+    /// The lattice's induced drag coefficient, from the Trefftz plane and from the bound
+    /// legs' forces (the near field), on the reference area.
+    pub vlm_cdi: Option<[f64; 2]>,
     /// Before correction: the chosen lift with the polars' drag and moment.
     pub before: Coefficients,
     pub before_totals: Totals,
@@ -515,7 +518,7 @@ pub fn distribute(loaded: &Loaded, model: &BeamModel) -> Result<Distribution, St
         }
         let (polar_totals, _) = span.totals(alpha, &polar);
         let mut before = polar.clone();
-        let (mut vlm_cl, mut vlm_totals) = (None, None);
+        let (mut vlm_cl, mut vlm_totals, mut vlm_cdi) = (None, None, None);
         if let Some((members, l)) = &lattice {
             let reference = Reference {
                 area: ac.area,
@@ -531,6 +534,7 @@ pub fn distribute(loaded: &Loaded, model: &BeamModel) -> Result<Distribution, St
                     beta_deg: 0.0,
                 },
             )?;
+            vlm_cdi = Some([sol.cdi, sol.cdi_near]);
             let forces = beam_lattice::node_forces(members, l, &sol, &axes);
             let cl: Vec<f64> = forces
                 .iter()
@@ -591,6 +595,7 @@ pub fn distribute(loaded: &Loaded, model: &BeamModel) -> Result<Distribution, St
             polar_totals,
             vlm_cl,
             vlm_totals,
+            vlm_cdi,
             before,
             before_totals,
             eta,

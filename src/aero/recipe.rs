@@ -25,7 +25,7 @@
 //!
 //! [vlm]
 //! chord_panels = 8
-//! chord_spacing = "cosine"          # "uniform", "cosine" or "sine"
+//! chord_spacing = "cosine"          # "uniform", "cosine", "sine", "-sine" or AVL's Cspace
 //! span_panels = 4
 //!
 //! [[region]]                        # correction regions (eqs. 2.5-2.8), per member, in
@@ -115,14 +115,19 @@ impl Default for VlmSettings {
 }
 
 impl VlmSettings {
+    /// The chordwise spacing: a name, or AVL's Cspace as a number in [-3, 3].
     pub fn spacing(&self) -> Result<Spacing, String> {
-        match self.chord_spacing.as_str() {
+        match self.chord_spacing.trim() {
             "uniform" => Ok(Spacing::Uniform),
             "cosine" => Ok(Spacing::Cosine),
             "sine" => Ok(Spacing::Sine),
-            s => Err(format!(
-                "[vlm] chord_spacing '{s}': uniform, cosine or sine"
-            )),
+            "-sine" => Ok(Spacing::NegativeSine),
+            s => match s.parse::<f64>() {
+                Ok(p) => Spacing::from_avl(p).map_err(|e| format!("[vlm] chord_spacing {e}")),
+                Err(_) => Err(format!(
+                    "[vlm] chord_spacing '{s}': uniform, cosine, sine (finer at the leading edge), -sine (at the trailing edge), or AVL's Cspace from -3 to 3"
+                )),
+            },
         }
     }
 }

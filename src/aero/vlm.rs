@@ -1,9 +1,11 @@
 //! A steady vortex-lattice method (the lifting-surface model of Katz & Plotkin, ch. 12, as
-//! AVL lays it out): each panel a horseshoe vortex, its bound leg on the panel's quarter
-//! chord and its trailing legs running aft along +x to infinity, the flow tangency imposed
-//! at the panel's three-quarter-chord point with the normal tilted by the section's
-//! incidence. Forces by Kutta-Joukowski on the bound legs with the total local velocity;
-//! induced drag in the Trefftz plane.
+//! AVL lays it out; docs/method.md, "Vortex lattice"): each panel a horseshoe vortex, its
+//! bound leg near the panel's quarter chord and its trailing legs running aft along +x to
+//! infinity, the flow tangency imposed near the panel's three-quarter-chord point with the
+//! normal tilted by the section's incidence and camber. Vortices and control points are
+//! placed by AVL's spacing laws, chordwise and spanwise, so that an AVL lattice and this one
+//! are the same lattice. Forces by Kutta-Joukowski on the bound legs with the total local
+//! velocity; induced drag both there (near field) and in the Trefftz plane.
 //!
 //! Axes as AVL's geometry axes: x aft, y toward the right tip, z up; the freestream
 //! (cos a cos b, -sin b, sin a cos b), unit speed and density, so coefficients come
@@ -13,14 +15,54 @@ use nalgebra::Vector3;
 
 use super::airfoil::CamberLine;
 
-/// How panels are spaced along a span or a chord.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// How panels are spaced along a span (first section to last) or a chord (leading edge to
+/// trailing edge): AVL's Sspace and Cspace.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Spacing {
+    /// AVL's 0 (or 3).
     Uniform,
-    /// Finer at both ends.
+    /// Finer at both ends: AVL's 1.
     Cosine,
-    /// Finer at the far end (the tip), as AVL's sine spacing.
+    /// Finer at the start (the root, or the leading edge): AVL's 2.
     Sine,
+    /// Finer at the end (the tip, or the trailing edge): AVL's -2.
+    NegativeSine,
+    /// AVL's parameter in [-3, 3]: between the integers a blend of the laws either side.
+    Avl(f64),
+}
+
+impl Spacing {
+    /// AVL's spacing parameter.
+    pub fn parameter(self) -> f64 {
+        match self {
+            Spacing::Uniform => 0.0,
+            Spacing::Cosine => 1.0,
+            Spacing::Sine => 2.0,
+            Spacing::NegativeSine => -2.0,
+            Spacing::Avl(p) => p,
+        }
+    }
+
+    /// From AVL's parameter, refused outside [-3, 3].
+    pub fn from_avl(p: f64) -> Result<Spacing, String> {
+        if p.is_finite() && p.abs() <= 3.0 {
+            Ok(Spacing::Avl(p))
+        } else {
+            Err(format!("spacing {p}: AVL's spacing runs from -3 to 3"))
+        }
+    }
+
+    /// The weights of the uniform, cosine and sine laws in AVL's blend for |p|.
+    fn weights(self) -> [f64; 3] {
+        let a = self.parameter().abs();
+        if a < 1.0 {
+            [1.0 - a, a, 0.0]
+        } else if a < 2.0 {
+            [0.0, 2.0 - a, a - 1.0]
+        } else {
+            [a - 2.0, 0.0, 3.0 - a]
+        }
+    }
 }
 
 /// A section of a lifting surface: its leading edge, chord and incidence: a right-hand
@@ -74,6 +116,9 @@ pub struct Flight {
 pub struct Panel {
     pub a: Vector3<f64>,
     pub b: Vector3<f64>,
+    /// The bound leg's point at the strip's centre, where the velocity is taken and the
+    /// force acts (its middle on a uniform lattice; AVL's vortex point on a spaced one).
+    pub centre: Vector3<f64>,
     pub control: Vector3<f64>,
     pub normal: Vector3<f64>,
     pub strip: usize,
@@ -83,10 +128,11 @@ pub struct Panel {
     pub primary: bool,
 }
 
-/// A spanwise strip of panels: its midpoint on the leading edge, chord, width and the
-/// chord plane's unit normal (upward on a wing, nose-up incidence included), and where it
-/// lies: between sections `section` and `section + 1` of its surface, its middle a
-/// fraction `u` of the way.
+/// A spanwise strip of panels: its centre on the leading edge (where its chord and control
+/// points are taken: the middle of its edges on a uniform lattice, AVL's interior point on
+/// a spaced one), chord, width and the chord plane's unit normal (upward on a wing,
+/// nose-up incidence included), and where it lies: between sections `section` and
+/// `section + 1` of its surface, its centre a fraction `u` of the way.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Strip {
     pub surface: usize,
@@ -115,6 +161,8 @@ pub struct Solution {
     pub cl: f64,
     /// Induced drag from the Trefftz plane.
     pub cdi: f64,
+    /// Induced drag from the forces on the bound legs (the near field), along the stream.
+    pub cdi_near: f64,
     pub cy: f64,
     pub cm: f64,
     pub gamma: Vec<f64>,
@@ -124,17 +172,53 @@ pub struct Solution {
     pub strip_force: Vec<Vector3<f64>>,
 }
 
-/// Points 0..=1 at n intervals.
-fn spaced(n: usize, s: Spacing) -> Vec<f64> {
-    (0..=n)
-        .map(|k| {
-            let t = k as f64 / n as f64;
-            match s {
-                Spacing::Uniform => t,
-                Spacing::Cosine => 0.5 * (1.0 - (std::f64::consts::PI * t).cos()),
-                Spacing::Sine => (0.5 * std::f64::consts::PI * t).sin(),
-            }
-        })
+/// Chordwise, per panel of `n`: the chord fractions of its bound vortex and its control
+/// point, as AVL places them (docs/method.md, "Vortex lattice"). The chord is cut into 4n
+/// sub-intervals in each law's own variable: uniform in x, the cosine law's angle
+/// pi / (4n + 2) apart, the sine laws' (pi / 2) / (4n + 1) apart; panel i's vortex is the
+/// point after its leading edge and its control point two further on (the quarter and
+/// three-quarter points of a uniform panel).
+fn chordwise(n: usize, s: Spacing) -> Vec<(f64, f64)> {
+    use std::f64::consts::PI;
+    let p = s.parameter();
+    let w = s.weights();
+    let d_cos = PI / (4 * n + 2) as f64;
+    let d_sin = 0.5 * PI / (4 * n + 1) as f64;
+    // Sub-point j of 0..=4n (panel i's leading edge is j = 4i).
+    let at = |j: usize| {
+        let uniform = j as f64 / (4 * n) as f64;
+        let cosine = 0.5 * (1.0 - ((j + 1) as f64 * d_cos).cos());
+        let sine = if p > 0.0 {
+            1.0 - ((j + 1) as f64 * d_sin).cos()
+        } else {
+            (j as f64 * d_sin).sin()
+        };
+        w[0] * uniform + w[1] * cosine + w[2] * sine
+    };
+    (0..n).map(|i| (at(4 * i + 1), at(4 * i + 3))).collect()
+}
+
+/// Spanwise, per strip of `n`: its edges and its centre as fractions of the way from one
+/// section to the next, as AVL places them: its law at 2n + 1 points, uniform in
+/// frac = k / 2n, the cosine law (1 - cos(pi frac)) / 2, the sine law 1 - cos(pi frac / 2)
+/// (or sin(pi frac / 2) negative); strip j's edges at k = 2j and 2j + 2, its centre at
+/// 2j + 1.
+fn spanwise(n: usize, s: Spacing) -> Vec<(f64, f64, f64)> {
+    use std::f64::consts::PI;
+    let p = s.parameter();
+    let w = s.weights();
+    let at = |k: usize| {
+        let frac = k as f64 / (2 * n) as f64;
+        let theta = PI * frac;
+        let sine = if p >= 0.0 {
+            1.0 - (0.5 * theta).cos()
+        } else {
+            (0.5 * theta).sin()
+        };
+        w[0] * frac + w[1] * 0.5 * (1.0 - theta.cos()) + w[2] * sine
+    };
+    (0..n)
+        .map(|j| (at(2 * j), at(2 * j + 1), at(2 * j + 2)))
         .collect()
 }
 
@@ -180,7 +264,11 @@ impl Lattice {
 }
 
 /// The panels between sections `k` and `k + 1`; `side` -1 mirrors them to negative y.
-/// Bound legs run toward +y on both halves, so that a positive circulation lifts.
+/// Bound legs run toward +y on both halves, so that a positive circulation lifts. As AVL
+/// lays out a strip: leading edge and chord linear between the sections; the bound leg from
+/// edge to edge at the vortex's chord fraction; the control point at the strip's centre;
+/// the incidence there atan2 of the chord-weighted sines and cosines of the sections', and
+/// the mean line's slope chord-weighted too.
 fn add_region(
     panels: &mut Vec<Panel>,
     strips: &mut Vec<Strip>,
@@ -190,65 +278,68 @@ fn add_region(
     side: f64,
 ) -> Result<(), String> {
     let (r, t) = (&s.sections[k], &s.sections[k + 1]);
-    // The mean line's slope at chord fraction v, fraction u of the way from r to t.
-    let slope = |u: f64, v: f64| match s.camber.as_slice() {
-        [] => 0.0,
-        c => (1.0 - u) * c[k].slope(v) + u * c[k + 1].slope(v),
-    };
     let mirror = |p: Vector3<f64>| Vector3::new(p.x, side * p.y, p.z);
     let (le0, le1) = (Vector3::from(r.leading_edge), Vector3::from(t.leading_edge));
-    // The section at fraction u of the way from r to t: leading edge, chord direction
-    // (pitched nose up by the incidence about the local spanwise direction) and chord.
-    let span_dir = (le1 - le0)
-        .try_normalize(1e-300)
-        .ok_or_else(|| format!("surface {}: two sections share a leading edge", s.name))?;
+    if (le1 - le0).norm() == 0.0 {
+        return Err(format!(
+            "surface {}: two sections share a leading edge",
+            s.name
+        ));
+    }
     let at = |u: f64| {
         let le = le0 + (le1 - le0) * u;
         let c = r.chord + (t.chord - r.chord) * u;
         (le, c)
     };
-    // The normal to the plane through the span and x, tilted nose up by the incidence and
-    // by a mean line descending at `slope` (dz/dx).
-    let normal_at = |u: f64, slope: f64| {
-        let inc =
-            (r.incidence_deg + (t.incidence_deg - r.incidence_deg) * u).to_radians() - slope.atan();
-        let x = Vector3::x();
-        // +z for a surface along +y; nose up puts the trailing edge lower.
-        let up = x.cross(&span_dir).normalize();
-        let chord_dir = x * inc.cos() - up * inc.sin();
-        chord_dir.cross(&span_dir).normalize()
+    let (ir, it) = (r.incidence_deg.to_radians(), t.incidence_deg.to_radians());
+    let incidence = |u: f64| {
+        let sin = (1.0 - u) * r.chord * ir.sin() + u * t.chord * it.sin();
+        let cos = (1.0 - u) * r.chord * ir.cos() + u * t.chord * it.cos();
+        sin.atan2(cos)
     };
-    let us = spaced(s.span_panels, s.span_spacing);
-    let vs = spaced(s.chord_panels, s.chord_spacing);
-    for j in 0..s.span_panels {
-        let (u0, u1) = if side > 0.0 {
-            (us[j], us[j + 1])
-        } else {
-            (us[j + 1], us[j])
-        };
-        let um = 0.5 * (u0 + u1);
-        let ((la, ca), (lb, cb), (lm, cm)) = (at(u0), at(u1), at(um));
+    // The mean line's slope at chord fraction v, at fraction u between the sections.
+    let slope = |u: f64, v: f64, c: f64| match s.camber.as_slice() {
+        [] => 0.0,
+        m => ((1.0 - u) * r.chord * m[k].slope(v) + u * t.chord * m[k + 1].slope(v)) / c,
+    };
+    // The normal to the bound leg and to the mean line's chord direction: x turned nose
+    // down (trailing edge lower) by `angle` in the plane of x and the leg's normal in y-z.
+    let normal = |leg: Vector3<f64>, angle: f64| -> Result<Vector3<f64>, String> {
+        let across = Vector3::new(0.0, -leg.z, leg.y)
+            .try_normalize(1e-300)
+            .ok_or_else(|| format!("surface {}: a strip runs along x", s.name))?;
+        let chord_dir = Vector3::x() * angle.cos() - across * angle.sin();
+        chord_dir
+            .cross(&leg)
+            .try_normalize(1e-300)
+            .ok_or_else(|| format!("surface {}: a strip runs along x", s.name))
+    };
+    let chord_points = chordwise(s.chord_panels, s.chord_spacing);
+    for (f1, fc, f2) in spanwise(s.span_panels, s.span_spacing) {
+        let (u1, u2) = if side > 0.0 { (f1, f2) } else { (f2, f1) };
+        let ((l1, c1), (l2, c2), (lc, cc)) = (at(u1), at(u2), at(fc));
+        let inc = incidence(fc);
         let strip = strips.len();
+        let (e1, e2) = (mirror(l1), mirror(l2));
         strips.push(Strip {
             surface: si,
             section: k,
-            u: um,
+            u: fc,
             primary: side > 0.0,
-            leading_edge: mirror(lm),
-            chord: cm,
-            width: (mirror(lb) - mirror(la)).norm(),
-            normal: mirror(normal_at(um, 0.0)),
+            leading_edge: mirror(lc),
+            chord: cc,
+            width: (e2 - e1).norm(),
+            normal: normal(e2 - e1, inc)?,
         });
-        for i in 0..s.chord_panels {
-            let (v0, v1) = (vs[i], vs[i + 1]);
-            let quarter = v0 + 0.25 * (v1 - v0);
-            let three = v0 + 0.75 * (v1 - v0);
-            let pt = |le: Vector3<f64>, c: f64, v: f64| le + Vector3::x() * (c * v);
+        for &(vortex, control) in &chord_points {
+            let pt = |le: Vector3<f64>, c: f64, v: f64| mirror(le + Vector3::x() * (c * v));
+            let (a, b) = (pt(l1, c1, vortex), pt(l2, c2, vortex));
             panels.push(Panel {
-                a: mirror(pt(la, ca, quarter)),
-                b: mirror(pt(lb, cb, quarter)),
-                control: mirror(pt(lm, cm, three)),
-                normal: mirror(normal_at(um, slope(um, three))),
+                a,
+                b,
+                centre: pt(lc, cc, vortex),
+                control: pt(lc, cc, control),
+                normal: normal(b - a, inc - slope(fc, control, cc).atan())?,
                 strip,
                 twin: None,
                 primary: true,
@@ -372,8 +463,10 @@ pub fn solve(
         .par_iter()
         .map(|&k| {
             let pk = &panels[k];
-            let mid = (pk.a + pk.b) * 0.5;
-            (k, velocity_at(&mid, k).cross(&(pk.b - pk.a)) * gamma[k])
+            (
+                k,
+                velocity_at(&pk.centre, k).cross(&(pk.b - pk.a)) * gamma[k],
+            )
         })
         .collect();
     let mirror = |v: &Vector3<f64>| Vector3::new(v.x, -v.y, v.z);
@@ -385,9 +478,8 @@ pub fn solve(
     let r0 = Vector3::from(reference.point);
     let mut add = |k: usize, f: Vector3<f64>| {
         let pk = &panels[k];
-        let mid = (pk.a + pk.b) * 0.5;
         force += f;
-        moment += (mid - r0).cross(&f);
+        moment += (pk.centre - r0).cross(&f);
         strip_force[pk.strip] += f;
         strip_gamma[pk.strip] += gamma[k];
         strip_panel[pk.strip] = k;
@@ -404,23 +496,34 @@ pub fn solve(
     let cl = force.dot(&lift_dir) / q_s;
     let cy = force.y / q_s;
     let cm = moment.y / (q_s * reference.chord);
-    // Trefftz plane: the trailing legs alone, seen from far downstream, at each strip's
-    // middle: D = 1/2 sum gamma_strip (-w . n) width (Katz & Plotkin eq. 12.23); in
-    // symmetric flight the image half's share equals the primary half's.
+    let cdi_near = force.dot(&v_inf) / q_s;
+    // Trefftz plane (Katz & Plotkin eq. 12.23): far downstream each strip's wake is the
+    // segment its rearmost bound leg projects to on the y-z plane, carrying the strip's
+    // circulation; D = 1/2 sum gamma (-w . n) l over the segments, w the trailing legs'
+    // velocity where the strip's control point projects (the segment's middle on a
+    // uniform lattice, as AVL takes it), l the segment's length in the plane and n its
+    // normal there (x cross its direction). In symmetric flight the image half's share
+    // equals the primary half's.
     let far = 1e6 * reference.span.max(reference.chord);
     let drag: f64 = lattice
         .strips
         .par_iter()
         .enumerate()
         .filter(|&(si, _)| !symmetric || panels[strip_panel[si]].primary)
-        .map(|(si, s)| {
+        .map(|(si, _)| {
             let pk = &panels[strip_panel[si]];
-            let p = (pk.a + pk.b) * 0.5 + Vector3::new(far, 0.0, 0.0);
+            let p = Vector3::new(pk.control.x + far, pk.control.y, pk.control.z);
             let mut w = Vector3::zeros();
             for (j, pj) in panels.iter().enumerate() {
                 w += horseshoe(&p, pj, false) * gamma[j];
             }
-            let share = 0.5 * strip_gamma[si] * (-w.dot(&s.normal)) * s.width;
+            let seg = Vector3::new(0.0, pk.b.y - pk.a.y, pk.b.z - pk.a.z);
+            let length = seg.norm();
+            if length == 0.0 {
+                return 0.0;
+            }
+            let n = Vector3::x().cross(&seg) / length;
+            let share = 0.5 * strip_gamma[si] * (-w.dot(&n)) * length;
             if symmetric {
                 2.0 * share
             } else {
@@ -437,6 +540,7 @@ pub fn solve(
     Ok(Solution {
         cl,
         cdi: drag / q_s,
+        cdi_near,
         cy,
         cm,
         gamma,

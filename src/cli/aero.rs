@@ -46,9 +46,11 @@ pub fn report(d: &Distribution, origin: &str) -> String {
     let mut s = format!(
         "# Spanwise aerodynamics\n\nFrom {origin}: {} nodes, {} lattice panels. Coefficients on \
          the reference area and chord; CM nose up about the reference point.\n\n\
-         ## Totals\n\n| alpha (deg) | reference CL | CD | CM | polars CL | CD | CM | lattice CL \
+         ## Totals\n\nThe lattice's induced drag from the Trefftz plane and from the forces on \
+         its bound legs (near field): on a planar wing the two agree.\n\n| alpha (deg) | \
+         reference CL | CD | CM | polars CL | CD | CM | lattice CL | CDi Trefftz | CDi near \
          | eta | before CL | CD | CM | after CL | CD | CM |\n|---:|---:|---:|---:|---:|---:|---:\
-         |---:|---:|---:|---:|---:|---:|---:|---:|\n",
+         |---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
         d.nodes.len(),
         d.lattice_panels
     );
@@ -58,10 +60,12 @@ pub fn report(d: &Distribution, origin: &str) -> String {
             .as_ref()
             .map_or("- | - | -".to_string(), totals_row);
         s.push_str(&format!(
-            "| {} | {reference} | {} | {} | {} | {} | {} |\n",
+            "| {} | {reference} | {} | {} | {} | {} | {} | {} | {} |\n",
             a.alpha_deg,
             totals_row(&a.polar_totals),
             a.vlm_totals.map_or("-".into(), |t| format!("{:.5}", t.cl)),
+            a.vlm_cdi.map_or("-".into(), |c| format!("{:.6}", c[0])),
+            a.vlm_cdi.map_or("-".into(), |c| format!("{:.6}", c[1])),
             a.eta.map_or("-".into(), |e| format!("{e:.4}")),
             totals_row(&a.before_totals),
             totals_row(&a.after_totals)
