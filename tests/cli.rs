@@ -907,3 +907,136 @@ fn solve_writes_scalar_point_displacements() {
     );
     assert_eq!(v["mass"]["total"], 0.0);
 }
+
+/// Issue 17, class 2: a closed stdout (`fem2beam run ... | head -1`) is no panic. The pipe's
+/// reading end is closed before the command prints anything, so every print meets a broken
+/// pipe; each command still ends with its own exit code and writes every file it would have
+/// (the run's folder is the same list of files as a run whose output is read).
+#[test]
+fn a_closed_stdout_is_not_a_panic_and_every_file_is_written() {
+    use std::process::Stdio;
+    let quiet = |args: &[&str]| {
+        let mut child = fem2beam()
+            .args(args)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        drop(child.stdout.take());
+        let out = child.wait_with_output().unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+        out.status.code()
+    };
+    let recipe = common::sample("box_beam/fem2beam.toml");
+    let (closed, open) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let run = |dir: &std::path::Path| {
+        [
+            "run",
+            recipe.to_str().unwrap(),
+            "--out",
+            dir.to_str().unwrap(),
+        ]
+        .map(String::from)
+    };
+    let args = run(closed.path());
+    assert_eq!(quiet(&args.each_ref().map(|s| s.as_str())), Some(0));
+    let args = run(open.path());
+    let read = fem2beam()
+        .args(args.each_ref().map(|s| s.as_str()))
+        .output()
+        .unwrap();
+    assert_eq!(read.status.code(), Some(0));
+    let names = |d: &std::path::Path| {
+        let mut v: Vec<String> = std::fs::read_dir(d)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+            .collect();
+        v.sort();
+        v
+    };
+    assert_eq!(names(closed.path()), names(open.path()));
+    let deck = common::sample("plate_wing/plate_wing.bdf");
+    assert_eq!(quiet(&["check", deck.to_str().unwrap()]), Some(0));
+    assert_eq!(quiet(&["solve", deck.to_str().unwrap()]), Some(0));
+    // A deck with errors still exits 1 through a closed pipe.
+    let bad = closed.path().join("bad.bdf");
+    std::fs::write(
+        &bad,
+        "BEGIN BULK\nGRID,1,,0.,0.,0.\nCBAR,1,9,1,2,0.,0.,1.\nENDDATA\n",
+    )
+    .unwrap();
+    assert_eq!(quiet(&["check", bad.to_str().unwrap()]), Some(1));
+}
+
+/// Issue 17, class 1: a plate of 5 x 5 CQUAD4 pinned (SPC1 123) along its root line is a
+/// hinge. Its Cholesky factorisation passes on round-off and gave a peak translation of
+/// 3.0e11 with reactions of Fz 0.41 against an applied 1.0; its residual |K u - P| / |P|
+/// is of order one (measured 2.66), so `solve` refuses it, naming the grids that move,
+/// and the same plate clamped (123456) solves with its residual and load balance printed
+/// at round-off. PARAM,BAILOUT,-1 keeps the hinge's answer with a warning.
+#[test]
+fn a_plate_pinned_along_a_line_is_refused_as_a_mechanism() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut deck = String::from("SOL 101\nCEND\nSUBCASE 1\n  SPC = 1\n  LOAD = 2\nBEGIN BULK\n");
+    let id = |i: usize, j: usize| 1 + i * 6 + j;
+    for i in 0..6 {
+        for j in 0..6 {
+            deck += &format!("GRID,{},,{}.,{}.,0.\n", id(i, j), 10 * i, 10 * j);
+        }
+    }
+    for i in 0..5 {
+        for j in 0..5 {
+            deck += &format!(
+                "CQUAD4,{},1,{},{},{},{}\n",
+                1 + 5 * i + j,
+                id(i, j),
+                id(i + 1, j),
+                id(i + 1, j + 1),
+                id(i, j + 1)
+            );
+        }
+    }
+    deck += "PSHELL,1,1,1.0,1,,1\nMAT1,1,70000.,,0.3,2.7-9\nFORCE,2,36,,1.0,0.,0.,1.\n";
+    let solve = |name: &str, spc: &str, extra: &str| {
+        let path = dir.path().join(name);
+        std::fs::write(
+            &path,
+            format!("{deck}SPC1,1,{spc},1,2,3,4,5,6\n{extra}ENDDATA\n"),
+        )
+        .unwrap();
+        let json = dir.path().join(format!("{name}.json"));
+        let out = fem2beam()
+            .args(["solve", path.to_str().unwrap(), "--json"])
+            .arg(&json)
+            .output()
+            .unwrap();
+        (
+            out.status.code(),
+            String::from_utf8_lossy(&out.stdout).to_string(),
+            json,
+        )
+    };
+    let (code, stdout, json) = solve("pinned.bdf", "123", "");
+    assert_eq!(code, Some(1), "{stdout}");
+    assert!(
+        stdout.contains("residual |K u - P| / |P| is")
+            && stdout.contains("the model is a mechanism")
+            && stdout.contains("GRID 36 component 3"),
+        "{stdout}"
+    );
+    assert!(!json.exists(), "nothing written for a refused solve");
+    let (code, stdout, json) = solve("clamped.bdf", "123456", "");
+    assert_eq!(code, Some(0), "{stdout}");
+    let v = common::read_json(&json);
+    let case = &v["subcases"][0];
+    assert!(case["residual"].as_f64().unwrap() < 1e-10, "{case}");
+    assert!(case["load_balance"].as_f64().unwrap() < 1e-10, "{case}");
+    assert!(stdout.contains("; residual "), "{stdout}");
+    let (code, stdout, _) = solve("bailout.bdf", "123", "PARAM,BAILOUT,-1\n");
+    assert_eq!(code, Some(0), "{stdout}");
+    assert!(
+        stdout.contains("warning: subcase 1:") && stdout.contains("PARAM BAILOUT -1"),
+        "{stdout}"
+    );
+}

@@ -489,3 +489,156 @@ fn dihedral_camber_and_twist_are_avls() {
         2e-3,
     );
 }
+
+/// `fem2beam vlm FILE.avl --json`: the numbers of one case.
+fn vlm_file(text: &str, alphas: &[&str]) -> (Option<i32>, String, Option<serde_json::Value>) {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("case.avl");
+    std::fs::write(&file, text).unwrap();
+    let json = dir.path().join("out.json");
+    let mut cmd = std::process::Command::new(env!("CARGO_BIN_EXE_fem2beam"));
+    cmd.arg("vlm").arg(&file).arg("--json").arg(&json);
+    for a in alphas {
+        cmd.args(["--alpha", a]);
+    }
+    let out = cmd.output().unwrap();
+    let v = std::fs::read_to_string(&json)
+        .ok()
+        .map(|t| serde_json::from_str(&t).unwrap());
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stdout).to_string(),
+        v,
+    )
+}
+
+fn held(case: &serde_json::Value, avl: [f64; 4], tol: f64, what: &str) {
+    for (key, want) in ["CLtot", "CDind", "CDff", "Cmtot"].iter().zip(avl) {
+        let got = case[key].as_f64().unwrap();
+        assert!(
+            (got / want - 1.0).abs() < tol,
+            "{what}: {key} {got} against AVL's {want}"
+        );
+    }
+}
+
+/// A flat wing and a tail 4 chords behind it and 0.3 above, two components, in AVL's
+/// file format. AVL 3.40 sees another component's vortices through a core (Leishman's
+/// r^4 form, radius twice the inducing strip's width), in the influence matrix, the
+/// forces and the Trefftz plane alike; without it the tail, in the wing's wake, gave Cm
+/// -0.04363 against AVL's -0.04678. With it, AVL's numbers (optvl 2.5.0, alpha 2 deg):
+/// CL 0.40301814, CDind 0.00591306, CDff 0.00592055, Cm -0.04677777.
+const WING_AND_TAIL: &str = "wing and tail\n0.0\n0 0 0.0\n12.0 1.2 10.0\n0.3 0.0 0.0\n0.020\n\
+SURFACE\nWing\n4 0.0 8 0.0\nYDUPLICATE\n0.0\nSECTION\n0.0 0.0 0.0 1.5 2.0\nSECTION\n0.0 5.0 0.0 1.5 2.0\n\
+SURFACE\nStab\n4 0.0 6 0.0\nYDUPLICATE\n0.0\nTRANSLATE\n4.0 0.0 0.3\nSECTION\n0.0 0.0 0.0 0.8 0.0\n\
+SECTION\n0.0 1.6 0.0 0.8 0.0\n";
+
+#[test]
+fn an_avl_file_of_a_wing_and_its_tail_is_avls() {
+    let (code, stdout, v) = vlm_file(WING_AND_TAIL, &["2"]);
+    assert_eq!(code, Some(0), "{stdout}");
+    let v = v.unwrap();
+    assert_eq!(v["schema"], "fem2beam-vlm/1");
+    held(
+        &v["cases"][0],
+        [
+            0.40301814104784994,
+            0.005913057155275788,
+            0.005920546909475984,
+            -0.04677776878748188,
+        ],
+        1e-4,
+        "wing and tail",
+    );
+    assert!(
+        stdout.contains("CDp (profile drag) is not in the induced drag"),
+        "{stdout}"
+    );
+}
+
+/// A small aircraft as public AVL files are written: a kinked, dihedral wing with NACA 2412
+/// and 0012 sections, per-section Nspan and Sspace, an ANGLE, a COMPONENT index and a
+/// CONTROL line; a tail pitched by ANGLE and moved by TRANSLATE; a fin; comments with '!'
+/// and '#'. AVL (optvl 2.5.0) at alpha 2 and 6 deg: CL 0.450844 / 0.812522, CDind
+/// 0.008827 / 0.026085, CDff 0.008748 / 0.026310, Cm -0.048252 / -0.233581; ours within
+/// 0.2% (measured at most 0.19%, Cm at 2 deg; the mean lines' slopes are the difference).
+#[test]
+fn an_avl_file_of_a_small_aircraft_is_within_half_a_percent_of_avl() {
+    let text = "# A small aircraft in AVL's format: wing with a kink, tail, fin\nTest plane\n\
+0.0                  ! Mach\n0  0  0.0            ! iYsym iZsym Zsym\n12.0  1.2  10.0      ! Sref Cref Bref\n\
+0.3  0.0  0.0        ! Xref Yref Zref\n0.020                ! CDp\n#====\nSURFACE\nWing\n8  1.0               ! Nchord Cspace\n\
+COMPONENT\n1\nYDUPLICATE\n0.0\nANGLE\n1.0\nSECTION\n0.0  0.0  0.0  1.5  2.0   6  -2.0\nNACA\n2412\n\
+SECTION\n0.2  2.5  0.15  1.2  1.0  6  -2.0\nNACA\n2412\nCONTROL\nflap  1.0  0.7  0. 0. 0.  1.0\n\
+SECTION\n0.6  5.0  0.45  0.8  -1.0\nNACA\n0012\n#----\nSURFACE\nStab\n6  1.0  8  1.0\nYDUPLICATE\n0.0\n\
+TRANSLATE\n4.0  0.0  0.3\nANGLE\n-2.0\nSECTION\n0.0 0.0 0.0 0.8 0.0\nSECTION\n0.3 1.6 0.0 0.5 0.0\n#----\n\
+SURFACE\nFin\n6  1.0  6  1.0\nTRANSLATE\n4.0  0.0  0.3\nSECTION\n0.0 0.0 0.0 0.9 0.0\nSECTION\n0.5 0.0 1.2 0.5 0.0\n";
+    let (code, stdout, v) = vlm_file(text, &["2", "6"]);
+    assert_eq!(code, Some(0), "{stdout}");
+    let v = v.unwrap();
+    held(
+        &v["cases"][0],
+        [
+            0.450843503960446,
+            0.008827250413019905,
+            0.008748215974058657,
+            -0.04825186516262209,
+        ],
+        0.005,
+        "small aircraft, alpha 2",
+    );
+    held(
+        &v["cases"][1],
+        [
+            0.812521633891025,
+            0.026084653830307405,
+            0.02631027364483576,
+            -0.23358074028313855,
+        ],
+        0.005,
+        "small aircraft, alpha 6",
+    );
+    assert!(stdout.contains("CONT not modelled"), "{stdout}");
+}
+
+/// What the lattice cannot model is refused by name, or warned of where the answer is no
+/// longer AVL's; nothing is written for a refused file.
+#[test]
+fn avl_files_the_lattice_cannot_answer_are_named() {
+    for (from, to, says) in [
+        ("0 0 0.0\n", "0 1 0.0\n", "iZsym"),
+        (
+            "Wing\n4 0.0 8 0.0\n",
+            "Wing\n4 0.0 8 0.0\nNOWAKE\n",
+            "NOWAKE",
+        ),
+        (
+            "0.0 5.0 0.0 1.5 2.0",
+            "0.0 5.0 0.0 -1.5 2.0",
+            "chord -1.5 must be positive",
+        ),
+        ("4 0.0 8 0.0", "4 0.0 8 5.0", "spacing 5"),
+        ("12.0 1.2 10.0", "12.0 x 10.0", "'x' is not a finite number"),
+        (
+            "YDUPLICATE\n0.0\nSECTION\n0.0 0.0 0.0 1.5",
+            "YDUPLICATE\n1.0\nSECTION\n0.0 0.0 0.0 1.5",
+            "only the plane y = 0",
+        ),
+    ] {
+        assert!(WING_AND_TAIL.contains(from), "{from}");
+        let (code, stdout, v) = vlm_file(&WING_AND_TAIL.replacen(from, to, 1), &["2"]);
+        assert_eq!(code, Some(1), "{to}: {stdout}");
+        assert!(
+            stdout.contains(says) && stdout.contains("case.avl"),
+            "{to}: {stdout}"
+        );
+        assert!(v.is_none());
+    }
+    let body = format!("{WING_AND_TAIL}BODY\nFuse\n12 1.0\n");
+    let (code, stdout, v) = vlm_file(&body, &["2"]);
+    assert_eq!(code, Some(0), "{stdout}");
+    assert!(
+        stdout.contains("warning:") && stdout.contains("BODY not modelled"),
+        "{stdout}"
+    );
+    assert_eq!(v.unwrap()["warnings"].as_array().unwrap().len(), 1);
+}

@@ -5,6 +5,7 @@
 
 pub mod aero_file;
 pub mod airfoil;
+pub mod avl_file;
 pub mod beam_lattice;
 pub mod correction;
 pub mod distribution;

@@ -151,6 +151,14 @@ pub struct Strip {
 pub struct Lattice {
     pub panels: Vec<Panel>,
     pub strips: Vec<Strip>,
+    /// Each surface's component (AVL's COMPONENT; by default each surface its own, a
+    /// mirrored surface's halves one).
+    pub components: Vec<usize>,
+    /// AVL's vortex core between panels of different components: radius
+    /// max(core[0] x chord, core[1] x width) of the inducing strip (width in the y-z
+    /// plane), which keeps a tail in a wing's wake off its singular legs. AVL 3.40's is
+    /// (0, 2) (VRCOREC, VRCOREW); [0, 0], the default: no core.
+    pub core: [f64; 2],
 }
 
 /// What a solve gives: total coefficients (stability axes for lift and drag, the moments
@@ -259,7 +267,12 @@ impl Lattice {
                 }
             }
         }
-        Ok(Lattice { panels, strips })
+        Ok(Lattice {
+            panels,
+            strips,
+            components: (0..surfaces.len()).collect(),
+            core: [0.0; 2],
+        })
     }
 }
 
@@ -375,6 +388,39 @@ fn semi_infinite(p: &Vector3<f64>, a: &Vector3<f64>, d: &Vector3<f64>) -> Vector
     c * ((1.0 + d.dot(&r) / n) / (4.0 * std::f64::consts::PI * c2))
 }
 
+/// As [`horseshoe`], with a vortex core of radius `rc` (AVL 3.40's, Leishman's r^4 form of
+/// the Scully core: a line vortex's tangential speed Gamma / 2 pi r / sqrt(r^4 + rc^4)
+/// times r^2; docs/method.md "Vortex lattice"), so the velocity stays finite on the line.
+fn horseshoe_cored(p: &Vector3<f64>, k: &Panel, bound: bool, rc: f64) -> Vector3<f64> {
+    let (a, b) = (k.a - p, k.b - p);
+    let (asq, bsq) = (a.norm_squared(), b.norm_squared());
+    let (am, bm) = (asq.sqrt(), bsq.sqrt());
+    let rc4 = rc.powi(4);
+    let mut v = Vector3::zeros();
+    if bound && am * bm != 0.0 {
+        let axb = a.cross(&b);
+        let axbsq = axb.norm_squared();
+        if axbsq != 0.0 {
+            let adb = a.dot(&b);
+            let along = asq + bsq - 2.0 * adb;
+            let t = ((bsq - adb) / (bsq * bsq + rc4).sqrt().sqrt()
+                + (asq - adb) / (asq * asq + rc4).sqrt().sqrt())
+                / (axbsq * axbsq + along * along * rc4).sqrt();
+            v += axb * t;
+        }
+    }
+    // The legs: in from +x to a, out from b to +x.
+    for (r, m, sign) in [(a, am, -1.0), (b, bm, 1.0)] {
+        if m != 0.0 {
+            let rsq = r.y * r.y + r.z * r.z;
+            let t = sign * (1.0 - r.x / m) / (rsq * rsq + rc4).sqrt();
+            v.y += r.z * t;
+            v.z -= r.y * t;
+        }
+    }
+    v / (4.0 * std::f64::consts::PI)
+}
+
 /// The velocity at `p` of panel `k`'s horseshoe with unit circulation: in from infinity to
 /// `a`, bound from `a` to `b`, out from `b` to infinity, the legs along +x.
 fn horseshoe(p: &Vector3<f64>, k: &Panel, bound: bool) -> Vector3<f64> {
@@ -408,10 +454,25 @@ pub fn solve(
     let unknowns: Vec<usize> = (0..panels.len())
         .filter(|&k| !symmetric || panels[k].primary)
         .collect();
-    let column = |p: &Vector3<f64>, k: usize, bound: bool| {
-        let own = horseshoe(p, &panels[k], bound);
+    // The core of panel j's vortices seen from a point of panel i (AVL's): none within a
+    // component.
+    let component = |k: usize| lattice.components[lattice.strips[panels[k].strip].surface];
+    let core = |i: usize, j: usize| {
+        if lattice.core == [0.0; 2] || component(i) == component(j) {
+            return 0.0;
+        }
+        let (pj, st) = (&panels[j], &lattice.strips[panels[j].strip]);
+        let width = ((pj.b.y - pj.a.y).powi(2) + (pj.b.z - pj.a.z).powi(2)).sqrt();
+        (lattice.core[0] * st.chord).max(lattice.core[1] * width)
+    };
+    let induced = |p: &Vector3<f64>, i: usize, j: usize, bound: bool| match core(i, j) {
+        0.0 => horseshoe(p, &panels[j], bound),
+        rc => horseshoe_cored(p, &panels[j], bound, rc),
+    };
+    let column = |p: &Vector3<f64>, i: usize, k: usize, bound: bool| {
+        let own = induced(p, i, k, bound);
         match (symmetric, panels[k].twin) {
-            (true, Some(t)) => own + horseshoe(p, &panels[t], true),
+            (true, Some(t)) => own + induced(p, i, t, true),
             _ => own,
         }
     };
@@ -422,7 +483,7 @@ pub fn solve(
             let pi = &panels[i];
             unknowns
                 .iter()
-                .map(|&k| column(&pi.control, k, true).dot(&pi.normal))
+                .map(|&k| column(&pi.control, i, k, true).dot(&pi.normal))
                 .collect()
         })
         .collect();
@@ -453,8 +514,8 @@ pub fn solve(
     // symmetric flight the image half's forces are the mirror of the primary half's.
     let velocity_at = |p: &Vector3<f64>, skip: usize| {
         let mut v = v_inf;
-        for (j, pj) in panels.iter().enumerate() {
-            v += horseshoe(p, pj, j != skip) * gamma[j];
+        for (j, g) in gamma.iter().enumerate() {
+            v += induced(p, skip, j, j != skip) * *g;
         }
         v
     };
@@ -514,8 +575,10 @@ pub fn solve(
             let pk = &panels[strip_panel[si]];
             let p = Vector3::new(pk.control.x + far, pk.control.y, pk.control.z);
             let mut w = Vector3::zeros();
-            for (j, pj) in panels.iter().enumerate() {
-                w += horseshoe(&p, pj, false) * gamma[j];
+            // The trailing legs of other components seen through their core, as AVL 3.40
+            // takes them here too.
+            for (j, g) in gamma.iter().enumerate() {
+                w += induced(&p, strip_panel[si], j, false) * *g;
             }
             let seg = Vector3::new(0.0, pk.b.y - pk.a.y, pk.b.z - pk.a.z);
             let length = seg.norm();
@@ -537,9 +600,13 @@ pub fn solve(
         .zip(&strip_force)
         .map(|(s, f)| f.dot(&lift_dir) / (0.5 * s.chord * s.width))
         .collect();
+    let cdi = drag / q_s;
+    if ![cl, cdi, cdi_near, cy, cm].iter().all(|v| v.is_finite()) {
+        return Err("the lattice gives no finite answer: panels on top of each other (a mirrored surface lying in its own symmetry plane?) or a reference area of zero".into());
+    }
     Ok(Solution {
         cl,
-        cdi: drag / q_s,
+        cdi,
         cdi_near,
         cy,
         cm,

@@ -177,7 +177,7 @@ fn totals_plot(d: &Distribution, what: &str, of: fn(&Totals) -> f64) -> String {
 
 pub fn run(a: AeroArgs) -> Result<ExitCode, String> {
     let fail = |e: String| {
-        println!("error: {e}");
+        say!("error: {e}");
         Ok(ExitCode::from(1))
     };
     let loaded = match recipe::load(&a.recipe) {
@@ -237,7 +237,7 @@ pub fn run(a: AeroArgs) -> Result<ExitCode, String> {
         super::write_json(j, &v)?;
     }
     let last = d.angles.iter().find(|x| x.alpha_deg == d.design_alpha_deg);
-    println!(
+    say!(
         "{} nodes, {} lattice panels, {} angles; wrote {}{}",
         d.nodes.len(),
         d.lattice_panels,

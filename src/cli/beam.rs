@@ -74,7 +74,7 @@ pub fn run(a: BeamArgs) -> Result<ExitCode, String> {
     let model = match BeamModel::from_json(&text) {
         Ok(m) => m,
         Err(e) => {
-            println!("error: {}: {e}", a.model.display());
+            say!("error: {}: {e}", a.model.display());
             return Ok(ExitCode::from(1));
         }
     };
@@ -85,7 +85,7 @@ pub fn run(a: BeamArgs) -> Result<ExitCode, String> {
         .collect::<Result<_, _>>()?;
     let mut out = json!({ "schema": "fem2beam-beam/1", "units": model.header.provenance.units });
     let fail = |e: String| {
-        println!("error: {}: {e}", a.model.display());
+        say!("error: {}: {e}", a.model.display());
         Ok(ExitCode::from(1))
     };
     if !loads.is_empty() {
@@ -107,7 +107,7 @@ pub fn run(a: BeamArgs) -> Result<ExitCode, String> {
                 Ok(d) => d,
                 Err(e) => return fail(e),
             };
-            println!("nonlinear statics: {} Newton iterations", d.iterations);
+            say!("nonlinear statics: {} Newton iterations", d.iterations);
             let nodes: Vec<serde_json::Value> = d
                 .ids
                 .iter()
@@ -115,7 +115,7 @@ pub fn run(a: BeamArgs) -> Result<ExitCode, String> {
                 .map(|(i, id)| {
                     let r = nalgebra::Matrix3::from_fn(|p, q| d.rotations[i][p][q]);
                     let rv = nalgebra::Rotation3::from_matrix_unchecked(r).scaled_axis();
-                    println!(
+                    say!(
                         "  node {id:>6}: t ({:+.6e}, {:+.6e}, {:+.6e})  r ({:+.6e}, {:+.6e}, {:+.6e})",
                         d.displacements[i][0], d.displacements[i][1], d.displacements[i][2], rv.x, rv.y, rv.z
                     );
@@ -128,12 +128,12 @@ pub fn run(a: BeamArgs) -> Result<ExitCode, String> {
                 Ok(s) => s,
                 Err(e) => return fail(e),
             };
-            println!("linear statics:");
+            say!("linear statics:");
             let nodes: Vec<serde_json::Value> = s
                 .displacements
                 .iter()
                 .map(|(id, u)| {
-                    println!(
+                    say!(
                         "  node {id:>6}: t ({:+.6e}, {:+.6e}, {:+.6e})  r ({:+.6e}, {:+.6e}, {:+.6e})",
                         u[0], u[1], u[2], u[3], u[4], u[5]
                     );
@@ -142,9 +142,15 @@ pub fn run(a: BeamArgs) -> Result<ExitCode, String> {
                 .collect();
             for r in &s.reactions {
                 let l = r.load;
-                println!(
+                say!(
                     "  reaction, {}: ({:+.6e}, {:+.6e}, {:+.6e}, {:+.6e}, {:+.6e}, {:+.6e})",
-                    r.constraint, l[0], l[1], l[2], l[3], l[4], l[5]
+                    r.constraint,
+                    l[0],
+                    l[1],
+                    l[2],
+                    l[3],
+                    l[4],
+                    l[5]
                 );
             }
             json!({ "nonlinear": false, "follower": false, "nodes": nodes, "reactions": s.reactions })
@@ -160,7 +166,7 @@ pub fn run(a: BeamArgs) -> Result<ExitCode, String> {
             .iter()
             .enumerate()
             .map(|(k, m)| {
-                println!("mode {:>3}: {:.6} Hz", k + 1, m.frequency_hz);
+                say!("mode {:>3}: {:.6} Hz", k + 1, m.frequency_hz);
                 json!({ "mode": k + 1, "frequency_hz": m.frequency_hz })
             })
             .collect();

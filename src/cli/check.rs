@@ -80,25 +80,25 @@ pub fn report_json(reading: &Reading, deck: &std::path::Path) -> Value {
 pub fn run(a: CheckArgs) -> Result<ExitCode, String> {
     let reading = read_deck(&a.deck, &ReadOptions { strict: a.strict });
     let r = &reading;
-    println!(
+    say!(
         "deck: {} ({} file(s))",
         a.deck.display(),
         r.files.paths().len()
     );
     if let Some(s) = &r.deck.exec.sol {
         match (&s.number, &s.name) {
-            (Some(n), Some(name)) => println!("SOL {n} ({name})"),
-            (Some(n), None) => println!("SOL {n}"),
-            (None, Some(name)) => println!("SOL {name}"),
+            (Some(n), Some(name)) => say!("SOL {n} ({name})"),
+            (Some(n), None) => say!("SOL {n}"),
+            (None, Some(name)) => say!("SOL {name}"),
             _ => {}
         }
     }
     let mut counts: Vec<(&String, &usize)> = r.counts.iter().collect();
     counts.sort_by(|a, b| b.1.cmp(a.1).then(a.0.cmp(b.0)));
     let total: usize = r.counts.values().sum();
-    println!("cards: {total}");
+    say!("cards: {total}");
     for (name, n) in &counts {
-        println!("  {name:<10} {n:>9}");
+        say!("  {name:<10} {n:>9}");
     }
     let mut unsupported: BTreeMap<&str, usize> = BTreeMap::new();
     for c in &r.deck.unsupported.items {
@@ -109,23 +109,23 @@ pub fn run(a: CheckArgs) -> Result<ExitCode, String> {
             .iter()
             .map(|(k, v)| format!("{k} {v}"))
             .collect();
-        println!("kept as text (not modelled): {}", list.join(", "));
+        say!("kept as text (not modelled): {}", list.join(", "));
     }
     let print = |label: &str, items: Vec<&Diagnostic>| {
         if items.is_empty() {
             return;
         }
-        println!("{label}: {}", items.len());
+        say!("{label}: {}", items.len());
         for d in items.iter().take(a.max_messages) {
-            println!("{}", d.render(&r.files));
+            say!("{}", d.render(&r.files));
         }
         if items.len() > a.max_messages {
-            println!("... and {} more (see --json)", items.len() - a.max_messages);
+            say!("... and {} more (see --json)", items.len() - a.max_messages);
         }
     };
     print("warnings", r.diagnostics.warnings().collect());
     print("errors", r.diagnostics.errors().collect());
-    println!(
+    say!(
         "{}",
         if r.is_usable() {
             "usable: yes"

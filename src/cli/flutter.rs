@@ -156,7 +156,7 @@ pub fn table(s: &Sweep, modes: &[ModeCharacter], wake: Wake, units: &str) -> Str
 pub fn run(a: FlutterArgs) -> Result<ExitCode, String> {
     let speeds = parse_speeds(&a.speeds)?;
     let fail = |e: String| {
-        println!("error: {e}");
+        say!("error: {e}");
         Ok(ExitCode::from(1))
     };
     let (model, aero) = match super::beam_and_aero(&a.model, &a.aero)? {
@@ -228,7 +228,7 @@ pub fn run(a: FlutterArgs) -> Result<ExitCode, String> {
     };
     let units = &model.header.provenance.units;
     let md = table(&s, &characters, wake, units);
-    print!("{md}");
+    say_inline!("{md}");
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir)
             .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;

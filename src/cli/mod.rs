@@ -4,6 +4,24 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+/// `println!` that goes on when stdout is closed (`fem2beam run ... | head -1`): what could
+/// not be printed is lost, as the reader of the pipe chose, and the command still writes
+/// every file and ends with its own exit code. `println!` would panic there.
+macro_rules! say {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($t)*);
+    }};
+}
+
+/// `print!` as [`say!`] is `println!`.
+macro_rules! say_inline {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = write!(std::io::stdout(), $($t)*);
+    }};
+}
+
 mod aero;
 mod beam;
 mod check;
@@ -13,6 +31,7 @@ mod run;
 mod solve;
 mod trim;
 mod validate;
+mod vlm;
 
 #[derive(Parser, Debug)]
 #[command(
@@ -46,6 +65,8 @@ pub enum Command {
     /// Spanwise aerodynamic coefficients of a beam model: polars, vortex lattice, and the
     /// corrections to whole-aircraft data; writes the aero file.
     Aero(aero::AeroArgs),
+    /// Solve an AVL geometry file with fem2beam's vortex lattice (laid out as AVL's).
+    Vlm(vlm::VlmArgs),
 }
 
 pub fn run(cli: Cli) -> Result<ExitCode, String> {
@@ -59,6 +80,7 @@ pub fn run(cli: Cli) -> Result<ExitCode, String> {
         Command::Flutter(a) => flutter::run(a),
         Command::Trim(a) => trim::run(a),
         Command::Aero(a) => aero::run(a),
+        Command::Vlm(a) => vlm::run(a),
     }
 }
 
@@ -86,7 +108,7 @@ fn finish(r: Result<(), Stop>) -> Result<ExitCode, String> {
     match r {
         Ok(()) => Ok(ExitCode::SUCCESS),
         Err(Stop::Input(e)) => {
-            println!("error: {e}");
+            say!("error: {e}");
             Ok(ExitCode::from(1))
         }
         Err(Stop::Output(e)) => Err(e),
@@ -123,7 +145,7 @@ fn per_set<T>(
     match work() {
         Ok(t) => Ok(Some(t)),
         Err(Stop::Input(why)) => {
-            println!("node set {set}: error: {why}");
+            say!("node set {set}: error: {why}");
             failed.push(FailedSet {
                 set: set.to_string(),
                 why,
@@ -199,9 +221,12 @@ fn prepared(
     match prepare(recipe) {
         Ok(p) => {
             for t in &p.treated {
-                println!(
+                say!(
                     "element set {}: {:?} ({} elements, {} grids)",
-                    t.name, t.treatment, t.elements, t.grids
+                    t.name,
+                    t.treatment,
+                    t.elements,
+                    t.grids
                 );
             }
             Ok(Some(p))
@@ -209,12 +234,12 @@ fn prepared(
         Err(PrepareError::Recipe(m)) => Err(m),
         Err(PrepareError::Deck(r)) => {
             for d in r.diagnostics.errors() {
-                println!("{}", d.render(&r.files));
+                say!("{}", d.render(&r.files));
             }
             Ok(None)
         }
         Err(PrepareError::Model(e)) => {
-            println!("error: {e}");
+            say!("error: {e}");
             Ok(None)
         }
     }

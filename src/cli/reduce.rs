@@ -34,7 +34,7 @@ pub fn run(a: ReduceArgs) -> Result<ExitCode, String> {
         return Ok(ExitCode::from(1));
     };
     for d in prep.reading.diagnostics.items.iter() {
-        println!("{}", d.render(&prep.reading.files));
+        say!("{}", d.render(&prep.reading.files));
     }
     let out = a
         .out
@@ -163,9 +163,9 @@ pub fn reduce_into(
                 let red =
                     reduce_member(deck, asm, mass, m, &owners[mi], tip_cases, layout.clone())?;
                 for w in &red.warnings {
-                    println!("warning: {w}");
+                    say!("warning: {w}");
                 }
-                println!(
+                say!(
                     "member {} at {n} nodes (interpolation over {}):",
                     m.name,
                     match red.interpolation {
@@ -174,18 +174,27 @@ pub fn reduce_into(
                         _ => "slices",
                     }
                 );
-                println!("  tip: {}", tip_cases.tip.describe());
-                println!(
+                say!("  tip: {}", tip_cases.tip.describe());
+                say!(
                     "  {:>4} {:>10} {:>6} {:>21} {:>9}",
-                    "node", "station", "grids", "read from stations", "condition"
+                    "node",
+                    "station",
+                    "grids",
+                    "read from stations",
+                    "condition"
                 );
                 for r in &red.readings {
-                    println!(
+                    say!(
                         "  {:>4} {:>10.4} {:>6} {:>10.4} {:>10.4} {:>9.1e}",
-                        r.node, r.station, r.grids, r.from, r.to, r.condition
+                        r.node,
+                        r.station,
+                        r.grids,
+                        r.from,
+                        r.to,
+                        r.condition
                     );
                 }
-                println!(
+                say!(
                     "  {:>10} {:>12} {:>12} {:>12} {:>12} {:>10} {:>10} {:>9}",
                     "station",
                     "k11 (EA)",
@@ -203,7 +212,7 @@ pub fn reduce_into(
                     let shear = red.member.elements[idx].shear;
                     let centre = red.member.elements[idx].shear_centre;
                     let near_end = u8::from(idx == 0 || idx == last);
-                    println!(
+                    say!(
                         "  {:>10.4} {:>12.5e} {:>12.5e} {:>12.5e} {:>12.5e} {:>10} {:>10} {:>9.1e}",
                         el.station,
                         k[(0, 0)],
@@ -286,9 +295,9 @@ pub fn reduce_into(
         let (model, joined) =
             fem2beam::reduce::model::join_reduced(super::header(prep, &a.recipe), members);
         for w in &joined {
-            println!("warning: {w}");
+            say!("warning: {w}");
         }
-        println!("  total mass {:.6e} ({})", model.total_mass(), recipe.units);
+        say!("  total mass {:.6e} ({})", model.total_mass(), recipe.units);
         let path = out.join(format!("beam_{name}.json"));
         write_atomic(&path, model.to_json().as_bytes())
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
@@ -351,7 +360,7 @@ pub fn reduce_into(
         write_atomic(&path, svg.as_bytes())
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
-    println!("wrote {}", out.display());
+    say!("wrote {}", out.display());
     if let Some(path) = &a.json {
         let text = serde_json::to_string_pretty(
             &json!({ "schema": "fem2beam-reduce/1", "units": recipe.units, "reductions": summary }),

@@ -45,7 +45,7 @@ pub fn run(a: RunArgs) -> Result<ExitCode, String> {
         return Ok(ExitCode::from(1));
     };
     for d in prep.reading.diagnostics.items.iter() {
-        println!("{}", d.render(&prep.reading.files));
+        say!("{}", d.render(&prep.reading.files));
     }
     let mut clock = vec![(
         "read, cross-reference and assemble the deck",
@@ -129,8 +129,8 @@ fn job(
         write_atomic(&path, text.as_bytes())
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
-    print!("{}", summary(&sets));
-    println!("wrote {} ({total:.2} s)", out.join("report.html").display());
+    say_inline!("{}", summary(&sets));
+    say!("wrote {} ({total:.2} s)", out.join("report.html").display());
     super::sets_outcome(&failed)?;
     super::validate::requirements_outcome(&sets)
 }

@@ -11,7 +11,9 @@
 //!                   "displacements": [ { "grid": 401, "t": [t1, t2, t3], "r": [r1, r2, r3] } ],
 //!                   "scalar_points": [ { "point": 7, "u": u } ],   with SPOINTs only
 //!                   "applied_load": [fx, fy, fz, mx, my, mz],       about the basic origin
-//!                   "spc_force": [fx, fy, fz, mx, my, mz] } ],      resultant of reactions
+//!                   "spc_force": [fx, fy, fz, mx, my, mz],          resultant of reactions
+//!                   "residual": r,        |K u - P| / |P| on the free set (refused over 1e-6)
+//!                   "load_balance": b } ],   |applied + reactions| / (|applied| + |reactions|)
 //!   "autospc": ["GRID 12 component 6", ...],
 //!   "modes": [ { "mode": 1, "eigenvalue": l, "frequency_hz": f, "generalized_mass": 1.0 } ],
 //!   "sturm": { "shift": s, "below": n, "found": n, "complete": true } }
@@ -103,25 +105,25 @@ fn csv_table(deck: &Deck, u: &[f64]) -> String {
 pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
     let r = read_deck(&a.deck, &ReadOptions::default());
     for d in r.diagnostics.items.iter() {
-        println!("{}", d.render(&r.files));
+        say!("{}", d.render(&r.files));
     }
     if !r.is_usable() {
         return Ok(ExitCode::from(1));
     }
     let deck = &r.deck;
     let fail = |e: fem2beam::fem::FemError| -> Result<ExitCode, String> {
-        println!("error: {e}");
+        say!("error: {e}");
         Ok(ExitCode::from(1))
     };
     let mut out = json!({ "schema": "fem2beam-solve/1", "units": "as in the deck" });
     match lumped_mass(deck) {
         Ok(m) if grid_point_weight(deck, &m).total() == 0.0 => {
-            println!("mass 0 at the grids: no centre of gravity");
+            say!("mass 0 at the grids: no centre of gravity");
             out["mass"] = json!({ "total": 0.0, "cg": null, "wtmass": deck.wtmass() });
         }
         Ok(m) => {
             let mp = grid_point_weight(deck, &m);
-            println!(
+            say!(
                 "mass {:.6e} (input units; x WTMASS {} for mass units), CG ({:.6}, {:.6}, {:.6})",
                 mp.total(),
                 mp.wtmass,
@@ -132,7 +134,7 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
             out["mass"] = json!({ "total": mp.total(), "cg": mp.cg, "inertia_cg": mp.inertia_cg,
                 "reference_point": mp.reference_point, "inertia_reference": mp.inertia_reference, "wtmass": mp.wtmass });
         }
-        Err(e) => println!("mass properties: {e}"),
+        Err(e) => say!("mass properties: {e}"),
     }
     let cases: Vec<u32> = deck
         .case
@@ -177,12 +179,22 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
                 .chunks(6)
                 .map(|v| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt())
                 .fold(0.0, f64::max);
-            println!(
-                "subcase {sc}: LOAD {}, peak translation {peak:.6e}; applied {:?}; reactions {:?}",
+            say!(
+                "subcase {sc}: LOAD {}, peak translation {peak:.6e}; applied {:?}; reactions {:?}; residual {:.2e}; load balance {:.2e}{}",
                 s.load_set,
                 s.applied.map(|v| format!("{v:.6e}")),
-                s.spc_resultant.map(|v| format!("{v:.6e}"))
+                s.spc_resultant.map(|v| format!("{v:.6e}")),
+                s.residual,
+                s.imbalance,
+                if s.imbalance > 1e-6 {
+                    " (the reactions do not carry the whole load: elements to ground carry the rest)"
+                } else {
+                    ""
+                }
             );
+            if let Some(w) = &s.warning {
+                say!("warning: subcase {sc}: {w}");
+            }
             if let Some(dir) = &a.csv {
                 std::fs::create_dir_all(dir)
                     .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
@@ -191,7 +203,8 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
                     .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
             }
             let mut case = json!({ "id": sc, "load_set": s.load_set, "displacements": displacement_rows(deck, &s.u),
-                "applied_load": s.applied, "spc_force": s.spc_resultant });
+                "applied_load": s.applied, "spc_force": s.spc_resultant,
+                "residual": s.residual, "load_balance": s.imbalance });
             if !deck.scalar_points.is_empty() {
                 case["scalar_points"] = json!(scalar_rows(deck, &s.u));
             }
@@ -206,20 +219,23 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
             };
             if let (Some(v2), Some(last)) = (v2, sol.modes.last()) {
                 if sol.modes.len() == n && last.frequency_hz < v2 {
-                    println!("warning: {n} modes found, all below V2 = {v2} Hz: the band may hold more (use --modes)");
+                    say!("warning: {n} modes found, all below V2 = {v2} Hz: the band may hold more (use --modes)");
                 }
             }
             match &sol.sturm {
-                Ok(c) if c.complete() => println!(
+                Ok(c) if c.complete() => say!(
                     "Sturm check: {} eigenvalue(s) below {:.6e}, as many modes found",
-                    c.below, c.shift
+                    c.below,
+                    c.shift
                 ),
-                Ok(c) => println!(
+                Ok(c) => {
+                    say!(
                     "warning: Sturm check: {} eigenvalue(s) below {:.6e} but {} mode(s) found: \
                      a mode was missed",
                     c.below, c.shift, c.found
-                ),
-                Err(e) => println!("warning: no Sturm check: {e}"),
+                )
+                }
+                Err(e) => say!("warning: no Sturm check: {e}"),
             }
             sturm = sol.sturm.clone().ok();
             let mut csv = String::from("mode,eigenvalue,frequency_hz,generalized_mass\n");
@@ -228,7 +244,7 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
                 {
                     continue;
                 }
-                println!(
+                say!(
                     "mode {:3}: eigenvalue {:.6e}, {:.6} Hz",
                     k + 1,
                     m.eigenvalue,
@@ -245,7 +261,7 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
         }
     }
     if !autospc.is_empty() {
-        println!(
+        say!(
             "AUTOSPC constrained {} degree(s) of freedom that nothing stiffens: {}",
             autospc.len(),
             autospc

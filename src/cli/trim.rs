@@ -152,7 +152,7 @@ pub fn table(t: &Trimmed, units: &str) -> String {
 
 pub fn run(a: TrimArgs) -> Result<ExitCode, String> {
     let fail = |e: String| {
-        println!("error: {e}");
+        say!("error: {e}");
         Ok(ExitCode::from(1))
     };
     let (model, aero) = match super::beam_and_aero(&a.model, &a.aero)? {
@@ -182,7 +182,7 @@ pub fn run(a: TrimArgs) -> Result<ExitCode, String> {
     };
     let units = &model.header.provenance.units;
     let md = table(&t, units);
-    print!("{md}");
+    say_inline!("{md}");
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir)
             .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;

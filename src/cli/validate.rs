@@ -98,7 +98,7 @@ pub fn run(a: ValidateArgs) -> Result<ExitCode, String> {
     let mut tips = super::TipCache::new(&prep);
     super::finish(
         validate_into(&prep, &a, &out, &mut tips, None, None).and_then(|(md, sets, failed)| {
-            print!("{md}");
+            say_inline!("{md}");
             super::sets_outcome(&failed)?;
             requirements_outcome(&sets)
         }),
@@ -114,7 +114,7 @@ pub fn requirements_outcome(sets: &[SetValidation]) -> Result<(), super::Stop> {
     }
     for s in sets {
         for m in &s.missed {
-            println!("node set {}: missed --require {m}", s.set);
+            say!("node set {}: missed --require {m}", s.set);
         }
     }
     let names: Vec<&str> = sets
@@ -218,14 +218,14 @@ pub fn validate_into(
                         let layout = set.layouts[mi].clone();
                         let red = reduce_member(deck, asm, lumped, m, owned, cases, layout)?;
                         for w in &red.warnings {
-                            println!("warning: {w}");
+                            say!("warning: {w}");
                         }
                         members.push(red);
                     }
                     let joined;
                     (reduced, joined) = join_reduced(super::header(prep, &a.recipe), members);
                     for w in &joined {
-                        println!("warning: {w}");
+                        say!("warning: {w}");
                     }
                     &reduced
                 }

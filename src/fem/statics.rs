@@ -1,6 +1,14 @@
 //! Linear statics: K_ff u_f = P_f by a sparse Cholesky factorisation (faer, fill-reducing
 //! ordering) shared by every subcase; displacements back in the g-set (CD components), SPC
 //! forces, and the balance of applied load against reaction.
+//!
+//! Every solution is checked before it is used (docs/method.md, "Checks on a static
+//! solution"): its residual |T^T (K u - P)| / |T^T P| must stay under
+//! [`RESIDUAL_LIMIT`], else the model is a near-mechanism whose factorisation succeeded on
+//! round-off (a plate pinned along a line, a hinge), and the answer is refused naming the
+//! degrees of freedom that move. PARAM BAILOUT -1 (NASTRAN's: go on past singularities)
+//! keeps the answer with a warning. The balance of applied loads against reactions is
+//! reported beside it: elements to ground carry the difference, so it is not a refusal.
 
 use faer::linalg::solvers::Solve;
 use faer::sparse::{SparseColMat, Triplet};
@@ -25,7 +33,20 @@ pub struct StaticSolution {
     pub spc_force: Vec<f64>,
     /// Their resultant about the basic origin.
     pub spc_resultant: [f64; 6],
+    /// |T^T (K u - P)|_inf / |T^T P|_inf: 0 for an exact solution, round-off for a sound
+    /// model.
+    pub residual: f64,
+    /// |applied + reactions| over |applied| + |reactions|, forces only: 0 when the
+    /// constraints carry the whole load (elements to ground carry the rest).
+    pub imbalance: f64,
+    /// A warning where the residual passed its limit under PARAM BAILOUT -1.
+    pub warning: Option<String>,
 }
+
+/// The largest residual a solution may have: a sound model's is round-off (1e-12 and
+/// below on this project's decks); a near-mechanism's is the stiffness's condition number
+/// times that.
+pub const RESIDUAL_LIMIT: f64 = 1e-6;
 
 /// K_ff as a faer matrix (lower triangle) from g-set triplets.
 fn reduced_matrix(a: &Assembled, k: &Triplets) -> Result<SparseColMat<usize, f64>, FemError> {
@@ -146,6 +167,7 @@ fn solve_loads_with(
             rhs[(i, c)] = v;
         }
     }
+    let rhs_load = rhs.clone();
     llt.solve_in_place(rhs.as_mut());
     let mut out = Vec::new();
     for (c, p) in loads.into_iter().enumerate() {
@@ -170,6 +192,44 @@ fn solve_loads_with(
         }
         let applied = resultant(deck, &a.frames, &p);
         let spc_resultant = resultant(deck, &a.frames, &q);
+        // The free residual, against the load that was solved.
+        let norm = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let solved = norm(&(0..n).map(|i| rhs_load[(i, c)]).collect::<Vec<_>>());
+        let residual = if solved > 0.0 {
+            norm(&a.reduction.reduce_vector(&r)) / solved
+        } else {
+            0.0
+        };
+        let force = |v: &[f64; 6]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        let total = [
+            applied[0] + spc_resultant[0],
+            applied[1] + spc_resultant[1],
+            applied[2] + spc_resultant[2],
+            0.0,
+            0.0,
+            0.0,
+        ];
+        let scale = force(&applied) + force(&spc_resultant);
+        let imbalance = if scale > 0.0 {
+            force(&total) / scale
+        } else {
+            0.0
+        };
+        let mut warning = None;
+        // A NaN residual fails too.
+        if residual.is_nan() || residual > RESIDUAL_LIMIT {
+            let why = format!(
+                "the static solution's residual |K u - P| / |P| is {residual:.2e}, over {RESIDUAL_LIMIT:.0e}: {}",
+                near_mechanism(deck, a, &k)
+            );
+            if deck.param("BAILOUT").and_then(|p| p.int()).unwrap_or(0) < 0 {
+                warning = Some(format!("{why} (kept: PARAM BAILOUT -1)"));
+            } else {
+                return Err(FemError::Model(format!(
+                    "{why}; hold the structure there, or set PARAM,BAILOUT,-1 to keep the answer"
+                )));
+            }
+        }
         out.push(StaticSolution {
             subcase: 0,
             load_set: 0,
@@ -177,7 +237,19 @@ fn solve_loads_with(
             applied,
             spc_force: q,
             spc_resultant,
+            residual,
+            imbalance,
+            warning,
         });
     }
     Ok(out)
+}
+
+/// What moves in a near-mechanism: the degrees of freedom the inverse iteration of
+/// [`mechanism`] finds, in its words for a factorisation that succeeded.
+fn near_mechanism(deck: &Deck, a: &Assembled, k: &SparseColMat<usize, f64>) -> String {
+    mechanism(deck, a, k).replace(
+        "the model is a mechanism (singular stiffness)",
+        "the model is a mechanism (its stiffness is singular but for round-off)",
+    )
 }

@@ -1,0 +1,81 @@
+//! Fuzzing the AVL geometry reader and the lattice it feeds: a wing-and-tail AVL file with
+//! one number replaced (huge, zero, negative, NaN, a non-number), a line dropped, or raw
+//! text, read and, where it reads, solved. Each must give a value or an error, never a
+//! panic, and a solution's coefficients are finite or refused.
+//!
+//! Longer runs: `PROPTEST_CASES=10000 cargo test --release --test fuzz_avl_file`.
+
+use fem2beam::aero::avl_file::parse;
+use fem2beam::aero::vlm::{solve, Flight};
+use proptest::prelude::*;
+
+#[path = "common/fuzz.rs"]
+mod fuzz;
+use fuzz::{with_line_dropped, with_number_replaced};
+
+const VALID: &str = "wing and tail\n0.0\n0 0 0.0\n12.0 1.2 10.0\n0.3 0.0 0.0\n\
+SURFACE\nWing\n4 1.0 6 -2.0\nYDUPLICATE\n0.0\nANGLE\n1.0\nSECTION\n0.0 0.0 0.0 1.5 2.0\nNACA\n2412\n\
+SECTION\n0.2 5.0 0.3 1.0 0.0\nSURFACE\nStab\n3 0.0 4 0.0\nYDUPLICATE\n0.0\nTRANSLATE\n4.0 0.0 0.3\n\
+SECTION\n0.0 0.0 0.0 0.8 0.0\nSECTION\n0.0 1.6 0.0 0.8 0.0\n";
+
+fn exercise(text: &str) {
+    let Ok(g) = parse(text, "fuzz.avl", std::path::Path::new(".")) else {
+        return;
+    };
+    // Large lattices are refused by size elsewhere; keep the run short here.
+    let panels: usize = g
+        .surfaces
+        .iter()
+        .map(|s| s.span_panels * s.chord_panels * (s.sections.len() - 1))
+        .sum();
+    if panels > 2000 {
+        return;
+    }
+    let Ok(l) = g.lattice() else {
+        return;
+    };
+    if let Ok(s) = solve(
+        &l,
+        &g.reference,
+        &Flight {
+            alpha_deg: 3.0,
+            beta_deg: 0.0,
+        },
+    ) {
+        assert!(
+            [s.cl, s.cdi, s.cdi_near, s.cm]
+                .iter()
+                .all(|v| v.is_finite()),
+            "{text}"
+        );
+    }
+}
+
+#[test]
+fn the_file_is_valid_as_written() {
+    let g = parse(VALID, "valid.avl", std::path::Path::new(".")).unwrap();
+    assert_eq!(g.surfaces.len(), 2);
+    assert_eq!(g.components, vec![0, 1]);
+}
+
+proptest! {
+    #[test]
+    fn a_number_replaced_never_panics(k in 0usize..60, v in prop_oneof![
+        Just("1e308".to_string()), Just("0".to_string()), Just("-1".to_string()),
+        Just("-0.0".to_string()), Just("1e-300".to_string()), Just("x".to_string()),
+        Just("nan".to_string()), Just("inf".to_string()), Just("100000".to_string()),
+        any::<f64>().prop_map(|f| format!("{f:e}")),
+    ]) {
+        exercise(&with_number_replaced(VALID, k, &v));
+    }
+
+    #[test]
+    fn a_line_dropped_never_panics(k in 0usize..40) {
+        exercise(&with_line_dropped(VALID, k));
+    }
+
+    #[test]
+    fn raw_text_never_panics(s in "\\PC{0,200}") {
+        exercise(&s);
+    }
+}
