@@ -1040,3 +1040,53 @@ fn a_plate_pinned_along_a_line_is_refused_as_a_mechanism() {
         "{stdout}"
     );
 }
+
+/// Issue 17, class 3: a beam-model file is checked against itself before it is solved. The
+/// Goland wing's file (20 elements of 0.3048 m) with a misspelt key, an element's length
+/// that is not the distance between its nodes, and an element whose nodes run from the tip
+/// toward the root: each is exit 1 naming the key (with serde's line) or the element.
+#[test]
+fn a_beam_model_file_that_contradicts_itself_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let good: serde_json::Value = serde_json::from_str(&goland::goland(20).to_json()).unwrap();
+    let beam = |v: &serde_json::Value| {
+        let path = dir.path().join("m.json");
+        std::fs::write(&path, serde_json::to_string_pretty(v).unwrap()).unwrap();
+        let out = fem2beam().arg("beam").arg(&path).output().unwrap();
+        (
+            out.status.code(),
+            format!(
+                "{}{}",
+                String::from_utf8_lossy(&out.stdout),
+                String::from_utf8_lossy(&out.stderr)
+            ),
+        )
+    };
+    assert_eq!(beam(&good).0, Some(0));
+    let mut typo = good.clone();
+    let e = typo["members"][0]["elements"][0].as_object_mut().unwrap();
+    let v = e.remove("asymmetry").unwrap();
+    e.insert("asymetry".into(), v);
+    let (code, out) = beam(&typo);
+    assert_eq!(code, Some(1), "{out}");
+    assert!(
+        out.contains("unknown field `asymetry`") && out.contains("line"),
+        "{out}"
+    );
+    let mut long = good.clone();
+    long["members"][0]["elements"][3]["length"] = serde_json::json!(1.0);
+    let (code, out) = beam(&long);
+    assert_eq!(code, Some(1), "{out}");
+    assert!(
+        out.contains("element 4-5: the length 1 is not the distance between its nodes"),
+        "{out}"
+    );
+    let mut reversed = good.clone();
+    reversed["members"][0]["elements"][0]["nodes"] = serde_json::json!([2, 1]);
+    let (code, out) = beam(&reversed);
+    assert_eq!(code, Some(1), "{out}");
+    assert!(
+        out.contains("element 2-1: its nodes run from the tip toward the root"),
+        "{out}"
+    );
+}

@@ -13,6 +13,7 @@ use crate::{FormatError, Header};
 
 /// One reference node.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Node {
     pub id: u32,
     /// Position in basic.
@@ -25,6 +26,7 @@ pub struct Node {
 
 /// One beam element between two nodes of a member.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Element {
     pub nodes: [u32; 2],
     pub length: f64,
@@ -45,6 +47,7 @@ pub struct Element {
 
 /// The inertia lumped at a node: the mass of its span slice.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct LumpedInertia {
     pub node: u32,
     pub mass: f64,
@@ -56,6 +59,7 @@ pub struct LumpedInertia {
 
 /// A member: a wing, a winglet, a centre body, with its nodes in order from the root.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Member {
     pub name: String,
     pub nodes: Vec<Node>,
@@ -67,7 +71,7 @@ pub struct Member {
 /// the ground; relative ones tie two collocated nodes, usually of different members, so that
 /// they move as one point (joined or braced wings, a suspension). Any number and mix.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Constraint {
     /// All six degrees of freedom fixed.
     Clamped { node: u32 },
@@ -103,6 +107,7 @@ impl Constraint {
 
 /// A whole beam model file.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct BeamModel {
     pub header: Header,
     pub members: Vec<Member>,
@@ -114,14 +119,26 @@ impl BeamModel {
         serde_json::to_string_pretty(self).expect("a beam model serialises")
     }
 
-    /// Reads a beam model, refusing other formats and newer major versions.
+    /// Reads a beam model, refusing other formats, newer major versions and any key it does
+    /// not know (a misspelt `shaer` would otherwise leave every element shear-rigid, and a
+    /// newer minor version's field would be dropped unseen). Errors carry serde's line and
+    /// column in the file.
     pub fn from_json(text: &str) -> Result<BeamModel, FormatError> {
         let v: serde_json::Value = serde_json::from_str(text).map_err(FormatError::Json)?;
         let header = v
             .get("header")
             .ok_or_else(|| FormatError::NotABeamModel("(no header)".into()))?;
-        Header::from_json(&header.to_string())?;
-        serde_json::from_value(v).map_err(FormatError::Json)
+        let h = Header::from_json(&header.to_string())?;
+        serde_json::from_str(text).map_err(|e| {
+            if h.version.1 > crate::FORMAT_VERSION.1 && e.to_string().contains("unknown field") {
+                FormatError::TooNew {
+                    found: h.version,
+                    supported: crate::FORMAT_VERSION,
+                }
+            } else {
+                FormatError::Invalid(e)
+            }
+        })
     }
 
     /// The total mass of every member.

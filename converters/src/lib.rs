@@ -39,6 +39,9 @@ pub struct Header {
 #[derive(Debug)]
 pub enum FormatError {
     Json(serde_json::Error),
+    /// Valid JSON that is not a valid beam model: a key it does not know, a value of the
+    /// wrong kind, one missing.
+    Invalid(serde_json::Error),
     NotABeamModel(String),
     TooNew {
         found: (u32, u32),
@@ -50,6 +53,7 @@ impl std::fmt::Display for FormatError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             FormatError::Json(e) => write!(f, "not valid JSON: {e}"),
+            FormatError::Invalid(e) => write!(f, "not a valid beam model: {e}"),
             FormatError::NotABeamModel(s) => {
                 write!(f, "format is '{s}', not 'fem2beam-beam-model'")
             }

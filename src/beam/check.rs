@@ -56,6 +56,36 @@ pub fn check_model(model: &BeamModel) -> Result<(), String> {
             if e.nodes[0] == e.nodes[1] {
                 return Err(at(format!("{name}: both ends are the same node")));
             }
+            // The element's geometry against its nodes': the solver takes its length from
+            // `length` and its frame from the first node, so a length or an order that is
+            // not the nodes' is a different beam.
+            let node = |id: u32| m.nodes.iter().find(|n| n.id == id);
+            let (Some(a), Some(b)) = (node(e.nodes[0]), node(e.nodes[1])) else {
+                return Err(at(format!("{name}: a node is not one of the member's")));
+            };
+            let span = (0..3)
+                .map(|k| (b.position[k] - a.position[k]).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            if span == 0.0 {
+                return Err(at(format!("{name}: its two nodes are at the same point")));
+            }
+            if (span - e.length).abs() > 1e-3 * span {
+                return Err(at(format!(
+                    "{name}: the length {} is not the distance between its nodes, {span}",
+                    e.length
+                )));
+            }
+            // The element runs along its first node's e1 (from the root toward the tip).
+            let along: f64 = (0..3)
+                .map(|k| (b.position[k] - a.position[k]) * a.frame[0][k])
+                .sum();
+            if along <= 0.0 {
+                return Err(at(format!(
+                    "{name}: its nodes run from the tip toward the root (against node {}'s e1); an element's first node is the one nearer the root",
+                    a.id
+                )));
+            }
         }
         for i in &m.inertia {
             if !m.nodes.iter().any(|n| n.id == i.node) {

@@ -71,7 +71,12 @@ fn parse_load(s: &str) -> Result<(u32, [f64; 6]), String> {
 pub fn run(a: BeamArgs) -> Result<ExitCode, String> {
     let text = std::fs::read_to_string(&a.model)
         .map_err(|e| format!("cannot read {}: {e}", a.model.display()))?;
-    let model = match BeamModel::from_json(&text) {
+    // Read and checked against itself before any work (issue 17: a file whose lengths or
+    // node order contradict its nodes is another beam).
+    let model = match BeamModel::from_json(&text)
+        .map_err(|e| e.to_string())
+        .and_then(|m| fem2beam::beam::check::check_model(&m).map(|_| m))
+    {
         Ok(m) => m,
         Err(e) => {
             say!("error: {}: {e}", a.model.display());

@@ -269,7 +269,10 @@ fn beam_and_aero(
 > {
     let text = std::fs::read_to_string(model)
         .map_err(|e| format!("cannot read {}: {e}", model.display()))?;
-    let m = match fem2beam_converters::BeamModel::from_json(&text) {
+    let m = match fem2beam_converters::BeamModel::from_json(&text)
+        .map_err(|e| e.to_string())
+        .and_then(|m| fem2beam::beam::check::check_model(&m).map(|_| m))
+    {
         Ok(m) => m,
         Err(e) => return Ok(Err(format!("{}: {e}", model.display()))),
     };
