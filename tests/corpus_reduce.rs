@@ -168,9 +168,12 @@ fn coarse_mdo_wingbox_is_the_same_beam_wherever_the_axis_is() {
     }
 }
 
-/// bwb (lbf, in): a half model flying free, held here at its symmetry plane by an SPC1 on
-/// the grids at y = 0 (the corpus README's recipe; grid 10028, an RBE2 dependent there, left
-/// out). Read along a straight axis through streamwise ribs, its centre body gives sections
+/// bwb (lbf, in): a half model flying free, on symmetry SPCs (246 at y = 0) and a SUPORT1.
+/// The recipe holds the centre body's root with `root = "clamp"`: the grids of its root
+/// plane, as the corpus README's user did by hand with an SPC1 (grid 10028, an RBE2
+/// dependent there, clamped only in its other components). The deck's SUPORT1 and symmetry
+/// plane are reported for what they are. Read along a straight axis through streamwise
+/// ribs, its centre body gives sections
 /// that are not a beam's: the reduction names each such element (not positive definite,
 /// asymmetric, EA jumping), and the node set whose beam cannot be solved is named as failed
 /// instead of being validated into numbers (before: no warning, and "not finite").
@@ -182,38 +185,30 @@ fn bwb_centre_body_is_named_not_passed() {
     let corpus = corpus.canonicalize().unwrap();
     let dir = tempfile::tempdir().unwrap();
     let main = corpus.join("bwb/bwb_freq.bdf");
-    let r = fem2beam::bdf::read_deck(&main, &fem2beam::bdf::ReadOptions::default());
-    let root: Vec<String> = r
-        .deck
-        .grids
-        .items
-        .iter()
-        .zip(&r.deck.frames.grid_basic)
-        .filter(|(g, x)| x.y.abs() < 1e-6 && g.id != 10028)
-        .map(|(g, _)| g.id.to_string())
-        .collect();
-    assert!(root.len() > 100, "{}", root.len());
-    // Free field: nine fields on the first line, eight on each continuation.
-    let (first, rest) = root.split_at(6);
-    let spc: String = rest
-        .chunks(8)
-        .map(|c| format!(",{}\n", c.join(",")))
-        .collect();
-    std::fs::write(
-        dir.path().join("root.bdf"),
-        format!("SPC1,100,123456,{}\n{spc}", first.join(",")),
-    )
-    .unwrap();
     let rp = recipe(
         dir.path(),
         &format!(
-            "deck = {:?}\nunits = \"lbf, in, lbf s^2/in, s\"\nbulk = [\"root.bdf\"]\n[[member]]\nname = \"body\"\nstart = [1250.0, 0.0, 60.0]\nend = [1250.0, 270.0, 60.0]\nstations = [[0.0, 65.5, 184.0, 221.5, 270.0]]\n[[member]]\nname = \"wing\"\nstart = [1250.0, 270.0, 60.0]\nend = [1250.0, 1262.0, 60.0]\nstations = [[0.0, 100.0, 282.2, 450.6, 618.6, 786.6, 992.0]]\n",
+            "deck = {:?}\nunits = \"lbf, in, lbf s^2/in, s\"\n[[member]]\nname = \"body\"\nstart = [1250.0, 0.0, 60.0]\nend = [1250.0, 270.0, 60.0]\nstations = [[0.0, 65.5, 184.0, 221.5, 270.0]]\nroot = \"clamp\"\n[[member]]\nname = \"wing\"\nstart = [1250.0, 270.0, 60.0]\nend = [1250.0, 1262.0, 60.0]\nstations = [[0.0, 100.0, 282.2, 450.6, 618.6, 786.6, 992.0]]\n",
             main.to_str().unwrap()
         ),
     );
     let out = dir.path().join("out");
     let (code, stdout) = fem2beam(&["run", &rp, "--out", out.to_str().unwrap()]);
     assert_eq!(code, Some(1), "{stdout}");
+    // The root plane: the structural grids within a tenth of an element of the lowest
+    // (y = -0.011; the deck's printed digits scatter its centreline grids by up to 0.011).
+    assert!(
+        stdout.contains("member body: root clamped (root = \"clamp\"): 369 grids of the root plane at station -0.011020, all six components; 1 of them dependent in a rigid element or MPC, clamped only in their other components (grid 10028)"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("note: the deck's SUPORT1 on grid 2357 (35) names the reference of NASTRAN's free-body solutions"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("grids in the plane y = 0.000000 in 246: a symmetry plane (symmetric motion of a half model)"),
+        "{stdout}"
+    );
     assert!(
         stdout.contains(
             "member body: element 1 (station 32.7500): the stiffness is not positive definite"

@@ -229,6 +229,12 @@ fn prepared(
                     t.grids
                 );
             }
+            for h in &p.holds {
+                say!("{}", h.describe());
+            }
+            for n in &p.supports {
+                say!("note: {n}");
+            }
             Ok(Some(p))
         }
         Err(PrepareError::Recipe(m)) => Err(m),

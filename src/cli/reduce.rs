@@ -274,6 +274,7 @@ pub fn reduce_into(
                 set_summary.push(
                     json!({ "member": m.name, "nodes": n, "warnings": red.warnings,
                 "interpolation": red.interpolation,
+                "root": prep.holds.iter().find(|h| h.member() == m.name),
                 "tip": { "loading": tip_cases.tip.kind, "grids": tip_cases.tip.grids,
                          "note": tip_cases.tip.note, "described": tip_cases.tip.describe() },
                 "readings": red.readings,

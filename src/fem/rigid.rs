@@ -133,6 +133,72 @@ fn rbe3_rows(
     Ok((r, gids, rows))
 }
 
+/// UM for an RBE3 that has none, so that its reference grid may be held: for each of its
+/// REFC components, one of its independent grids' degrees of freedom to solve the relation
+/// u_ref,c = sum_j a_cj u_j for instead. Chosen by Gaussian elimination with complete
+/// pivoting over the rows a_c, translations first (the rotations' coefficients carry a
+/// length and do not compare with them), so that the block [`rbe3_um`] inverts is as far
+/// from singular as the grids allow. `avoid` lists degrees of freedom that may not become
+/// dependent (dependent elsewhere, or held). Returns (grid id, components) pairs.
+pub fn rbe3_automatic_um(
+    deck: &Deck,
+    frames: &GridFrames,
+    e: &crate::bdf::cards::rigid::Rbe3,
+    avoid: &std::collections::HashSet<usize>,
+) -> Result<Vec<(u32, Components)>, FemError> {
+    let (_, gids, rows) = rbe3_rows(deck, frames, e)?;
+    let refc: Vec<usize> = e.refc.iter().map(|c| (c - 1) as usize).collect();
+    let mut a = DMatrix::from_fn(refc.len(), rows.ncols(), |i, j| rows[(refc[i], j)]);
+    let column_dof = |j: usize| dof(gids[j / 6], (j % 6) as u8 + 1);
+    let scale = a.amax();
+    let mut chosen: Vec<usize> = Vec::new();
+    let mut pivoted = vec![false; refc.len()];
+    for _ in 0..refc.len() {
+        let mut best: Option<(usize, usize, f64)> = None;
+        for rotations in [false, true] {
+            for i in (0..a.nrows()).filter(|&i| !pivoted[i]) {
+                for j in 0..a.ncols() {
+                    let usable = (j % 6 >= 3) == rotations
+                        && !chosen.contains(&j)
+                        && !avoid.contains(&column_dof(j));
+                    if usable && best.is_none_or(|b| a[(i, j)].abs() > b.2) {
+                        best = Some((i, j, a[(i, j)].abs()));
+                    }
+                }
+            }
+            if best.is_some_and(|b| b.2 > 1e-8 * scale) {
+                break;
+            }
+        }
+        let Some((p, q, _)) = best.filter(|b| b.2 > 1e-8 * scale) else {
+            return Err(FemError::card(
+                "RBE3",
+                e.eid,
+                "its independent grids' free components cannot stand for its reference motion (UM): name them on the card",
+            ));
+        };
+        for i in (0..a.nrows()).filter(|&i| !pivoted[i] && i != p) {
+            let f = a[(i, q)] / a[(p, q)];
+            if f != 0.0 {
+                let row_p = a.row(p).clone_owned();
+                let mut row_i = a.row_mut(i);
+                row_i -= row_p * f;
+            }
+        }
+        pivoted[p] = true;
+        chosen.push(q);
+    }
+    let mut by_grid: std::collections::BTreeMap<u32, u8> = std::collections::BTreeMap::new();
+    for j in chosen {
+        let id = deck.grids.items[gids[j / 6]].id;
+        *by_grid.entry(id).or_default() |= 1 << (j % 6);
+    }
+    Ok(by_grid
+        .into_iter()
+        .map(|(g, bits)| (g, Components(bits)))
+        .collect())
+}
+
 /// An RBE3 whose dependent degrees of freedom UM lists instead of the reference grid's: the
 /// same relations R u = 0, R's rows u_ref,c - sum_j a_cj u_j, solved for the UM ones. With
 /// u = (u_m, u_o), R = [B C]: u_m = -B^-1 C u_o. The reference components become

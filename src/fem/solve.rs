@@ -91,16 +91,25 @@ pub fn spc_dofs(deck: &Deck, sid: Option<u32>) -> Result<Vec<(usize, f64)>, FemE
 /// Assembles the deck for subcase `subcase` (its SPC and MPC selections). An error names
 /// the card, its file and its line.
 pub fn assemble(deck: &Deck, subcase: u32) -> Result<Assembled, FemError> {
-    assemble_unlocated(deck, subcase).map_err(|e| e.located(deck))
+    assemble_held(deck, subcase, &[])
 }
 
-fn assemble_unlocated(deck: &Deck, subcase: u32) -> Result<Assembled, FemError> {
+/// [`assemble`] with the g-DOFs `held` constrained to zero besides the subcase's SPCs (a
+/// reduction's clamped root); a DOF the deck already constrains keeps the deck's value.
+pub fn assemble_held(deck: &Deck, subcase: u32, held: &[usize]) -> Result<Assembled, FemError> {
+    assemble_unlocated(deck, subcase, held).map_err(|e| e.located(deck))
+}
+
+fn assemble_unlocated(deck: &Deck, subcase: u32, held: &[usize]) -> Result<Assembled, FemError> {
     let frames = GridFrames::new(deck);
     let k = assembly::stiffness(deck, &frames)?;
     let lumped = lumped_mass(deck)?;
     let m = assembly::mass(&lumped, &frames, deck.wtmass());
     let eqs = rigid::equations(deck, &frames, deck.case.selection(subcase, "MPC"))?;
-    let spc = spc_dofs(deck, deck.case.selection(subcase, "SPC"))?;
+    let mut spc = spc_dofs(deck, deck.case.selection(subcase, "SPC"))?;
+    spc.extend(held.iter().map(|&d| (d, 0.0)));
+    spc.sort_by_key(|s| s.0);
+    spc.dedup_by_key(|s| s.0);
     let name = |d: usize| dof_name(deck, d);
     let autospc = deck.param("AUTOSPC").and_then(|p| p.text()) != Some("NO");
     let reduction = constraints::build(n_dofs(deck), &eqs, &spc, &k, autospc, &name)?;

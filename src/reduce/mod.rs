@@ -5,6 +5,7 @@
 
 pub mod axis;
 pub mod deck_axis;
+pub mod hold;
 pub mod inertia;
 pub mod interpolation;
 pub mod model;

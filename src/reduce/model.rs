@@ -3,6 +3,7 @@
 
 use nalgebra::Vector3;
 
+use super::hold::RootChoice;
 use super::inertia::inertia_of;
 use super::interpolation::{NodeFit, ILL_CONDITIONED};
 use super::reading::{closest_spacing, crowded, element_width, node_grids, NodeReading};
@@ -238,10 +239,17 @@ pub fn member_tip_cases(
         // A model flying free (a half model on symmetry SPCs and SUPORT, say) has nothing to
         // hold it against the tip loads: SUPORT marks the rigid-body reference for NASTRAN's
         // free-body solutions and constrains nothing.
-        let hint = if e.contains("mechanism") && !deck.suport.items.is_empty() {
+        let hint = if e.contains("mechanism") && m.root == RootChoice::Spc {
+            let why = if deck.suport.items.is_empty() {
+                String::new()
+            } else {
+                format!(
+                    " (the deck's SUPORT/SUPORT1 on grid {} is not a constraint)",
+                    deck.suport.items[0].entries.first().map_or(0, |e| e.0)
+                )
+            };
             format!(
-                "; the deck's SUPORT/SUPORT1 (grid {}) is not a constraint: the tip cases are solved with the SPCs of the recipe's subcase, so hold the member's root there (an SPC1 on the root's grids in that subcase's SPC set, given in the recipe's `bulk`)",
-                deck.suport.items[0].entries.first().map_or(0, |e| e.0)
+                "; the tip cases are solved with the SPCs of the recipe's subcase{why}: hold the member's root with `root = \"clamp\"` (its root plane's grids clamped) or `root = {{ rbe3 = N }}` (through the deck's RBE3 there)"
             )
         } else {
             String::new()

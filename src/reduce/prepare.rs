@@ -7,6 +7,7 @@ use std::path::Path;
 use nalgebra::Vector3;
 
 use super::deck_axis::from_rbe3;
+use super::hold::{deck_supports, hold_roots, RootHold};
 use super::ownership::owned_grids;
 use super::recipe::Recipe;
 use super::treatment::{apply as apply_treatments, Treated};
@@ -14,7 +15,7 @@ use super::{Layout, ReferenceAxis};
 use crate::bdf::reader::read_deck_with;
 use crate::bdf::{ReadOptions, Reading};
 use crate::fem::mass::{lumped_only, LumpedMass};
-use crate::fem::solve::{assemble, Assembled};
+use crate::fem::solve::{assemble_held, Assembled};
 use crate::fem::FemError;
 
 /// A recipe ready to reduce.
@@ -29,6 +30,10 @@ pub struct Prepared {
     pub owners: Vec<Vec<bool>>,
     /// What the recipe's element sets did to the deck.
     pub treated: Vec<Treated>,
+    /// What holds each member's root where the recipe says (see [`super::hold`]).
+    pub holds: Vec<RootHold>,
+    /// The deck's supports and symmetry planes, in the reduction's words.
+    pub supports: Vec<String>,
 }
 
 /// Why a recipe could not be prepared.
@@ -47,12 +52,20 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
     if !reading.is_usable() {
         return Err(PrepareError::Deck(Box::new(reading)));
     }
+    // A subcase the deck does not have would silently fall back to the global SPCs.
+    let cases = &reading.deck.case.subcases;
+    if !cases.is_empty() && !cases.iter().any(|c| c.id == recipe.subcase) {
+        let ids: Vec<String> = cases.iter().map(|c| c.id.to_string()).collect();
+        return Err(PrepareError::Recipe(format!(
+            "{}: subcase {} is not in the deck's case control (it has {})",
+            recipe_path.display(),
+            recipe.subcase,
+            ids.join(", ")
+        )));
+    }
     let treated = apply_treatments(&mut reading.deck, &recipe.element_sets)
         .map_err(|e| PrepareError::Recipe(format!("{}: {e}", recipe_path.display())))?;
     let deck = &reading.deck;
-    let assembled = assemble(deck, recipe.subcase).map_err(PrepareError::Model)?;
-    // Lumped even under PARAM COUPMASS: the slices take each grid's own mass.
-    let mass = lumped_only(deck).map_err(PrepareError::Model)?;
     // Members on the deck's own RBE3 axis: their ends, stations and readings.
     let mut recipe = recipe;
     for m in recipe.members.iter_mut() {
@@ -107,6 +120,19 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
             }
         }
     }
+    let (held, holds) = hold_roots(
+        &mut reading.deck,
+        &recipe.members,
+        &axes,
+        &owners,
+        recipe.subcase,
+    )
+    .map_err(|e| PrepareError::Recipe(format!("{}: {e}", recipe_path.display())))?;
+    let deck = &reading.deck;
+    let assembled = assemble_held(deck, recipe.subcase, &held).map_err(PrepareError::Model)?;
+    let supports = deck_supports(deck, recipe.subcase);
+    // Lumped even under PARAM COUPMASS: the slices take each grid's own mass.
+    let mass = lumped_only(deck).map_err(PrepareError::Model)?;
     Ok(Prepared {
         recipe,
         reading,
@@ -115,6 +141,8 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
         axes,
         owners,
         treated,
+        holds,
+        supports,
     })
 }
 

@@ -21,12 +21,14 @@
 //! up = [0.0, 0.0, 1.0]       # optional: the member's e3 before it is made normal to the axis
 //! tip = "auto"               # optional: "auto", "rigid", "rbe3", "plane" or "region"
 //! # tip_grid = 9999          # optional: load the tip at this grid, all six components
+//! root = "spc"               # optional: "spc" (the subcase's), "clamp", or { rbe3 = N }
 //! ```
 
 use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
+use super::hold::RootChoice;
 use super::reading::NodeGrids;
 use super::tip::TipChoice;
 use super::{Layout, ReferenceAxis};
@@ -102,6 +104,10 @@ pub struct MemberRecipe {
     /// Load the tip at this grid instead, all six components (a tip node of the deck's own).
     #[serde(default)]
     pub tip_grid: Option<u32>,
+    /// What holds the root in the built-up model (see [`super::hold`]): "spc" (the
+    /// subcase's, default), "clamp", or `{ rbe3 = N }`.
+    #[serde(default)]
+    pub root: RootChoice,
     /// With `rbe3`: what each node reads, from its RBE3 (set when the recipe is prepared).
     #[serde(skip)]
     pub deck_axis: Option<NodeGrids>,
@@ -138,6 +144,7 @@ impl Default for MemberRecipe {
             up: None,
             tip: TipChoice::Auto,
             tip_grid: None,
+            root: RootChoice::Spc,
             deck_axis: None,
         }
     }
@@ -486,6 +493,8 @@ pub fn polyline_members(m: &MemberRecipe) -> Result<Vec<MemberRecipe>, String> {
             points: None,
             nodes,
             stations,
+            // Only the first segment stands on the root; the others on the one before.
+            root: if k == 0 { m.root } else { RootChoice::Spc },
             ..m.clone()
         })
         .collect())

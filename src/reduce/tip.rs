@@ -204,11 +204,11 @@ impl GridRoles {
     }
 }
 
-/// The typical extent along the axis of the member's elements near its end (the median of
-/// those whose grids reach within a fifth of the length of `end`), or of all its elements;
+/// The typical extent along the axis of the member's elements near station `at` (the median
+/// of those whose grids reach within a fifth of the length of it), or of all its elements;
 /// extents under 1e-4 of the length (ribs, scattered by the deck's printed digits) do not
 /// count.
-fn local_width(deck: &Deck, axis: &ReferenceAxis, owned: &[bool], end: f64) -> f64 {
+pub(crate) fn local_width(deck: &Deck, axis: &ReferenceAxis, owned: &[bool], at: f64) -> f64 {
     let l = axis.length();
     let x = &deck.frames.grid_basic;
     let mut near = Vec::new();
@@ -228,7 +228,7 @@ fn local_width(deck: &Deck, axis: &ReferenceAxis, owned: &[bool], end: f64) -> f
             .fold((f64::MAX, f64::MIN), |(a, b), &v| (a.min(v), b.max(v)));
         if hi - lo > 1e-4 * l {
             all.push(hi - lo);
-            if hi >= end - 0.2 * l {
+            if hi >= at - 0.2 * l && lo <= at + 0.2 * l {
                 near.push(hi - lo);
             }
         }

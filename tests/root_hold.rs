@@ -1,0 +1,253 @@
+//! What holds a free deck's root for the reduction (issue 16, "free and half models"): the
+//! recipe's `root = "clamp"` and `root = { rbe3 = N }` on box_beam with its SPCs taken out.
+//! References: the deck's own clamp (box_beam's SPC1 on its 45 root grids, 9 x 5 of the
+//! root rib), NASTRAN's definition of UM (the RBE3's relations solved for other degrees of
+//! freedom: the same constraint, so the same answer whichever valid UM), and thin-walled
+//! theory for the box (nastran_samples/box_beam/SOURCE.md).
+
+mod common;
+
+use std::path::Path;
+use std::process::Command;
+
+/// box_beam.bdf without its SPC (case control and bulk), with `extra` before ENDDATA.
+fn free_box(extra: &str) -> String {
+    let src = std::fs::read_to_string(common::sample("box_beam/box_beam.bdf")).unwrap();
+    let mut out = String::new();
+    for l in src.lines() {
+        if l.starts_with("SPC1,") || l.trim() == "SPC = 1" {
+            continue;
+        }
+        if l.starts_with("ENDDATA") {
+            out += extra;
+        }
+        out += l;
+        out.push('\n');
+    }
+    out
+}
+
+/// An RBE3 at the box's root centre over the 24 grids of its root perimeter (translations,
+/// unit weights), with `um` as its UM continuation (none when empty).
+fn root_rbe3(um: &str) -> String {
+    let grids: Vec<String> = (1..=24).map(|g| g.to_string()).collect();
+    let mut card = format!(
+        "GRID,99000,,0.0,0.0,0.0\nRBE3,99000,,99000,123456,1.0,123,{}\n",
+        grids[..2].join(",")
+    );
+    for chunk in grids[2..].chunks(8) {
+        card += &format!(",{}\n", chunk.join(","));
+    }
+    if !um.is_empty() {
+        card += &format!(",UM,{um}\n");
+    }
+    card
+}
+
+fn recipe(dir: &Path, deck: &str, root: &str) -> String {
+    let p = dir.join(format!("{deck}.toml"));
+    std::fs::write(
+        &p,
+        format!("deck = \"{deck}.bdf\"\nunits = \"N, mm, t, s\"\n[[member]]\nname = \"beam\"\nstart = [0.0, 0.0, 0.0]\nend = [2000.0, 0.0, 0.0]\nnodes = [21]\n{root}\n"),
+    )
+    .unwrap();
+    p.to_str().unwrap().to_string()
+}
+
+/// `fem2beam reduce`: its exit code, and its stdout and stderr together.
+fn reduce(recipe: &str, out: &Path) -> (Option<i32>, String) {
+    let o = Command::new(env!("CARGO_BIN_EXE_fem2beam"))
+        .args(["reduce", recipe, "--out", out.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    );
+    (o.status.code(), text)
+}
+
+/// The station table's numbers, row by row (member name dropped).
+fn table(path: &Path) -> Vec<Vec<f64>> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| {
+            l.split(',')
+                .skip(1)
+                .map(|v| v.parse().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .collect()
+}
+
+/// Every number of `a` within `tol` of `b`'s, relative to its column's largest magnitude.
+fn same_tables(a: &[Vec<f64>], b: &[Vec<f64>], tol: f64) {
+    assert_eq!(a.len(), b.len());
+    for c in 0..a[0].len() {
+        let scale = a.iter().map(|r| r[c].abs()).fold(0.0, f64::max);
+        for (ra, rb) in a.iter().zip(b) {
+            let (x, y) = (ra[c], rb[c]);
+            if x.is_nan() && y.is_nan() {
+                continue;
+            }
+            assert!(
+                (x - y).abs() <= tol * scale.max(f64::MIN_POSITIVE),
+                "column {c}: {x} against {y}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_free_box_is_refused_by_name_then_clamped_as_the_deck_clamps_it() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("free.bdf"), free_box("")).unwrap();
+    // Held by nothing: the tip cases find the mechanism and say what to do.
+    let (code, stdout) = reduce(&recipe(dir.path(), "free", ""), &dir.path().join("none"));
+    assert_eq!(code, Some(1), "{stdout}");
+    assert!(stdout.contains("the model is a mechanism"), "{stdout}");
+    assert!(stdout.contains("root = \"clamp\""), "{stdout}");
+    // Clamped by the recipe: the same 45 grids the deck's SPC1s clamp, the same beam.
+    let out = dir.path().join("clamp");
+    let (code, stdout) = reduce(&recipe(dir.path(), "free", "root = \"clamp\""), &out);
+    assert_eq!(code, Some(0), "{stdout}");
+    assert!(
+        stdout.contains("member beam: root clamped (root = \"clamp\"): 45 grids of the root plane at station 0.000000, all six components"),
+        "{stdout}"
+    );
+    let sample = dir.path().join("sample");
+    let (code, stdout) = reduce(
+        common::sample("box_beam/fem2beam.toml").to_str().unwrap(),
+        &sample,
+    );
+    assert_eq!(code, Some(0), "{stdout}");
+    same_tables(
+        &table(&out.join("stations_21.csv")),
+        &table(&sample.join("stations_21.csv")),
+        1e-9,
+    );
+    let json = common::read_json(out.join("beam_21.json"));
+    assert_eq!(json["members"][0]["name"], "beam");
+}
+
+#[test]
+fn a_root_held_through_an_rbe3_is_the_same_whatever_its_um_and_a_beam_beyond_the_root() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("auto.bdf"), free_box(&root_rbe3(""))).unwrap();
+    // A UM by hand: grid 1 (y, z = -100, -50) in 123, grid 9 (100, -50) in 13, grid 13
+    // (100, 50) in 1: the three axial motions fix tx and the rotations about y and z, the
+    // others ty, tz and the twist.
+    std::fs::write(
+        dir.path().join("hand.bdf"),
+        free_box(&root_rbe3("1,123,9,13,13,1")),
+    )
+    .unwrap();
+    let root = "root = { rbe3 = 99000 }";
+    let (auto, hand) = (dir.path().join("auto"), dir.path().join("hand"));
+    let (code, stdout) = reduce(&recipe(dir.path(), "auto", root), &auto);
+    assert_eq!(code, Some(0), "{stdout}");
+    assert!(
+        stdout.contains("root held through the deck's RBE3 99000")
+            && stdout.contains("chosen by fem2beam"),
+        "{stdout}"
+    );
+    let (code, stdout) = reduce(&recipe(dir.path(), "hand", root), &hand);
+    assert_eq!(code, Some(0), "{stdout}");
+    assert!(stdout.contains("as the card gives it"), "{stdout}");
+    let (a, h) = (
+        table(&auto.join("stations_21.csv")),
+        table(&hand.join("stations_21.csv")),
+    );
+    same_tables(&a, &h, 1e-7);
+    // Away from the ends the section is the box's, however its root is held (St Venant):
+    // thin-walled theory within 1.5% as for the clamped box. The RBE3 brings the torque in
+    // as forces at the perimeter grids, not as the box's shear flow, and the distortion dies
+    // out over about one and a half box widths (measured GJ 0.912, 0.965, 0.987, 0.999 of
+    // Bredt-Batho on the first four elements; the tip's spread loads the same at the other
+    // end), so the check keeps 300 from either end.
+    let (e, nu): (f64, f64) = (7.0e4, 0.3);
+    let g = e / (2.0 * (1.0 + nu));
+    let (b, h, t1, t2): (f64, f64, f64, f64) = (200.0, 100.0, 2.0, 3.0);
+    let theory = [
+        e * (2.0 * b * t1 + 2.0 * h * t2),
+        g * 4.0 * (b * h) * (b * h) / (2.0 * b / t1 + 2.0 * h / t2),
+        e * (2.0 * b * t1 * (h / 2.0) * (h / 2.0) + 2.0 * t2 * h.powi(3) / 12.0),
+        e * (2.0 * t1 * b.powi(3) / 12.0 + 2.0 * h * t2 * (b / 2.0) * (b / 2.0)),
+    ];
+    let mut checked = 0;
+    for row in &a {
+        let (station, length) = (row[0], row[1]);
+        if station - length / 2.0 < 300.0 || station + length / 2.0 > 1700.0 {
+            continue;
+        }
+        for (k, want) in theory.iter().enumerate() {
+            let r = row[2 + k] / want;
+            assert!((r - 1.0).abs() < 0.015, "station {station}: k{k} ratio {r}");
+        }
+        checked += 1;
+    }
+    assert_eq!(checked, 14);
+    // The root's warping is free under the RBE3, so its first element is softer in bending
+    // than the clamped box's.
+    let out = dir.path().join("clamp");
+    std::fs::write(dir.path().join("clamp.bdf"), free_box("")).unwrap();
+    let (code, stdout) = reduce(&recipe(dir.path(), "clamp", "root = \"clamp\""), &out);
+    assert_eq!(code, Some(0), "{stdout}");
+    let c = table(&out.join("stations_21.csv"));
+    assert!(
+        a[0][4] < c[0][4],
+        "EI out {} against clamped {}",
+        a[0][4],
+        c[0][4]
+    );
+}
+
+#[test]
+fn a_root_that_cannot_be_held_says_why() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("free.bdf"), free_box(&root_rbe3(""))).unwrap();
+    let (code, text) = reduce(
+        &recipe(dir.path(), "free", "root = { rbe3 = 12345 }"),
+        &dir.path().join("a"),
+    );
+    assert_eq!(code, Some(1), "{text}");
+    assert!(
+        text.contains("member beam: root: RBE3 12345: no RBE3 of the deck has this id"),
+        "{text}"
+    );
+    // The RBE3 must stand at the root.
+    std::fs::write(
+        dir.path().join("moved.bdf"),
+        free_box(&root_rbe3("").replace("GRID,99000,,0.0,", "GRID,99000,,500.0,")),
+    )
+    .unwrap();
+    let (code, text) = reduce(
+        &recipe(dir.path(), "moved", "root = { rbe3 = 99000 }"),
+        &dir.path().join("b"),
+    );
+    assert_eq!(code, Some(1), "{text}");
+    assert!(
+        text.contains("its reference grid 99000 at (500.000000, 0.000000, 0.000000) is not at the member's start"),
+        "{text}"
+    );
+    // The subcase whose SPCs hold the root must be one the deck has (plate_wing has 1 and
+    // 2): another would fall back to the global SPCs without a word.
+    let p = dir.path().join("sub.toml");
+    std::fs::write(
+        &p,
+        format!(
+            "deck = {:?}\nunits = \"N, mm, t, s\"\nsubcase = 3\n[[member]]\nname = \"w\"\nstart = [0.0, 0.0, 0.0]\nend = [1000.0, 0.0, 0.0]\nnodes = [5]\n",
+            common::sample("plate_wing/plate_wing.bdf")
+        ),
+    )
+    .unwrap();
+    let (code, text) = reduce(p.to_str().unwrap(), &dir.path().join("c"));
+    assert_eq!(code, Some(1), "{text}");
+    assert!(
+        text.contains("subcase 3 is not in the deck's case control (it has 1, 2)"),
+        "{text}"
+    );
+}
