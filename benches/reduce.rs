@@ -96,7 +96,7 @@ fn main() {
         name: "box".into(),
         start: [0.0; 3],
         end: [2000.0, 0.0, 0.0],
-        nodes: vec![30],
+        nodes: vec![30].into(),
         pids: None,
         shear: true,
         ..Default::default()

@@ -227,3 +227,55 @@ fn bwb_centre_body_is_named_not_passed() {
     );
     assert!(out.join("setup.svg").exists());
 }
+
+/// bwb's ribs found by `nodes = "ribs"` include every rib station the corpus README lists for
+/// a stick along y at x = 1250 (centre body 0, 65.5, 184, 221.5, 270; wing 0, 100, 282.2,
+/// 450.6, 618.6, 786.6, 992 from the joint), within 0.5 in (the README rounds; the
+/// side-of-body rib's grids scatter by +-0.003 and one stands at 221.575). The reduction
+/// also finds partial ribs the README leaves out (body 159.1; wing 25.0 and 57.8).
+#[test]
+fn bwb_ribs_include_the_corpus_readme_stations() {
+    let Some(corpus) = common::corpus("bwb_ribs_include_the_corpus_readme_stations") else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let main = corpus.canonicalize().unwrap().join("bwb/bwb_freq.bdf");
+    let rp = recipe(
+        dir.path(),
+        &format!(
+            "deck = {:?}\nunits = \"lbf, in, lbf s^2/in, s\"\n[[member]]\nname = \"body\"\nstart = [1250.0, 0.0, 60.0]\nend = [1250.0, 270.0, 60.0]\nnodes = \"ribs\"\nroot = \"clamp\"\n[[member]]\nname = \"wing\"\nstart = [1250.0, 270.0, 60.0]\nend = [1250.0, 1262.0, 60.0]\nnodes = \"ribs\"\n",
+            main.to_str().unwrap()
+        ),
+    );
+    let (_, stdout) = fem2beam(&[
+        "reduce",
+        &rp,
+        "--out",
+        dir.path().join("o").to_str().unwrap(),
+    ]);
+    let found = |member: &str| -> Vec<f64> {
+        let head = format!("note: member {member}: nodes at its ribs");
+        let line = stdout
+            .lines()
+            .find(|l| l.starts_with(&head))
+            .unwrap_or_else(|| panic!("{stdout}"));
+        line.split("nodes at stations ")
+            .nth(1)
+            .unwrap()
+            .split(", ")
+            .map(|v| v.parse().unwrap())
+            .collect()
+    };
+    for (member, readme) in [
+        ("body", vec![0.0, 65.5, 184.0, 221.5, 270.0]),
+        ("wing", vec![0.0, 100.0, 282.2, 450.6, 618.6, 786.6, 992.0]),
+    ] {
+        let got = found(member);
+        for s in readme {
+            assert!(
+                got.iter().any(|g| (g - s).abs() < 0.5),
+                "{member}: {s} not among {got:?}"
+            );
+        }
+    }
+}

@@ -242,7 +242,7 @@ fn crowded_slices_are_warned_about() {
         name: "beam".into(),
         start: [0.0; 3],
         end: [2000.0, 0.0, 0.0],
-        nodes: vec![],
+        nodes: Default::default(),
         pids: None,
         shear: true,
         ..Default::default()
@@ -309,7 +309,7 @@ fn two_members_split_the_structure_and_its_mass() {
         name: "inner".into(),
         start: [0.0; 3],
         end: [1000.0, 0.0, 0.0],
-        nodes: vec![],
+        nodes: Default::default(),
         pids: None,
         shear: true,
         ..Default::default()
@@ -318,7 +318,7 @@ fn two_members_split_the_structure_and_its_mass() {
         name: "outer".into(),
         start: [1000.0, 0.0, 0.0],
         end: [2000.0, 0.0, 0.0],
-        nodes: vec![],
+        nodes: Default::default(),
         pids: None,
         shear: true,
         ..Default::default()
@@ -389,7 +389,7 @@ fn two_members_split_the_structure_and_its_mass() {
         name: "whole".into(),
         start: [0.0; 3],
         end: [2000.0, 0.0, 0.0],
-        nodes: vec![],
+        nodes: Default::default(),
         pids: None,
         shear: true,
         ..Default::default()
@@ -426,7 +426,7 @@ fn shear_stiffness_is_measured_unless_the_recipe_says_no() {
         name: "beam".into(),
         start: [0.0; 3],
         end: [2000.0, 0.0, 0.0],
-        nodes: vec![],
+        nodes: Default::default(),
         pids: None,
         shear: true,
         ..Default::default()
@@ -582,7 +582,13 @@ fn recipe_stations_are_checked() {
     assert_eq!(r.members[1].stations, [vec![0.0, 200.0, 500.0]]);
     assert_eq!(r.members[1].start, [1000.0, 0.0, 0.0]);
     let r = read_poly("nodes = [16]").unwrap();
-    assert_eq!((r.members[0].nodes[0], r.members[1].nodes[0]), (11, 6));
+    assert_eq!(
+        (
+            r.members[0].nodes.counts()[0],
+            r.members[1].nodes.counts()[0]
+        ),
+        (11, 6)
+    );
     let e = read_poly("stations = [[0.0, 400.0, 1200.0, 1500.0]]").unwrap_err();
     assert!(e.contains("must list every vertex"), "{e}");
     let e = read_poly("nodes = [4]").unwrap_err();

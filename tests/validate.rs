@@ -26,7 +26,7 @@ fn box_beam_tip_response_and_mass_match_the_built_up_model() {
         name: "beam".into(),
         start: [0.0; 3],
         end: [2000.0, 0.0, 0.0],
-        nodes: vec![],
+        nodes: Default::default(),
         pids: None,
         shear: true,
         ..Default::default()
@@ -105,7 +105,7 @@ fn box_beam_modes_pair_with_the_built_up_modes() {
         name: "beam".into(),
         start: [0.0; 3],
         end: [2000.0, 0.0, 0.0],
-        nodes: vec![],
+        nodes: Default::default(),
         pids: None,
         shear: true,
         ..Default::default()

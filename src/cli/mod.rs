@@ -232,7 +232,7 @@ fn prepared(
             for h in &p.holds {
                 say!("{}", h.describe());
             }
-            for n in &p.supports {
+            for n in &p.notes {
                 say!("note: {n}");
             }
             Ok(Some(p))

@@ -13,6 +13,7 @@ pub mod ownership;
 pub mod prepare;
 pub mod reading;
 pub mod recipe;
+pub mod ribs;
 pub mod root;
 pub mod sections;
 pub mod selection;

@@ -9,7 +9,8 @@ use nalgebra::Vector3;
 use super::deck_axis::from_rbe3;
 use super::hold::{deck_supports, hold_roots, RootHold};
 use super::ownership::owned_grids;
-use super::recipe::Recipe;
+use super::recipe::{Nodes, Recipe};
+use super::ribs::rib_stations;
 use super::treatment::{apply as apply_treatments, Treated};
 use super::{Layout, ReferenceAxis};
 use crate::bdf::reader::read_deck_with;
@@ -32,8 +33,9 @@ pub struct Prepared {
     pub treated: Vec<Treated>,
     /// What holds each member's root where the recipe says (see [`super::hold`]).
     pub holds: Vec<RootHold>,
-    /// The deck's supports and symmetry planes, in the reduction's words.
-    pub supports: Vec<String>,
+    /// What the reduction found in the deck for the report: members' rib stations, the
+    /// deck's supports and symmetry planes.
+    pub notes: Vec<String>,
 }
 
 /// Why a recipe could not be prepared.
@@ -120,6 +122,23 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
             }
         }
     }
+    // Members with a node at each rib: their one node set, from the deck.
+    let mut notes = Vec::new();
+    for (k, m) in recipe.members.iter_mut().enumerate() {
+        if m.nodes == Nodes::Ribs {
+            let (stations, found) = rib_stations(deck, &axes[k], &owners[k]).map_err(|e| {
+                PrepareError::Recipe(format!("{}: member {}: {e}", recipe_path.display(), m.name))
+            })?;
+            let listed: Vec<String> = stations.iter().map(|s| format!("{s:.4}")).collect();
+            notes.push(format!(
+                "member {}: nodes at its ribs (nodes = \"ribs\"): {} rib planes found, nodes at stations {}",
+                m.name,
+                found.len(),
+                listed.join(", ")
+            ));
+            m.stations = vec![stations];
+        }
+    }
     let (held, holds) = hold_roots(
         &mut reading.deck,
         &recipe.members,
@@ -130,7 +149,7 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
     .map_err(|e| PrepareError::Recipe(format!("{}: {e}", recipe_path.display())))?;
     let deck = &reading.deck;
     let assembled = assemble_held(deck, recipe.subcase, &held).map_err(PrepareError::Model)?;
-    let supports = deck_supports(deck, recipe.subcase);
+    notes.extend(deck_supports(deck, recipe.subcase));
     // Lumped even under PARAM COUPMASS: the slices take each grid's own mass.
     let mass = lumped_only(deck).map_err(PrepareError::Model)?;
     Ok(Prepared {
@@ -142,7 +161,7 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
         owners,
         treated,
         holds,
-        supports,
+        notes,
     })
 }
 

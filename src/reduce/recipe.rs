@@ -56,9 +56,10 @@ pub struct MemberRecipe {
     /// common vertex (see [`polyline_members`]).
     #[serde(default)]
     pub points: Option<Vec<[f64; 3]>>,
-    /// Evenly spaced node counts, one per node set.
+    /// Evenly spaced node counts, one per node set; or `"ribs"`: one node set with a node at
+    /// each rib (see [`super::ribs`]), the stations found once the deck is read.
     #[serde(default)]
-    pub nodes: Vec<usize>,
+    pub nodes: Nodes,
     /// Or explicit stations (distances from the root along the axis, root and tip
     /// included), one list per node set.
     #[serde(default)]
@@ -131,7 +132,7 @@ impl Default for MemberRecipe {
             end: [0.0; 3],
             rbe3: None,
             points: None,
-            nodes: Vec::new(),
+            nodes: Nodes::default(),
             stations: Vec::new(),
             pids: None,
             eids: None,
@@ -147,6 +148,64 @@ impl Default for MemberRecipe {
             root: RootChoice::Spc,
             deck_axis: None,
         }
+    }
+}
+
+/// The recipe's `nodes`: evenly spaced node counts (`[11, 21]`), or `"ribs"`.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub enum Nodes {
+    /// Evenly spaced nodes, one count per node set.
+    Counts(Vec<usize>),
+    /// Not given (stations or the deck's RBE3s place the nodes).
+    #[default]
+    Unset,
+    /// A node at each rib.
+    Ribs,
+}
+
+impl Nodes {
+    /// The node counts (none for `"ribs"`, whose one set is known once the deck is read).
+    pub fn counts(&self) -> &[usize] {
+        match self {
+            Nodes::Counts(c) => c,
+            _ => &[],
+        }
+    }
+    /// Whether the recipe gave `nodes` at all.
+    pub fn is_given(&self) -> bool {
+        !matches!(self, Nodes::Unset) && !matches!(self, Nodes::Counts(c) if c.is_empty())
+    }
+}
+
+impl From<Vec<usize>> for Nodes {
+    fn from(c: Vec<usize>) -> Self {
+        Nodes::Counts(c)
+    }
+}
+
+impl<'de> Deserialize<'de> for Nodes {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Visit;
+        impl<'de> serde::de::Visitor<'de> for Visit {
+            type Value = Nodes;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a list of node counts, or \"ribs\"")
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<Nodes, E> {
+                match v {
+                    "ribs" => Ok(Nodes::Ribs),
+                    _ => Err(E::invalid_value(serde::de::Unexpected::Str(v), &self)),
+                }
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut a: A) -> Result<Nodes, A::Error> {
+                let mut c = Vec::new();
+                while let Some(n) = a.next_element::<usize>()? {
+                    c.push(n);
+                }
+                Ok(Nodes::Counts(c))
+            }
+        }
+        d.deserialize_any(Visit)
     }
 }
 
@@ -248,7 +307,11 @@ impl MemberRecipe {
     /// The member's node layouts, one per node set: its counts or its station lists.
     pub fn layouts(&self) -> Vec<Layout> {
         if self.stations.is_empty() {
-            self.nodes.iter().map(|&n| Layout::Even(n)).collect()
+            self.nodes
+                .counts()
+                .iter()
+                .map(|&n| Layout::Even(n))
+                .collect()
         } else {
             self.stations
                 .iter()
@@ -334,7 +397,7 @@ impl Recipe {
                 ));
             }
             if m.rbe3.is_some() {
-                if !m.nodes.is_empty() || !m.stations.is_empty() {
+                if m.nodes.is_given() || !m.stations.is_empty() {
                     return Err(named("with `rbe3` the RBE3s' reference grids are the nodes: give no `nodes` or `stations`"));
                 }
                 if given(&m.start) || given(&m.end) || m.chord_fraction.is_some() {
@@ -355,7 +418,7 @@ impl Recipe {
             if !given(&m.start) || !given(&m.end) {
                 return Err(named("give `start` and `end` (or `rbe3`)"));
             }
-            if m.nodes.is_empty() == m.stations.is_empty() {
+            if m.nodes.is_given() != m.stations.is_empty() {
                 return Err(format!(
                     "{}: member {}: give either `nodes` (node counts) or `stations` (lists of stations)",
                     path.display(),
@@ -374,7 +437,7 @@ impl Recipe {
                     ));
                 }
             }
-            if m.nodes.iter().any(|&n| n < 3) {
+            if m.nodes.counts().iter().any(|&n| n < 3) {
                 return Err(format!(
                     "{}: member {}: every node count must be 3 or more",
                     path.display(),
@@ -382,8 +445,13 @@ impl Recipe {
                 ));
             }
         }
-        // (An RBE3 member's one node set is known once the deck is read.)
-        let names: Vec<String> = if r.members.iter().all(|m| m.rbe3.is_none()) {
+        // (An RBE3 member's one node set, and a member's at its ribs, are known once the
+        // deck is read.)
+        let names: Vec<String> = if r
+            .members
+            .iter()
+            .all(|m| m.rbe3.is_none() && m.nodes != Nodes::Ribs)
+        {
             r.node_sets(None).iter().map(NodeSet::name).collect()
         } else {
             Vec::new()
@@ -451,7 +519,10 @@ pub fn polyline_members(m: &MemberRecipe) -> Result<Vec<MemberRecipe>, String> {
     // Each segment's node layout, one per node set.
     let mut per_segment: Vec<(Vec<usize>, Vec<Vec<f64>>)> =
         vec![(Vec::new(), Vec::new()); segments];
-    for &n in &m.nodes {
+    if m.nodes == Nodes::Ribs {
+        return Err("`nodes = \"ribs\"` reads one straight member's ribs: give a polyline `nodes` counts or `stations`".into());
+    }
+    for &n in m.nodes.counts() {
         let elements = n.saturating_sub(1);
         if elements < 2 * segments {
             return Err(format!(
@@ -491,7 +562,7 @@ pub fn polyline_members(m: &MemberRecipe) -> Result<Vec<MemberRecipe>, String> {
             start: points[k],
             end: points[k + 1],
             points: None,
-            nodes,
+            nodes: Nodes::Counts(nodes),
             stations,
             // Only the first segment stands on the root; the others on the one before.
             root: if k == 0 { m.root } else { RootChoice::Spc },
