@@ -317,3 +317,44 @@ fn a_solver_error_names_the_file_line_and_card() {
     assert!(e.contains("no_section.bdf:8: PBAR 1: I1 I2 - I12^2"), "{e}");
     assert!(e.contains("| PBAR,1,1,2.,3.,5.,1."), "{e}");
 }
+
+/// Issue 17, class 4: what only the whole file shows. An empty deck is not usable; a recipe
+/// given as a deck is named as one; a deck that stops before ENDDATA (a truncated file) is
+/// a warning, and an error under --strict.
+#[test]
+fn empty_truncated_and_toml_decks_are_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let empty = dir.path().join("empty.bdf");
+    std::fs::write(&empty, "$ nothing but a comment\n").unwrap();
+    let r = read(&empty);
+    assert!(!r.is_usable());
+    let e: Vec<String> = r.diagnostics.errors().map(|d| d.render(&r.files)).collect();
+    assert!(
+        e.iter().any(|m| m.contains("holds no bulk data card")),
+        "{e:?}"
+    );
+    let r = read(&common::sample("box_beam/fem2beam.toml"));
+    let e: Vec<String> = r.diagnostics.errors().map(|d| d.render(&r.files)).collect();
+    assert!(
+        e.iter()
+            .any(|m| m.contains("is a recipe or an aero file (TOML), not a NASTRAN deck")),
+        "{e:?}"
+    );
+    let whole = std::fs::read_to_string(common::sample("box_beam/box_beam.bdf")).unwrap();
+    let cut = dir.path().join("cut.bdf");
+    std::fs::write(&cut, &whole[..whole.find("ENDDATA").unwrap()]).unwrap();
+    let r = read(&cut);
+    assert!(r.is_usable());
+    let w: Vec<String> = r
+        .diagnostics
+        .warnings()
+        .map(|d| d.render(&r.files))
+        .collect();
+    assert!(
+        w.iter()
+            .any(|m| m.contains("no ENDDATA: the bulk data ends with the file")),
+        "{w:?}"
+    );
+    let strict = read_deck(&cut, &ReadOptions { strict: true });
+    assert!(!strict.is_usable());
+}

@@ -76,9 +76,7 @@ impl Reader {
 
 /// Reads the deck at `path` and cross-references it.
 pub fn read_deck(path: &Path, options: &ReadOptions) -> Reading {
-    let mut r = Reader::new();
-    r.read_file(path, None, true);
-    r.finish(options)
+    read_deck_with(path, &[], options)
 }
 
 /// Reads the deck at `path`, then each of `extra_bulk` as bulk data, as if the deck's bulk
@@ -91,12 +89,55 @@ pub fn read_deck_with(
 ) -> Reading {
     let mut r = Reader::new();
     r.read_file(path, None, true);
+    let ended = r.bulk.ended;
     for extra in extra_bulk {
         r.section = Section::Bulk;
         r.bulk.ended = false;
         r.read_file(extra, None, false);
     }
-    r.finish(options)
+    let mut reading = r.finish(options);
+    whole_file_checks(&mut reading, path, ended, options);
+    reading
+}
+
+/// What only the whole file shows: a recipe given as a deck, a deck of no card, a main file
+/// without ENDDATA (a truncated file, or a bulk-data file given alone; an error under
+/// --strict, as NASTRAN stops on it).
+fn whole_file_checks(reading: &mut Reading, path: &Path, ended: bool, options: &ReadOptions) {
+    let shown = path.display();
+    let diags = &mut reading.diagnostics.items;
+    if path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("toml"))
+    {
+        diags.insert(0, Diagnostic::error(
+            None,
+            "DECK",
+            format!("{shown} is a recipe or an aero file (TOML), not a NASTRAN deck: give a recipe to `reduce`, `validate` or `run`"),
+        ));
+        return;
+    }
+    // (A file already refused, unreadable or not text, needs no more words.)
+    if diags.iter().any(|d| d.severity == super::Severity::Error) {
+        return;
+    }
+    if reading.counts.is_empty() {
+        diags.push(Diagnostic::error(
+            None,
+            "DECK",
+            format!("{shown} holds no bulk data card: an empty deck, or not a deck"),
+        ));
+        return;
+    }
+    if !ended {
+        let message =
+            format!("{shown}: no ENDDATA: the bulk data ends with the file (a truncated file?)");
+        diags.push(if options.strict {
+            Diagnostic::error(None, "ENDDATA", message)
+        } else {
+            Diagnostic::warning(None, "ENDDATA", message)
+        });
+    }
 }
 
 /// Reads deck text given in memory (for tests and fuzzing); INCLUDEs resolve against `dir`.

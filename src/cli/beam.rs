@@ -42,10 +42,10 @@ pub struct BeamArgs {
     #[arg(long, default_value_t = 10, requires = "nonlinear")]
     pub steps: usize,
     /// Compute this many modes.
-    #[arg(long)]
+    #[arg(long, value_parser = super::options::at_least_one)]
     pub modes: Option<usize>,
     /// Multiply masses by this (PARAM WTMASS of the deck the model came from).
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = 1.0, value_parser = super::options::positive, allow_hyphen_values = true)]
     pub wtmass: f64,
     /// Write every number as JSON to this file.
     #[arg(long)]
@@ -61,14 +61,23 @@ fn parse_load(s: &str) -> Result<(u32, [f64; 6]), String> {
     if parts.is_empty() || parts.len() > 6 {
         return Err(bad());
     }
-    let mut v = [0.0; 6];
+    let mut v = [0.0f64; 6];
     for (k, p) in parts.iter().enumerate() {
         v[k] = p.trim().parse().map_err(|_| bad())?;
+        if !v[k].is_finite() {
+            return Err(format!("--load {s}: component {} is not finite", k + 1));
+        }
     }
     Ok((node, v))
 }
 
 pub fn run(a: BeamArgs) -> Result<ExitCode, String> {
+    // The options before the file: a bad load is named before any work.
+    let loads: Vec<(u32, [f64; 6])> = a
+        .loads
+        .iter()
+        .map(|s| parse_load(s))
+        .collect::<Result<_, _>>()?;
     let text = std::fs::read_to_string(&a.model)
         .map_err(|e| format!("cannot read {}: {e}", a.model.display()))?;
     // Read and checked against itself before any work (issue 17: a file whose lengths or
@@ -83,11 +92,6 @@ pub fn run(a: BeamArgs) -> Result<ExitCode, String> {
             return Ok(ExitCode::from(1));
         }
     };
-    let loads: Vec<(u32, [f64; 6])> = a
-        .loads
-        .iter()
-        .map(|s| parse_load(s))
-        .collect::<Result<_, _>>()?;
     let mut out = json!({ "schema": "fem2beam-beam/1", "units": model.header.provenance.units });
     let fail = |e: String| {
         say!("error: {}: {e}", a.model.display());

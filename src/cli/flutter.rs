@@ -48,16 +48,16 @@ pub struct FlutterArgs {
     #[arg(long, value_name = "A:B:N")]
     pub speeds: String,
     /// Air density, in the model's units.
-    #[arg(long)]
+    #[arg(long, value_parser = super::options::positive, allow_hyphen_values = true)]
     pub density: f64,
     /// In-vacuo modes kept as generalised coordinates.
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = 10, value_parser = super::options::at_least_one)]
     pub modes: usize,
     /// The lowest modes followed across the sweep.
-    #[arg(long, default_value_t = 6)]
+    #[arg(long, default_value_t = 6, value_parser = super::options::at_least_one)]
     pub track: usize,
     /// Peters' inflow states per strip.
-    #[arg(long, default_value_t = 6)]
+    #[arg(long, default_value_t = 6, value_parser = super::options::inflow_states)]
     pub inflow: usize,
     /// Theodorsen's exact C(k) by p-k iteration, instead of inflow states.
     #[arg(long, conflicts_with = "quasi_steady")]
@@ -69,14 +69,14 @@ pub struct FlutterArgs {
     #[arg(long)]
     pub free: bool,
     /// Multiply masses by this (PARAM WTMASS of the deck the model came from).
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = 1.0, value_parser = super::options::positive, allow_hyphen_values = true)]
     pub wtmass: f64,
     /// Linearise about the geometrically nonlinear trim at each speed.
     #[arg(long, requires = "gravity")]
     pub about_trim: bool,
     /// With --about-trim: gravity's acceleration, along the earth's vertical (the aero
     /// file's -up turned by the body pitch, as `fem2beam trim` takes it).
-    #[arg(long)]
+    #[arg(long, requires = "about_trim", value_parser = super::options::non_negative, allow_hyphen_values = true)]
     pub gravity: Option<f64>,
     /// With --about-trim: a control the trim deflects (repeat to link several).
     #[arg(long = "control", requires = "about_trim")]
@@ -85,13 +85,13 @@ pub struct FlutterArgs {
     #[arg(long, requires = "about_trim")]
     pub thrust_node: Option<u32>,
     /// With --about-trim: fix the angle of attack (degrees) instead of trimming lift.
-    #[arg(long, requires = "about_trim")]
+    #[arg(long, requires = "about_trim", value_parser = super::options::finite, allow_hyphen_values = true)]
     pub alpha: Option<f64>,
     /// With --about-trim: fix the control deflection (degrees).
-    #[arg(long, requires = "about_trim")]
+    #[arg(long, requires = "about_trim", value_parser = super::options::finite, allow_hyphen_values = true)]
     pub delta: Option<f64>,
     /// With --about-trim: fix the thrust.
-    #[arg(long, requires = "about_trim")]
+    #[arg(long, requires = "about_trim", value_parser = super::options::finite, allow_hyphen_values = true)]
     pub thrust: Option<f64>,
     /// With --about-trim: the flight path's climb angle (degrees; 0, level flight, by
     /// default) or `free` (a glide, the thrust fixed).
@@ -154,6 +154,7 @@ pub fn table(s: &Sweep, modes: &[ModeCharacter], wake: Wake, units: &str) -> Str
 }
 
 pub fn run(a: FlutterArgs) -> Result<ExitCode, String> {
+    super::options::once_each("--control", &a.controls)?;
     let speeds = parse_speeds(&a.speeds)?;
     let fail = |e: String| {
         say!("error: {e}");

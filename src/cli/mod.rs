@@ -26,6 +26,7 @@ mod aero;
 mod beam;
 mod check;
 mod flutter;
+mod options;
 mod reduce;
 mod run;
 mod solve;
@@ -220,6 +221,14 @@ fn prepared(
     use fem2beam::reduce::prepare::{prepare, PrepareError};
     match prepare(recipe) {
         Ok(p) => {
+            // The whole recipe is checked before any work: its [flutter]'s aero file and
+            // speeds too, not after the reduction has written its files.
+            if let Some(f) = &p.recipe.flutter {
+                fem2beam::aeroelastic::beam_strips::AeroFile::read(&f.aero)
+                    .map_err(|e| format!("{}: [flutter]: {e}", recipe.display()))?;
+                fem2beam::aeroelastic::flutter::parse_speeds(&f.speeds)
+                    .map_err(|e| format!("{}: [flutter]: {e}", recipe.display()))?;
+            }
             for t in &p.treated {
                 say!(
                     "element set {}: {:?} ({} elements, {} grids)",

@@ -19,7 +19,7 @@ pub struct ReduceArgs {
     /// The recipe (TOML).
     pub recipe: PathBuf,
     /// Use this node count for every member instead of the recipe's.
-    #[arg(long)]
+    #[arg(long, value_parser = super::options::node_count)]
     pub nodes: Option<usize>,
     /// Output folder (default: reduced/ beside the recipe).
     #[arg(long)]

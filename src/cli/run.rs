@@ -28,7 +28,7 @@ pub struct RunArgs {
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// How many built-up modes to pair with beam modes.
-    #[arg(long, default_value_t = 4)]
+    #[arg(long, default_value_t = 4, value_parser = super::options::at_least_one)]
     pub modes: usize,
     /// The MAC below which a pair of modes is "no match" rather than a frequency error.
     #[arg(long, default_value_t = fem2beam::validate::pairing::MATCH_MAC, value_parser = super::validate::match_mac)]

@@ -41,8 +41,8 @@ pub struct SolveArgs {
     /// Solve only this subcase.
     #[arg(long)]
     pub subcase: Option<u32>,
-    /// Compute this many modes (overrides EIGRL/EIGR).
-    #[arg(long)]
+    /// Compute this many modes (overrides EIGRL/EIGR; at most the free degrees of freedom).
+    #[arg(long, value_parser = super::options::at_least_one)]
     pub modes: Option<usize>,
     /// Write every number as JSON to this file.
     #[arg(long)]
@@ -213,6 +213,10 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
         if wants_modes && all_modes.is_empty() {
             let (n, v1, v2) = method_sid.map_or((10, None, None), |m| method(deck, m));
             let n = a.modes.unwrap_or(n);
+            let free = asm.reduction.n_f();
+            if n > free {
+                say!("note: subcase {sc}: {n} modes asked for, but the model has {free} free degrees of freedom: {free} modes");
+            }
             let sol = match modes(&asm, n.min(asm.reduction.n_f())) {
                 Ok(s) => s,
                 Err(e) => return fail(e),

@@ -42,12 +42,12 @@ pub struct TrimArgs {
     /// The lifting surfaces, their steady coefficients, the controls and the body axes.
     #[arg(long)]
     pub aero: PathBuf,
-    #[arg(long)]
+    #[arg(long, value_parser = super::options::positive, allow_hyphen_values = true)]
     pub speed: f64,
-    #[arg(long)]
+    #[arg(long, value_parser = super::options::positive, allow_hyphen_values = true)]
     pub density: f64,
     /// Gravity's acceleration (9.81 in m/s^2, 9810 in mm/s^2), along the earth's vertical.
-    #[arg(long)]
+    #[arg(long, value_parser = super::options::non_negative, allow_hyphen_values = true)]
     pub gravity: f64,
     /// A control deflected by the trim (repeat to link several to one deflection).
     #[arg(long = "control")]
@@ -63,13 +63,13 @@ pub struct TrimArgs {
     #[arg(long)]
     pub thrust_node: Option<u32>,
     /// Fix the body angle of attack (degrees) instead of trimming lift.
-    #[arg(long)]
+    #[arg(long, value_parser = super::options::finite, allow_hyphen_values = true)]
     pub alpha: Option<f64>,
     /// Fix the control deflection (degrees) instead of trimming the pitching moment.
-    #[arg(long)]
+    #[arg(long, value_parser = super::options::finite, allow_hyphen_values = true)]
     pub delta: Option<f64>,
     /// Fix the thrust instead of trimming the forward force.
-    #[arg(long)]
+    #[arg(long, value_parser = super::options::finite, allow_hyphen_values = true)]
     pub thrust: Option<f64>,
     /// The flight path's climb angle in degrees (0: level flight, negative: descending), or
     /// `free` to solve it against the forward balance with the thrust fixed (`--thrust 0`,
@@ -79,7 +79,7 @@ pub struct TrimArgs {
     /// Geometrically nonlinear structure.
     #[arg(long)]
     pub nonlinear: bool,
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = 1.0, value_parser = super::options::positive, allow_hyphen_values = true)]
     pub wtmass: f64,
     #[arg(long)]
     pub json: Option<PathBuf>,
@@ -151,6 +151,9 @@ pub fn table(t: &Trimmed, units: &str) -> String {
 }
 
 pub fn run(a: TrimArgs) -> Result<ExitCode, String> {
+    super::options::once_each("--control", &a.controls)?;
+    super::options::once_each("--roll-control", &a.roll_controls)?;
+    super::options::once_each("--yaw-control", &a.yaw_controls)?;
     let fail = |e: String| {
         say!("error: {e}");
         Ok(ExitCode::from(1))

@@ -31,7 +31,7 @@ pub struct ValidateArgs {
     /// The recipe (TOML).
     pub recipe: PathBuf,
     /// Use this node count instead of the recipe's.
-    #[arg(long)]
+    #[arg(long, value_parser = super::options::node_count)]
     pub nodes: Option<usize>,
     /// Output folder (default: reduced/ beside the recipe).
     #[arg(long)]
@@ -40,7 +40,7 @@ pub struct ValidateArgs {
     #[arg(long)]
     pub json: Option<PathBuf>,
     /// How many built-up modes to pair with beam modes (Table 2.3).
-    #[arg(long, default_value_t = 4)]
+    #[arg(long, default_value_t = 4, value_parser = super::options::at_least_one)]
     pub modes: usize,
     /// The MAC below which a pair of modes is "no match" rather than a frequency error.
     #[arg(long, default_value_t = fem2beam::validate::pairing::MATCH_MAC, value_parser = match_mac)]

@@ -28,10 +28,10 @@ pub struct VlmArgs {
     /// The AVL geometry file.
     pub file: PathBuf,
     /// Angles of attack in degrees (repeat for several; default 0).
-    #[arg(long = "alpha", allow_hyphen_values = true)]
+    #[arg(long = "alpha", allow_hyphen_values = true, value_parser = super::options::finite)]
     pub alphas: Vec<f64>,
     /// Sideslip in degrees.
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true, value_parser = super::options::finite)]
     pub beta: f64,
     /// Write every number as JSON.
     #[arg(long)]

@@ -87,6 +87,21 @@ pub fn load_vector(
                 })?
                 .axes_at(&pos);
             let v = axes * Vector3::from(f.n) * (f.scale * scale);
+            if !v.iter().all(|x| x.is_finite()) {
+                return Err(FemError::card(
+                    f.card_name_static(),
+                    f.sid,
+                    format!(
+                        "on grid {}: F x N = {:e} x ({:e}, {:e}, {:e}){} overflows: the load is not finite",
+                        f.grid,
+                        f.scale,
+                        f.n[0],
+                        f.n[1],
+                        f.n[2],
+                        if scale == 1.0 { String::new() } else { format!(" scaled by LOAD {scale:e}") }
+                    ),
+                ));
+            }
             add(&mut p, frames, g, v, f.moment);
         }
         // SLOAD: on a scalar point, or on component 1 of a grid (QRG SLOAD).
@@ -169,6 +184,13 @@ pub fn load_vector(
                 p[i] += v * acc[j];
             }
         }
+    }
+    // (A PLOAD4's or GRAV's product can overflow as well: none is solved for.)
+    if let Some(k) = p.iter().position(|v| !v.is_finite()) {
+        return Err(FemError::Model(format!(
+            "load set {sid}: the load on {} is not finite (a pressure or an acceleration overflows)",
+            super::solve::dof_name(deck, k)
+        )));
     }
     Ok(p)
 }

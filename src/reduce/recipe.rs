@@ -33,6 +33,12 @@ use super::reading::NodeGrids;
 use super::tip::TipChoice;
 use super::{Layout, ReferenceAxis};
 
+/// The most reference nodes a member may have (a node count, or a list of stations).
+pub const MAX_NODES: usize = 5000;
+
+/// The most inflow states per strip a `[flutter]` may ask for.
+pub const MAX_INFLOW: usize = 64;
+
 fn default_subcase() -> u32 {
     1
 }
@@ -293,6 +299,54 @@ fn six() -> usize {
 }
 
 impl MemberRecipe {
+    /// The first of the member's numbers that is not finite (an axis end left unset is NaN
+    /// and checked where it is needed), or a tip load of zero, named as the recipe names it.
+    fn non_finite(&self) -> Option<String> {
+        let bad = |v: f64| v.is_infinite() || v.is_nan();
+        let ends = [("start", &self.start), ("end", &self.end)];
+        for (key, p) in ends {
+            if p.iter().any(|v| v.is_infinite())
+                || (p.iter().any(|v| v.is_nan()) && !p.iter().all(|v| v.is_nan()))
+            {
+                return Some(format!("`{key}` {p:?} must be three finite numbers"));
+            }
+        }
+        let lists: [(&str, Vec<f64>); 4] = [
+            (
+                "stations",
+                self.stations.iter().flatten().copied().collect(),
+            ),
+            ("band", self.band.map_or(Vec::new(), |b| b.to_vec())),
+            ("up", self.up.map_or(Vec::new(), |u| u.to_vec())),
+            (
+                "points",
+                self.points.iter().flatten().flatten().copied().collect(),
+            ),
+        ];
+        for (key, v) in lists {
+            if v.iter().any(|&x| bad(x)) {
+                return Some(format!("`{key}` holds a number that is not finite"));
+            }
+        }
+        let scalars = [
+            ("chord_fraction", self.chord_fraction),
+            ("tip_force", self.tip_force),
+            ("tip_moment", self.tip_moment),
+        ];
+        for (key, v) in scalars {
+            match v {
+                Some(x) if bad(x) => return Some(format!("`{key}` = {x} is not finite")),
+                Some(x) if x == 0.0 && key != "chord_fraction" => {
+                    return Some(format!(
+                        "`{key}` = 0 loads nothing: the stiffness cases need a load (any size: the solve is linear)"
+                    ))
+                }
+                _ => {}
+            }
+        }
+        None
+    }
+
     /// The member's axis from `start` to `end` with nodes where `layout` puts them, in the
     /// member's own frame (its `up`).
     pub fn axis(&self, layout: &Layout) -> Result<ReferenceAxis, String> {
@@ -388,8 +442,34 @@ impl Recipe {
             }
         }
         r.members = members;
+        if let Some(f) = &r.flutter {
+            let named = |e: String| format!("{}: [flutter]: {e}", path.display());
+            if !(f.density.is_finite() && f.density > 0.0) {
+                return Err(named(format!(
+                    "density {} must be a number above zero",
+                    f.density
+                )));
+            }
+            if f.track == 0 {
+                return Err(named("track = 0 follows no mode: give 1 or more".into()));
+            }
+            if f.inflow > MAX_INFLOW {
+                return Err(named(format!(
+                    "inflow = {}: inflow states per strip are 0 (quasi-steady) to {MAX_INFLOW}",
+                    f.inflow
+                )));
+            }
+        }
         for m in &r.members {
             let named = |e: &str| format!("{}: member {}: {e}", path.display(), m.name);
+            if let Some(e) = m.non_finite() {
+                return Err(named(&e));
+            }
+            if m.nodes.counts().iter().any(|&n| n > MAX_NODES)
+                || m.stations.iter().any(|s| s.len() > MAX_NODES)
+            {
+                return Err(named(&format!("a member has at most {MAX_NODES} nodes")));
+            }
             let given = |p: &[f64; 3]| p.iter().all(|v| !v.is_nan());
             if m.tip_grid.is_some() && m.tip != TipChoice::Auto {
                 return Err(named(

@@ -1,0 +1,265 @@
+//! Issue 17, classes 6-8: numbers that are not finite, sizes that would abort, and options
+//! that make no sense are refused where they are read, each named, before any work. The
+//! inputs are the issue's own.
+
+mod common;
+
+use std::process::Command;
+
+/// Runs fem2beam: the exit code and stdout and stderr together.
+fn fem2beam(args: &[&str]) -> (Option<i32>, String) {
+    let o = Command::new(env!("CARGO_BIN_EXE_fem2beam"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        o.status.code(),
+        format!(
+            "{}{}",
+            String::from_utf8_lossy(&o.stdout),
+            String::from_utf8_lossy(&o.stderr)
+        ),
+    )
+}
+
+/// Asserts a refusal (exit 1, or clap's 2 for an option) whose message holds `says`.
+fn refused(args: &[&str], says: &str) {
+    let (code, text) = fem2beam(args);
+    assert!(
+        matches!(code, Some(1) | Some(2)),
+        "{args:?}: {code:?} {text}"
+    );
+    assert!(text.contains(says), "{args:?}: {text}");
+    assert!(!text.contains("panicked"), "{text}");
+}
+
+#[test]
+fn numbers_that_are_not_finite_are_refused_where_they_are_read() {
+    // (The files need not exist: the options are read first.)
+    let base = ["trim", "m.json", "--aero", "a.toml", "--speed", "30"];
+    let with = |extra: &[&'static str]| -> Vec<&'static str> {
+        base.iter().chain(extra).copied().collect()
+    };
+    refused(
+        &with(&["--density", "nan", "--gravity", "9.81"]),
+        "the number must be finite",
+    );
+    refused(
+        &with(&["--density", "1.2", "--gravity", "9.81", "--delta", "nan"]),
+        "the number must be finite",
+    );
+    refused(
+        &with(&["--density", "-1.2", "--gravity", "9.81"]),
+        "the number must be above zero",
+    );
+    refused(
+        &with(&["--density", "1.2", "--gravity", "inf"]),
+        "the number must be finite",
+    );
+    // A negative angle is still an angle.
+    let (_, text) = fem2beam(&with(&[
+        "--density",
+        "1.2",
+        "--gravity",
+        "9.81",
+        "--alpha",
+        "-2",
+    ]));
+    assert!(!text.contains("invalid value"), "{text}");
+    refused(
+        &["beam", "m.json", "--load", "11:0,0,nan,0,0,0"],
+        "--load 11:0,0,nan,0,0,0: component 3 is not finite",
+    );
+    refused(
+        &["vlm", "w.avl", "--alpha", "nan"],
+        "the number must be finite",
+    );
+}
+
+#[test]
+fn sizes_that_would_abort_are_refused_with_their_limit() {
+    refused(
+        &["reduce", "r.toml", "--nodes", "18446744073709551615"],
+        "a member's node count is 3 to 5000",
+    );
+    refused(
+        &[
+            "flutter",
+            "m.json",
+            "--aero",
+            "a.toml",
+            "--speeds",
+            "1:2:3",
+            "--density",
+            "1",
+            "--inflow",
+            "1000",
+        ],
+        "inflow states per strip are 0 (quasi-steady) to 64",
+    );
+    // --modes beyond the free degrees of freedom: capped, with a note (plate_wing: 55 mesh
+    // grids and a tip grid, 5 of them clamped).
+    let deck = common::sample("plate_wing/plate_wing.bdf");
+    let (code, text) = fem2beam(&["solve", deck.to_str().unwrap(), "--modes", "100000"]);
+    assert_eq!(code, Some(0), "{text}");
+    assert!(
+        text.contains("100000 modes asked for, but the model has"),
+        "{text}"
+    );
+}
+
+#[test]
+fn options_without_sense_are_refused() {
+    refused(
+        &[
+            "flutter",
+            "m.json",
+            "--aero",
+            "a.toml",
+            "--speeds",
+            "1:2:3",
+            "--density",
+            "1",
+            "--track",
+            "0",
+        ],
+        "give 1 or more",
+    );
+    // --gravity only matters about a trim.
+    refused(
+        &[
+            "flutter",
+            "m.json",
+            "--aero",
+            "a.toml",
+            "--speeds",
+            "1:2:3",
+            "--density",
+            "1",
+            "--gravity",
+            "9.81",
+        ],
+        "--about-trim",
+    );
+    refused(
+        &[
+            "trim",
+            "m.json",
+            "--aero",
+            "a.toml",
+            "--speed",
+            "30",
+            "--density",
+            "1.2",
+            "--gravity",
+            "9.81",
+            "--control",
+            "elevator",
+            "--control",
+            "elevator",
+        ],
+        "--control elevator is given twice",
+    );
+}
+
+#[test]
+fn recipe_numbers_and_sizes_are_checked_before_any_work() {
+    let dir = tempfile::tempdir().unwrap();
+    let deck = common::sample("box_beam/box_beam.bdf");
+    let case = |name: &str, member: &str, more: &str| -> String {
+        let p = dir.path().join(format!("{name}.toml"));
+        std::fs::write(
+            &p,
+            format!("deck = {deck:?}\nunits = \"N, mm, t, s\"\n{more}[[member]]\nname = \"beam\"\nstart = [0.0, 0.0, 0.0]\nend = [2000.0, 0.0, 0.0]\n{member}\n"),
+        )
+        .unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    let out = dir.path().join("out");
+    let o = out.to_str().unwrap();
+    refused(
+        &["reduce", &case("big", "nodes = [10000000]", ""), "--out", o],
+        "member beam: a member has at most 5000 nodes",
+    );
+    refused(
+        &[
+            "reduce",
+            &case("nan", "nodes = [11]\ntip_force = nan", ""),
+            "--out",
+            o,
+        ],
+        "member beam: `tip_force` = NaN is not finite",
+    );
+    refused(
+        &[
+            "reduce",
+            &case("zero", "nodes = [11]\ntip_force = 0.0", ""),
+            "--out",
+            o,
+        ],
+        "`tip_force` = 0 loads nothing",
+    );
+    refused(
+        &[
+            "reduce",
+            &case("band", "nodes = [11]\nband = [-inf, 10.0]", ""),
+            "--out",
+            o,
+        ],
+        "`band` holds a number that is not finite",
+    );
+    refused(
+        &[
+            "run",
+            &case(
+                "track",
+                "nodes = [11]",
+                "[flutter]\naero = \"a.toml\"\nspeeds = \"1:2:3\"\ndensity = 1.0\ntrack = 0\n",
+            ),
+            "--out",
+            o,
+        ],
+        "[flutter]: track = 0 follows no mode",
+    );
+    // A [flutter] whose aero file is missing stops before the reduction writes a file.
+    refused(
+        &[
+            "run",
+            &case(
+                "aero",
+                "nodes = [11]",
+                "[flutter]\naero = \"missing.toml\"\nspeeds = \"1:2:3\"\ndensity = 1.0\n",
+            ),
+            "--out",
+            o,
+        ],
+        "[flutter]: ",
+    );
+    // None of them wrote anything.
+    assert!(!out.exists());
+}
+
+/// A FORCE of 1.+300 times a direction of 1.+300 overflows: refused by card, SID and grid
+/// (before: "peak translation 0" with exit 0).
+#[test]
+fn an_overflowing_load_is_refused_by_name() {
+    let dir = tempfile::tempdir().unwrap();
+    let src = common::sample("plate_wing/plate_wing.bdf");
+    for f in std::fs::read_dir(src.parent().unwrap()).unwrap() {
+        let f = f.unwrap().path();
+        if f.extension().is_some_and(|e| e == "inc") {
+            std::fs::copy(&f, dir.path().join(f.file_name().unwrap())).unwrap();
+        }
+    }
+    let text = std::fs::read_to_string(&src).unwrap().replace(
+        "FORCE   10      900     0       1.      0.      0.      1.",
+        "FORCE   10      900     0       1.+300  0.      0.      1.+300",
+    );
+    assert!(text.contains("1.+300  0."));
+    let deck = dir.path().join("big.bdf");
+    std::fs::write(&deck, text).unwrap();
+    refused(
+        &["solve", deck.to_str().unwrap()],
+        "FORCE 10: on grid 900: F x N = 1e300 x (0e0, 0e0, 1e300) overflows: the load is not finite",
+    );
+}
