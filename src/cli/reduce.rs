@@ -361,7 +361,8 @@ pub fn reduce_into(
         write_atomic(&path, svg.as_bytes())
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
-    say!("wrote {}", out.display());
+    // (`run` writes into a stage and names the folder it becomes.)
+    say!("wrote {}", a.out.as_deref().unwrap_or(out).display());
     if let Some(path) = &a.json {
         let text = serde_json::to_string_pretty(
             &json!({ "schema": "fem2beam-reduce/1", "units": recipe.units, "reductions": summary }),

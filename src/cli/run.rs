@@ -19,6 +19,7 @@ use super::validate::{validate_into, SetValidation, ValidateArgs};
 use fem2beam::fem::mass_properties::grid_point_weight;
 use fem2beam::reduce::prepare::Prepared;
 use fem2beam::report::atomic::write_atomic;
+use fem2beam::report::folder::Staged;
 
 #[derive(Args, Debug)]
 pub struct RunArgs {
@@ -55,13 +56,41 @@ pub fn run(a: RunArgs) -> Result<ExitCode, String> {
         .out
         .clone()
         .unwrap_or_else(|| super::default_out(&a.recipe));
-    super::finish(job(&prep, &a, &out, &mut clock, start))
+    // Written into a stage beside the folder and swapped in at the end, so that the folder
+    // holds one run's files, old or new (issue 17, class 5).
+    let staged =
+        Staged::begin(&out).map_err(|e| format!("cannot write into {}: {e}", out.display()))?;
+    let outcome = job(&prep, &a, staged.path(), &out, &mut clock, start);
+    if let Err(super::Stop::Output(e)) = &outcome {
+        // (The stage goes with `staged`; the folder stays as it was.)
+        return Err(e.clone());
+    }
+    let manifest = serde_json::json!({
+        "schema": "fem2beam-run/1",
+        "recipe": a.recipe.display().to_string(),
+        "deck": prep.recipe.deck.display().to_string(),
+        "fem2beam_version": env!("CARGO_PKG_VERSION"),
+        "seconds": start.elapsed().as_secs_f64(),
+        "outcome": match &outcome {
+            Ok(()) => "complete".to_string(),
+            Err(super::Stop::Input(e)) => format!("stopped: {e}"),
+            Err(super::Stop::Output(_)) => unreachable!("returned above"),
+        },
+    });
+    staged.commit(manifest).map_err(|e| {
+        format!(
+            "cannot put the run's folder in place at {}: {e}",
+            out.display()
+        )
+    })?;
+    super::finish(outcome)
 }
 
 fn job(
     prep: &Prepared,
     a: &RunArgs,
     out: &Path,
+    shown: &Path,
     clock: &mut Vec<(&'static str, f64)>,
     start: Instant,
 ) -> Result<(), super::Stop> {
@@ -84,7 +113,7 @@ fn job(
     let reduce = ReduceArgs {
         recipe: a.recipe.clone(),
         nodes: None,
-        out: Some(out.to_path_buf()),
+        out: Some(shown.to_path_buf()),
         json: Some(out.join("reduction.json")),
     };
     let (models, mut failed) = reduce_into(prep, &reduce, out, &mut tips)?;
@@ -96,7 +125,7 @@ fn job(
     let validate = ValidateArgs {
         recipe: a.recipe.clone(),
         nodes: None,
-        out: Some(out.to_path_buf()),
+        out: Some(shown.to_path_buf()),
         json: Some(out.join("validation.json")),
         modes: a.modes,
         match_mac: a.match_mac,
@@ -130,7 +159,10 @@ fn job(
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
     say_inline!("{}", summary(&sets));
-    say!("wrote {} ({total:.2} s)", out.join("report.html").display());
+    say!(
+        "wrote {} ({total:.2} s)",
+        shown.join("report.html").display()
+    );
     super::sets_outcome(&failed)?;
     super::validate::requirements_outcome(&sets)
 }
