@@ -358,3 +358,48 @@ fn empty_truncated_and_toml_decks_are_named() {
     let strict = read_deck(&cut, &ReadOptions { strict: true });
     assert!(!strict.is_usable());
 }
+
+/// Issue 17, class 6: an INCLUDE chain 3000 deep (a stack overflow before), an INCLUDE of
+/// /dev/zero (4.2 GB read before the NUL check) and of a FIFO (a read that never ends) are
+/// each refused by name.
+#[test]
+fn runaway_includes_and_files_that_are_not_files_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    for k in 0..3000 {
+        std::fs::write(
+            dir.path().join(format!("inc{k}.bdf")),
+            format!("INCLUDE 'inc{}.bdf'\n", k + 1),
+        )
+        .unwrap();
+    }
+    std::fs::write(dir.path().join("inc3000.bdf"), "GRID,1,,0.,0.,0.\n").unwrap();
+    let r = read(&dir.path().join("inc0.bdf"));
+    let e: Vec<String> = r.diagnostics.errors().map(|d| d.render(&r.files)).collect();
+    assert!(
+        e.iter()
+            .any(|m| m.contains("INCLUDE nested 65 deep") && m.contains("flatten the chain")),
+        "{e:?}"
+    );
+    let zero = dir.path().join("zero.bdf");
+    std::fs::write(&zero, "INCLUDE '/dev/zero'\nENDDATA\n").unwrap();
+    let r = read(&zero);
+    let e: Vec<String> = r.diagnostics.errors().map(|d| d.render(&r.files)).collect();
+    assert!(
+        e.iter()
+            .any(|m| m.contains("'/dev/zero' is not a regular file")),
+        "{e:?}"
+    );
+    let fifo = dir.path().join("pipe.bdf");
+    let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+    if made.is_ok_and(|s| s.success()) {
+        let main = dir.path().join("fifo.bdf");
+        std::fs::write(&main, "INCLUDE 'pipe.bdf'\nENDDATA\n").unwrap();
+        let r = read(&main);
+        let e: Vec<String> = r.diagnostics.errors().map(|d| d.render(&r.files)).collect();
+        assert!(
+            e.iter()
+                .any(|m| m.contains("pipe.bdf' is not a regular file")),
+            "{e:?}"
+        );
+    }
+}

@@ -32,6 +32,9 @@ impl Reading {
     }
 }
 
+/// How deep INCLUDEs may nest (each level is a frame of the reader's recursion).
+const MAX_INCLUDE_DEPTH: usize = 64;
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Section {
     Executive,
@@ -213,6 +216,38 @@ impl Reader {
                 format!("INCLUDE cycle: {}", names.join(" -> ")),
             );
             return;
+        }
+        if self.chain.len() >= MAX_INCLUDE_DEPTH {
+            self.error(
+                from,
+                "INCLUDE",
+                format!(
+                    "INCLUDE nested {} deep at '{}': more than {MAX_INCLUDE_DEPTH} files deep is taken for a runaway chain (a deck includes a file that includes ...); flatten the chain",
+                    self.chain.len() + 1,
+                    shown.display()
+                ),
+            );
+            return;
+        }
+        // Only a regular file is a deck: a FIFO would block the read forever and a device
+        // (/dev/zero) would fill memory before any check.
+        match std::fs::metadata(path) {
+            Ok(m) if !m.is_file() => {
+                let what = if m.is_dir() {
+                    "a folder"
+                } else {
+                    "not a regular file (a FIFO, a socket or a device)"
+                };
+                let mut msg = format!("'{}' is {what}: a deck is a file", shown.display());
+                if !self.chain.is_empty() {
+                    let names: Vec<String> =
+                        self.chain.iter().map(|p| p.display().to_string()).collect();
+                    msg.push_str(&format!(" (included by {})", names.join(" -> ")));
+                }
+                self.error(from, "INCLUDE", msg);
+                return;
+            }
+            _ => {}
         }
         let bytes = match std::fs::read(path) {
             Ok(b) => b,
