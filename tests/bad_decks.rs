@@ -403,3 +403,33 @@ fn runaway_includes_and_files_that_are_not_files_are_refused() {
         );
     }
 }
+
+/// Issue 17, class 4: `check` finds what `solve` would refuse. A CQUAD4 with a grid twice
+/// (solved as a triangle before), shells of no area, a PSHELL of T = 0, a negative density
+/// and a negative CONM2 mass are each an error naming the card.
+#[test]
+fn what_solve_refuses_check_finds() {
+    let dir = tempfile::tempdir().unwrap();
+    let deck = dir.path().join("bad.bdf");
+    std::fs::write(
+        &deck,
+        "BEGIN BULK\nGRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nGRID,3,,1.,1.,0.\nGRID,4,,2.,0.,0.\nGRID,5,,1.,0.,0.\n\
+         CQUAD4,10,1,1,2,3,2\nCTRIA3,11,1,1,2,4\nCQUAD4,12,1,1,2,5,3\nCTRIA3,13,2,1,2,3\n\
+         PSHELL,1,1,1.0,1\nPSHELL,2,2,0.0,2\nMAT1,1,7.0+4,,0.3,2.7-9\nMAT1,2,7.0+4,,0.3,-2.7-9\n\
+         CONM2,20,3,,-1.0\nENDDATA\n",
+    )
+    .unwrap();
+    let r = read(&deck);
+    let e: Vec<String> = r.diagnostics.errors().map(|d| d.render(&r.files)).collect();
+    for needle in [
+        "CQUAD4 10: grid 2 stands twice among its grids (G4): a CQUAD4 needs 4 distinct grids (a triangle is a CTRIA3)",
+        "CTRIA3 11: its grids enclose no area",
+        "CQUAD4 12: its grids 2 and 5 coincide",
+        "PSHELL 2: T = 0",
+        "MAT1 2: RHO -2.7e-9 is negative",
+        "CONM2 20: M -1e0 is negative",
+    ] {
+        assert!(e.iter().any(|m| m.contains(needle)), "{needle}: {e:#?}");
+    }
+    assert_eq!(e.len(), 6, "{e:#?}");
+}

@@ -198,6 +198,7 @@ pub fn cross_reference(deck: &mut Deck, options: &ReadOptions, diags: &mut Vec<D
     check_plausibility(deck, diags);
     check_sets(deck, diags);
     resolve_frames(deck, diags);
+    check_elements(deck, diags);
     if options.strict {
         let mut first: BTreeMap<&str, (Location, usize)> = BTreeMap::new();
         for (c, loc) in deck.unsupported.iter() {
@@ -797,6 +798,127 @@ fn check_plausibility(d: &Deck, diags: &mut Vec<Diagnostic>) {
                     .with_id(m.mid),
                 );
             }
+        }
+    }
+}
+
+/// What `solve` would refuse, found by `check` too (issue 17, class 4): shells with a grid
+/// repeated or of no area, a PSHELL of zero thickness, a negative density or CONM2 mass.
+fn check_elements(d: &Deck, diags: &mut Vec<Diagnostic>) {
+    let x = &d.frames.grid_basic;
+    let at = |id: u32| d.grid_index(id).and_then(|g| x.get(g)).copied();
+    let mut shell = |card: &'static str, eid: u32, nodes: &[u32], loc: Location| {
+        if let Some((k, g)) = nodes
+            .iter()
+            .enumerate()
+            .find(|(k, g)| nodes[..*k].contains(g))
+        {
+            diags.push(
+                Diagnostic::error(
+                    Some(loc),
+                    card,
+                    format!(
+                        "grid {g} stands twice among its grids (G{}): a {card} needs {} distinct grids{}",
+                        k + 1,
+                        nodes.len(),
+                        if nodes.len() == 4 { " (a triangle is a CTRIA3)" } else { "" }
+                    ),
+                )
+                .with_id(eid),
+            );
+            return;
+        }
+        let p: Option<Vec<_>> = nodes.iter().map(|&n| at(n)).collect();
+        let Some(p) = p else { return };
+        let n = p.len();
+        let area = if n == 4 {
+            (p[2] - p[0]).cross(&(p[3] - p[1])).norm() / 2.0
+        } else {
+            (p[1] - p[0]).cross(&(p[2] - p[0])).norm() / 2.0
+        };
+        let edges: Vec<f64> = (0..n).map(|k| (p[(k + 1) % n] - p[k]).norm()).collect();
+        let edge = edges.iter().copied().fold(0.0, f64::max);
+        if let Some(k) = edges.iter().position(|&s| !(s > 1e-9 * edge)) {
+            diags.push(
+                Diagnostic::error(
+                    Some(loc),
+                    card,
+                    format!(
+                        "its grids {} and {} coincide: a side of no length",
+                        nodes[k],
+                        nodes[(k + 1) % n]
+                    ),
+                )
+                .with_id(eid),
+            );
+            return;
+        }
+        if !(area > 1e-10 * edge * edge) {
+            diags.push(
+                Diagnostic::error(
+                    Some(loc),
+                    card,
+                    format!("its grids enclose no area (area {area:.3e}, longest side {edge:.3e}): coincident or collinear grids"),
+                )
+                .with_id(eid),
+            );
+        }
+    };
+    for (e, loc) in d.cquad4.iter() {
+        shell("CQUAD4", e.eid, &e.nodes, loc);
+    }
+    for (e, loc) in d.ctria3.iter() {
+        shell("CTRIA3", e.eid, &e.nodes, loc);
+    }
+    for (e, loc) in d.cshear.iter() {
+        shell("CSHEAR", e.eid, &e.nodes, loc);
+    }
+    for (p, loc) in d.pshell.iter() {
+        if p.t == Some(0.0) && p.mid1.is_some() {
+            diags.push(
+                Diagnostic::error(
+                    Some(loc),
+                    "PSHELL",
+                    "T = 0: a shell with a membrane material needs a thickness above zero",
+                )
+                .with_id(p.pid),
+            );
+        }
+    }
+    for (m, loc) in d.mat1.iter() {
+        if m.rho < 0.0 {
+            diags.push(
+                Diagnostic::error(
+                    Some(loc),
+                    "MAT1",
+                    format!("RHO {:e} is negative: a density is zero or more", m.rho),
+                )
+                .with_id(m.mid),
+            );
+        }
+    }
+    for (m, loc) in d.mat8.iter() {
+        if m.rho < 0.0 {
+            diags.push(
+                Diagnostic::error(
+                    Some(loc),
+                    "MAT8",
+                    format!("RHO {:e} is negative: a density is zero or more", m.rho),
+                )
+                .with_id(m.mid),
+            );
+        }
+    }
+    for (m, loc) in d.conm2.iter() {
+        if m.mass < 0.0 {
+            diags.push(
+                Diagnostic::error(
+                    Some(loc),
+                    "CONM2",
+                    format!("M {:e} is negative: a mass is zero or more", m.mass),
+                )
+                .with_id(m.eid),
+            );
         }
     }
 }
