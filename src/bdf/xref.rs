@@ -838,7 +838,7 @@ fn check_elements(d: &Deck, diags: &mut Vec<Diagnostic>) {
         };
         let edges: Vec<f64> = (0..n).map(|k| (p[(k + 1) % n] - p[k]).norm()).collect();
         let edge = edges.iter().copied().fold(0.0, f64::max);
-        if let Some(k) = edges.iter().position(|&s| !(s > 1e-9 * edge)) {
+        if let Some(k) = edges.iter().position(|&s| s.is_nan() || s <= 1e-9 * edge) {
             diags.push(
                 Diagnostic::error(
                     Some(loc),
@@ -853,7 +853,7 @@ fn check_elements(d: &Deck, diags: &mut Vec<Diagnostic>) {
             );
             return;
         }
-        if !(area > 1e-10 * edge * edge) {
+        if area.is_nan() || area <= 1e-10 * edge * edge {
             diags.push(
                 Diagnostic::error(
                     Some(loc),
