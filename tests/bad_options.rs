@@ -4,27 +4,9 @@
 
 mod common;
 
-use std::process::Command;
-
-/// Runs fem2beam: the exit code and stdout and stderr together.
-fn fem2beam(args: &[&str]) -> (Option<i32>, String) {
-    let o = Command::new(env!("CARGO_BIN_EXE_fem2beam"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        o.status.code(),
-        format!(
-            "{}{}",
-            String::from_utf8_lossy(&o.stdout),
-            String::from_utf8_lossy(&o.stderr)
-        ),
-    )
-}
-
 /// Asserts a refusal (exit 1, or clap's 2 for an option) whose message holds `says`.
 fn refused(args: &[&str], says: &str) {
-    let (code, text) = fem2beam(args);
+    let (code, text) = common::fem2beam_says(args);
     assert!(
         matches!(code, Some(1) | Some(2)),
         "{args:?}: {code:?} {text}"
@@ -57,7 +39,7 @@ fn numbers_that_are_not_finite_are_refused_where_they_are_read() {
         "the number must be finite",
     );
     // A negative angle is still an angle.
-    let (_, text) = fem2beam(&with(&[
+    let (_, text) = common::fem2beam_says(&with(&[
         "--density",
         "1.2",
         "--gravity",
@@ -100,7 +82,8 @@ fn sizes_that_would_abort_are_refused_with_their_limit() {
     // --modes beyond the free degrees of freedom: capped, with a note (plate_wing: 55 mesh
     // grids and a tip grid, 5 of them clamped).
     let deck = common::sample("plate_wing/plate_wing.bdf");
-    let (code, text) = fem2beam(&["solve", deck.to_str().unwrap(), "--modes", "100000"]);
+    let (code, text) =
+        common::fem2beam_says(&["solve", deck.to_str().unwrap(), "--modes", "100000"]);
     assert_eq!(code, Some(0), "{text}");
     assert!(
         text.contains("100000 modes asked for, but the model has"),

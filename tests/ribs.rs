@@ -6,22 +6,6 @@
 mod common;
 
 use std::path::Path;
-use std::process::Command;
-
-fn fem2beam(args: &[&str]) -> (Option<i32>, String) {
-    let o = Command::new(env!("CARGO_BIN_EXE_fem2beam"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        o.status.code(),
-        format!(
-            "{}{}",
-            String::from_utf8_lossy(&o.stdout),
-            String::from_utf8_lossy(&o.stderr)
-        ),
-    )
-}
 
 fn write(dir: &Path, name: &str, text: &str) -> String {
     let p = dir.join(name);
@@ -57,7 +41,7 @@ fn plate_spar_nodes_at_its_ribs_are_the_rib_stations_recipe() {
         &format!("deck = {deck:?}\nunits = \"N, mm, t, s\"\n[[member]]\nname = \"wing\"\nstart = [44.0, 0.0, 0.0]\nend = [44.0, 550.0, 0.0]\nnodes = \"ribs\"\n"),
     );
     let out = dir.path().join("ribs");
-    let (code, text) = fem2beam(&["reduce", &rp, "--out", out.to_str().unwrap()]);
+    let (code, text) = common::fem2beam_says(&["reduce", &rp, "--out", out.to_str().unwrap()]);
     assert_eq!(code, Some(0), "{text}");
     // Twelve ribs, the root's and the tip's among them.
     assert!(
@@ -68,7 +52,7 @@ fn plate_spar_nodes_at_its_ribs_are_the_rib_stations_recipe() {
     close(&node_stations(&out.join("beam_12.json")), &want, 1e-9);
     // The same beam as the recipe that lists the rib stations by hand.
     let by_hand = dir.path().join("straight");
-    let (code, text) = fem2beam(&[
+    let (code, text) = common::fem2beam_says(&[
         "reduce",
         common::sample("plate_spar_wing/straight.toml")
             .to_str()
@@ -78,31 +62,11 @@ fn plate_spar_nodes_at_its_ribs_are_the_rib_stations_recipe() {
     ]);
     assert_eq!(code, Some(0), "{text}");
     // (The rib stations are means over the ribs' shells: equal to round-off.)
-    let table = |p: &Path| -> Vec<Vec<f64>> {
-        std::fs::read_to_string(p)
-            .unwrap()
-            .lines()
-            .skip(1)
-            .map(|l| l.split(',').skip(1).map(|v| v.parse().unwrap()).collect())
-            .collect()
-    };
-    let (a, b) = (
-        table(&out.join("stations_12.csv")),
-        table(&by_hand.join("stations_12.csv")),
+    common::same_tables(
+        &common::station_table(&out.join("stations_12.csv")),
+        &common::station_table(&by_hand.join("stations_12.csv")),
+        1e-9,
     );
-    assert_eq!(a.len(), b.len());
-    for c in 0..a[0].len() {
-        let scale = a
-            .iter()
-            .map(|r: &Vec<f64>| r[c].abs())
-            .fold(1e-300, f64::max);
-        for (ra, rb) in a.iter().zip(&b) {
-            assert!(
-                (ra[c] - rb[c]).abs() <= 1e-9 * scale,
-                "column {c}: {ra:?} against {rb:?}"
-            );
-        }
-    }
 }
 
 #[test]
@@ -115,7 +79,7 @@ fn box_beam_ribs_and_a_deck_without_ribs() {
         &format!("deck = {deck:?}\nunits = \"N, mm, t, s\"\n[[member]]\nname = \"beam\"\nstart = [0.0, 0.0, 0.0]\nend = [2000.0, 0.0, 0.0]\nnodes = \"ribs\"\n"),
     );
     let out = dir.path().join("ribs");
-    let (code, text) = fem2beam(&["reduce", &rp, "--out", out.to_str().unwrap()]);
+    let (code, text) = common::fem2beam_says(&["reduce", &rp, "--out", out.to_str().unwrap()]);
     assert_eq!(code, Some(0), "{text}");
     let want: Vec<f64> = (0..11).map(|k| 200.0 * k as f64).collect();
     close(&node_stations(&out.join("beam_11.json")), &want, 1e-9);
@@ -126,7 +90,7 @@ fn box_beam_ribs_and_a_deck_without_ribs() {
         "plate.toml",
         &format!("deck = {deck:?}\nunits = \"N, mm, t, s\"\n[[member]]\nname = \"w\"\nstart = [0.0, 0.0, 0.0]\nend = [1000.0, 0.0, 0.0]\nnodes = \"ribs\"\n"),
     );
-    let (code, text) = fem2beam(&[
+    let (code, text) = common::fem2beam_says(&[
         "reduce",
         &rp,
         "--out",
@@ -143,7 +107,7 @@ fn box_beam_ribs_and_a_deck_without_ribs() {
         "typo.toml",
         &format!("deck = {deck:?}\nunits = \"N, mm, t, s\"\n[[member]]\nname = \"w\"\nstart = [0.0, 0.0, 0.0]\nend = [1000.0, 0.0, 0.0]\nnodes = \"rib\"\n"),
     );
-    let (code, text) = fem2beam(&["reduce", &rp]);
+    let (code, text) = common::fem2beam_says(&["reduce", &rp]);
     assert_eq!(code, Some(1), "{text}");
     assert!(
         text.contains("a list of node counts, or \"ribs\""),

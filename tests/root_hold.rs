@@ -8,7 +8,6 @@
 mod common;
 
 use std::path::Path;
-use std::process::Command;
 
 /// box_beam.bdf without its SPC (case control and bulk), with `extra` before ENDDATA.
 fn free_box(extra: &str) -> String {
@@ -56,49 +55,7 @@ fn recipe(dir: &Path, deck: &str, root: &str) -> String {
 
 /// `fem2beam reduce`: its exit code, and its stdout and stderr together.
 fn reduce(recipe: &str, out: &Path) -> (Option<i32>, String) {
-    let o = Command::new(env!("CARGO_BIN_EXE_fem2beam"))
-        .args(["reduce", recipe, "--out", out.to_str().unwrap()])
-        .output()
-        .unwrap();
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    );
-    (o.status.code(), text)
-}
-
-/// The station table's numbers, row by row (member name dropped).
-fn table(path: &Path) -> Vec<Vec<f64>> {
-    std::fs::read_to_string(path)
-        .unwrap()
-        .lines()
-        .skip(1)
-        .map(|l| {
-            l.split(',')
-                .skip(1)
-                .map(|v| v.parse().unwrap_or(f64::NAN))
-                .collect()
-        })
-        .collect()
-}
-
-/// Every number of `a` within `tol` of `b`'s, relative to its column's largest magnitude.
-fn same_tables(a: &[Vec<f64>], b: &[Vec<f64>], tol: f64) {
-    assert_eq!(a.len(), b.len());
-    for c in 0..a[0].len() {
-        let scale = a.iter().map(|r| r[c].abs()).fold(0.0, f64::max);
-        for (ra, rb) in a.iter().zip(b) {
-            let (x, y) = (ra[c], rb[c]);
-            if x.is_nan() && y.is_nan() {
-                continue;
-            }
-            assert!(
-                (x - y).abs() <= tol * scale.max(f64::MIN_POSITIVE),
-                "column {c}: {x} against {y}"
-            );
-        }
-    }
+    common::fem2beam_says(&["reduce", recipe, "--out", out.to_str().unwrap()])
 }
 
 #[test]
@@ -124,13 +81,28 @@ fn a_free_box_is_refused_by_name_then_clamped_as_the_deck_clamps_it() {
         &sample,
     );
     assert_eq!(code, Some(0), "{stdout}");
-    same_tables(
-        &table(&out.join("stations_21.csv")),
-        &table(&sample.join("stations_21.csv")),
+    common::same_tables(
+        &common::station_table(&out.join("stations_21.csv")),
+        &common::station_table(&sample.join("stations_21.csv")),
         1e-9,
     );
     let json = common::read_json(out.join("beam_21.json"));
     assert_eq!(json["members"][0]["name"], "beam");
+    // An axis that starts 300 mm out clamps the section there and says what hangs inboard
+    // of it: 6 columns of 24 perimeter grids (x = 0 to 250, 50 mm apart: 40 elements
+    // along the span) and the 21 interior grids of the ribs at x = 0 and 200, 186 by hand.
+    let p = dir.path().join("mid.toml");
+    std::fs::write(
+        &p,
+        "deck = \"free.bdf\"\nunits = \"N, mm, t, s\"\n[[member]]\nname = \"beam\"\nstart = [300.0, 0.0, 0.0]\nend = [2000.0, 0.0, 0.0]\nnodes = [11]\nroot = \"clamp\"\n",
+    )
+    .unwrap();
+    let (code, stdout) = reduce(p.to_str().unwrap(), &dir.path().join("mid"));
+    assert_eq!(code, Some(0), "{stdout}");
+    assert!(
+        stdout.contains("24 grids of the root plane at station 0.000000, all six components; 186 of the member's grids stand inboard of the plane and hang from the clamp"),
+        "{stdout}"
+    );
 }
 
 #[test]
@@ -158,10 +130,10 @@ fn a_root_held_through_an_rbe3_is_the_same_whatever_its_um_and_a_beam_beyond_the
     assert_eq!(code, Some(0), "{stdout}");
     assert!(stdout.contains("as the card gives it"), "{stdout}");
     let (a, h) = (
-        table(&auto.join("stations_21.csv")),
-        table(&hand.join("stations_21.csv")),
+        common::station_table(&auto.join("stations_21.csv")),
+        common::station_table(&hand.join("stations_21.csv")),
     );
-    same_tables(&a, &h, 1e-7);
+    common::same_tables(&a, &h, 1e-7);
     // Away from the ends the section is the box's, however its root is held (St Venant):
     // thin-walled theory within 1.5% as for the clamped box. The RBE3 brings the torque in
     // as forces at the perimeter grids, not as the box's shear flow, and the distortion dies
@@ -196,7 +168,7 @@ fn a_root_held_through_an_rbe3_is_the_same_whatever_its_um_and_a_beam_beyond_the
     std::fs::write(dir.path().join("clamp.bdf"), free_box("")).unwrap();
     let (code, stdout) = reduce(&recipe(dir.path(), "clamp", "root = \"clamp\""), &out);
     assert_eq!(code, Some(0), "{stdout}");
-    let c = table(&out.join("stations_21.csv"));
+    let c = common::station_table(&out.join("stations_21.csv"));
     assert!(
         a[0][4] < c[0][4],
         "EI out {} against clamped {}",

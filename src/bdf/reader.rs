@@ -203,6 +203,15 @@ impl Reader {
         self.bulk.diags.push(Diagnostic::error(loc, card, msg));
     }
 
+    /// " (included by a -> b)" for a file read from an INCLUDE, else nothing.
+    fn included_by(&self) -> String {
+        if self.chain.is_empty() {
+            return String::new();
+        }
+        let names: Vec<String> = self.chain.iter().map(|p| p.display().to_string()).collect();
+        format!(" (included by {})", names.join(" -> "))
+    }
+
     fn read_file(&mut self, path: &Path, from: Option<Location>, main: bool) {
         let shown = path.to_path_buf();
         let canonical = std::fs::canonicalize(path).unwrap_or_else(|_| shown.clone());
@@ -238,12 +247,11 @@ impl Reader {
                 } else {
                     "not a regular file (a FIFO, a socket or a device)"
                 };
-                let mut msg = format!("'{}' is {what}: a deck is a file", shown.display());
-                if !self.chain.is_empty() {
-                    let names: Vec<String> =
-                        self.chain.iter().map(|p| p.display().to_string()).collect();
-                    msg.push_str(&format!(" (included by {})", names.join(" -> ")));
-                }
+                let msg = format!(
+                    "'{}' is {what}: a deck is a file{}",
+                    shown.display(),
+                    self.included_by()
+                );
                 self.error(from, "INCLUDE", msg);
                 return;
             }
@@ -252,12 +260,11 @@ impl Reader {
         let bytes = match std::fs::read(path) {
             Ok(b) => b,
             Err(e) => {
-                let mut msg = format!("cannot read '{}': {e}", shown.display());
-                if !self.chain.is_empty() {
-                    let names: Vec<String> =
-                        self.chain.iter().map(|p| p.display().to_string()).collect();
-                    msg.push_str(&format!(" (included by {})", names.join(" -> ")));
-                }
+                let msg = format!(
+                    "cannot read '{}': {e}{}",
+                    shown.display(),
+                    self.included_by()
+                );
                 self.error(from, "INCLUDE", msg);
                 return;
             }

@@ -51,6 +51,9 @@ pub enum RootHold {
         station: f64,
         grids: usize,
         left_out: Vec<u32>,
+        /// Structural grids the member owns inboard of the plane: they hang from the clamp
+        /// and the beam does not carry them.
+        inboard: usize,
     },
     /// The deck's RBE3 `eid` held at its reference grid `grid` in `components`; `um` the
     /// dependent degrees of freedom its interpolation was solved for (chosen here when
@@ -81,6 +84,7 @@ impl RootHold {
                 station,
                 grids,
                 left_out,
+                inboard,
             } => {
                 let out = if left_out.is_empty() {
                     String::new()
@@ -92,7 +96,12 @@ impl RootHold {
                         ids(left_out)
                     )
                 };
-                format!("member {member}: root clamped (root = \"clamp\"): {grids} grids of the root plane at station {station:.6}, all six components{out}")
+                let hang = if *inboard > 0 {
+                    format!("; {inboard} of the member's grids stand inboard of the plane and hang from the clamp (start the axis at the structure's root to hold them)")
+                } else {
+                    String::new()
+                };
+                format!("member {member}: root clamped (root = \"clamp\"): {grids} grids of the root plane at station {station:.6}, all six components{out}{hang}")
             }
             RootHold::Rbe3 {
                 member,
@@ -151,7 +160,8 @@ pub fn hold_roots(
                     .iter()
                     .map(|e| e.dependent)
                     .collect();
-                let (station, grids) = root_plane(deck, &axes[k], &owners[k]).map_err(named)?;
+                let (station, grids, inboard) =
+                    root_plane(deck, &axes[k], &owners[k]).map_err(named)?;
                 let mut left_out = Vec::new();
                 for &g in &grids {
                     let free: Vec<usize> = (1..=6)
@@ -168,6 +178,7 @@ pub fn hold_roots(
                     station,
                     grids: grids.len(),
                     left_out,
+                    inboard,
                 });
             }
             RootChoice::Rbe3(eid) => {
@@ -185,13 +196,13 @@ pub fn hold_roots(
 
 /// The member's root plane: its structure's first load-carrying grid at or after the axis
 /// start (within a tenth of the local element width, as the tip's end plane), and every
-/// structural grid it owns within that tenth of it. Returns the plane's station and its
-/// grids (deck indices).
+/// structural grid it owns within that tenth of it. Returns the plane's station, its grids
+/// (deck indices) and how many structural grids the member owns inboard of it.
 fn root_plane(
     deck: &Deck,
     axis: &ReferenceAxis,
     owned: &[bool],
-) -> Result<(f64, Vec<usize>), String> {
+) -> Result<(f64, Vec<usize>, usize), String> {
     let x = &deck.frames.grid_basic;
     let roles = GridRoles::of(deck, axis);
     let s: Vec<f64> = x.iter().map(|p| axis.station(p)).collect();
@@ -215,7 +226,10 @@ fn root_plane(
             if grids.len() == 1 { "" } else { "s" }
         ));
     }
-    Ok((first, grids))
+    let inboard = (0..x.len())
+        .filter(|&g| owned[g] && roles.structural[g] && s[g] < first - tol)
+        .count();
+    Ok((first, grids, inboard))
 }
 
 /// Holds the deck's RBE3 `eid` at its reference grid, which must stand at the axis start

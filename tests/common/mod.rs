@@ -162,3 +162,52 @@ pub fn read_json(path: impl AsRef<std::path::Path>) -> serde_json::Value {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
+
+/// Runs the fem2beam binary: its exit code, and its stdout and stderr together.
+pub fn fem2beam_says(args: &[&str]) -> (Option<i32>, String) {
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_fem2beam"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        o.status.code(),
+        format!(
+            "{}{}",
+            String::from_utf8_lossy(&o.stdout),
+            String::from_utf8_lossy(&o.stderr)
+        ),
+    )
+}
+
+/// The station table's numbers, row by row (member name dropped).
+pub fn station_table(path: &std::path::Path) -> Vec<Vec<f64>> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| {
+            l.split(',')
+                .skip(1)
+                .map(|v| v.parse().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .collect()
+}
+
+/// Every number of `a` within `tol` of `b`'s, relative to its column's largest magnitude.
+pub fn same_tables(a: &[Vec<f64>], b: &[Vec<f64>], tol: f64) {
+    assert_eq!(a.len(), b.len());
+    for c in 0..a[0].len() {
+        let scale = a.iter().map(|r| r[c].abs()).fold(0.0, f64::max);
+        for (ra, rb) in a.iter().zip(b) {
+            let (x, y) = (ra[c], rb[c]);
+            if x.is_nan() && y.is_nan() {
+                continue;
+            }
+            assert!(
+                (x - y).abs() <= tol * scale.max(f64::MIN_POSITIVE),
+                "column {c}: {x} against {y}"
+            );
+        }
+    }
+}
