@@ -246,3 +246,37 @@ fn an_overflowing_load_is_refused_by_name() {
         "FORCE 10: on grid 900: F x N = 1e300 x (0e0, 0e0, 1e300) overflows: the load is not finite",
     );
 }
+
+/// Issue 17, class 9: a recipe whose deck is missing names the recipe and its key (before:
+/// "INCLUDE: cannot read"), and a UTF-8 byte-order mark at the start of a recipe, a
+/// beam-model file or a deck is not taken for content (before: "line 1 column 1").
+#[test]
+fn a_missing_deck_and_a_byte_order_mark() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("r.toml");
+    std::fs::write(&p, "deck = \"nowhere.bdf\"\nunits = \"N, mm, t, s\"\n[[member]]\nname = \"beam\"\nstart = [0.0, 0.0, 0.0]\nend = [2000.0, 0.0, 0.0]\nnodes = [11]\n").unwrap();
+    refused(&["reduce", p.to_str().unwrap()], "r.toml: `deck` names");
+    refused(
+        &["reduce", p.to_str().unwrap()],
+        "nowhere.bdf, which is not a file (no such file: paths are relative to the recipe)",
+    );
+    // The box-beam recipe, its deck and one of its beam models, each led by a BOM.
+    let bom = |text: &str| format!("\u{feff}{text}");
+    let deck = std::fs::read_to_string(common::sample("box_beam/box_beam.bdf")).unwrap();
+    std::fs::write(dir.path().join("box.bdf"), bom(&deck)).unwrap();
+    let recipe = dir.path().join("box.toml");
+    std::fs::write(&recipe, bom("deck = \"box.bdf\"\nunits = \"N, mm, t, s\"\n[[member]]\nname = \"beam\"\nstart = [0.0, 0.0, 0.0]\nend = [2000.0, 0.0, 0.0]\nnodes = [11]\n")).unwrap();
+    let out = dir.path().join("out");
+    let (code, text) = common::fem2beam_says(&[
+        "reduce",
+        recipe.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{text}");
+    let model = std::fs::read_to_string(out.join("beam_11.json")).unwrap();
+    let with_bom = dir.path().join("bom.json");
+    std::fs::write(&with_bom, bom(&model)).unwrap();
+    let (code, text) = common::fem2beam_says(&["beam", with_bom.to_str().unwrap(), "--modes", "2"]);
+    assert_eq!(code, Some(0), "{text}");
+}

@@ -124,6 +124,8 @@ impl BeamModel {
     /// newer minor version's field would be dropped unseen). Errors carry serde's line and
     /// column in the file.
     pub fn from_json(text: &str) -> Result<BeamModel, FormatError> {
+        // A byte-order mark (some Windows editors write one) is not JSON.
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let v: serde_json::Value = serde_json::from_str(text).map_err(FormatError::Json)?;
         let header = v
             .get("header")

@@ -53,7 +53,11 @@ impl AvlGeometry {
 pub fn read(path: &Path) -> Result<AvlGeometry, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
-    parse(&text, &path.display().to_string(), &base)
+    parse(
+        text.strip_prefix('\u{feff}').unwrap_or(&text),
+        &path.display().to_string(),
+        &base,
+    )
 }
 
 /// One significant line: its number (1-based) and its text less any comment.

@@ -199,7 +199,9 @@ impl AeroFile {
 
     pub fn read(path: &Path) -> Result<AeroFile, String> {
         let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-        AeroFile::parse(&text, &path.display().to_string())
+        // (A byte-order mark is not TOML.)
+        let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
+        AeroFile::parse(text, &path.display().to_string())
     }
 }
 

@@ -270,6 +270,11 @@ impl Reader {
             }
         };
         let file = self.files.add(&shown);
+        // A UTF-8 byte-order mark is not the first card's name.
+        let bytes = match bytes.strip_prefix(b"\xef\xbb\xbf") {
+            Some(rest) => rest.to_vec(),
+            None => bytes,
+        };
         if let Some(pos) = memchr::memchr(0, &bytes) {
             let line = bytes[..pos].iter().filter(|&&b| b == b'\n').count() as u32 + 1;
             let msg = format!(

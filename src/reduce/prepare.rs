@@ -50,6 +50,23 @@ pub enum PrepareError {
 
 pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
     let recipe = Recipe::read(recipe_path).map_err(PrepareError::Recipe)?;
+    // A deck or bulk file that is not there is the recipe's mistake: say which key.
+    for (key, file) in
+        std::iter::once(("deck", &recipe.deck)).chain(recipe.bulk.iter().map(|b| ("bulk", b)))
+    {
+        if !file.is_file() {
+            return Err(PrepareError::Recipe(format!(
+                "{}: `{key}` names {}, which is not a file{}",
+                recipe_path.display(),
+                file.display(),
+                if file.exists() {
+                    ""
+                } else {
+                    " (no such file: paths are relative to the recipe)"
+                }
+            )));
+        }
+    }
     let mut reading = read_deck_with(&recipe.deck, &recipe.bulk, &ReadOptions::default());
     if !reading.is_usable() {
         return Err(PrepareError::Deck(Box::new(reading)));

@@ -422,8 +422,9 @@ impl Recipe {
     pub fn read(path: &Path) -> Result<Recipe, String> {
         let text = std::fs::read_to_string(path)
             .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-        let mut r: Recipe =
-            toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+        // (A byte-order mark is not TOML.)
+        let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
+        let mut r: Recipe = toml::from_str(text).map_err(|e| format!("{}: {e}", path.display()))?;
         if r.members.is_empty() {
             return Err(format!(
                 "{}: the recipe names no [[member]]",
