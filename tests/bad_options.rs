@@ -15,6 +15,22 @@ fn refused(args: &[&str], says: &str) {
     assert!(!text.contains("panicked"), "{text}");
 }
 
+/// A flutter command whose one extra option is `option value` (the files need not exist).
+fn flutter_with<'a>(option: &'a str, value: &'a str) -> [&'a str; 10] {
+    [
+        "flutter",
+        "m.json",
+        "--aero",
+        "a.toml",
+        "--speeds",
+        "1:2:3",
+        "--density",
+        "1",
+        option,
+        value,
+    ]
+}
+
 #[test]
 fn numbers_that_are_not_finite_are_refused_where_they_are_read() {
     // (The files need not exist: the options are read first.)
@@ -65,18 +81,7 @@ fn sizes_that_would_abort_are_refused_with_their_limit() {
         "a member's node count is 3 to 5000",
     );
     refused(
-        &[
-            "flutter",
-            "m.json",
-            "--aero",
-            "a.toml",
-            "--speeds",
-            "1:2:3",
-            "--density",
-            "1",
-            "--inflow",
-            "1000",
-        ],
+        &flutter_with("--inflow", "1000"),
         "inflow states per strip are 0 (quasi-steady) to 64",
     );
     // --modes beyond the free degrees of freedom: capped, with a note (plate_wing: 55 mesh
@@ -93,37 +98,9 @@ fn sizes_that_would_abort_are_refused_with_their_limit() {
 
 #[test]
 fn options_without_sense_are_refused() {
-    refused(
-        &[
-            "flutter",
-            "m.json",
-            "--aero",
-            "a.toml",
-            "--speeds",
-            "1:2:3",
-            "--density",
-            "1",
-            "--track",
-            "0",
-        ],
-        "give 1 or more",
-    );
+    refused(&flutter_with("--track", "0"), "give 1 or more");
     // --gravity only matters about a trim.
-    refused(
-        &[
-            "flutter",
-            "m.json",
-            "--aero",
-            "a.toml",
-            "--speeds",
-            "1:2:3",
-            "--density",
-            "1",
-            "--gravity",
-            "9.81",
-        ],
-        "--about-trim",
-    );
+    refused(&flutter_with("--gravity", "9.81"), "--about-trim");
     refused(
         &[
             "trim",

@@ -222,4 +222,19 @@ fn a_root_that_cannot_be_held_says_why() {
         text.contains("subcase 3 is not in the deck's case control (it has 1, 2)"),
         "{text}"
     );
+    // A member whose root stands on another member is held by it: a clamp there is refused.
+    let p = dir.path().join("two.toml");
+    std::fs::write(
+        &p,
+        "deck = \"free.bdf\"\nunits = \"N, mm, t, s\"\n[[member]]\nname = \"inner\"\nstart = [0.0, 0.0, 0.0]\nend = [1000.0, 0.0, 0.0]\nnodes = [6]\nroot = \"clamp\"\n[[member]]\nname = \"outer\"\nstart = [1000.0, 0.0, 0.0]\nend = [2000.0, 0.0, 0.0]\nnodes = [6]\nroot = \"clamp\"\n",
+    )
+    .unwrap();
+    let (code, text) = reduce(p.to_str().unwrap(), &dir.path().join("d"));
+    assert_eq!(code, Some(1), "{text}");
+    assert!(
+        text.contains(
+            "member outer: root: the member starts on member inner, which holds it there"
+        ),
+        "{text}"
+    );
 }

@@ -885,27 +885,20 @@ fn check_elements(d: &Deck, diags: &mut Vec<Diagnostic>) {
             );
         }
     }
-    for (m, loc) in d.mat1.iter() {
-        if m.rho < 0.0 {
+    let densities = d
+        .mat1
+        .iter()
+        .map(|(m, loc)| ("MAT1", m.mid, m.rho, loc))
+        .chain(d.mat8.iter().map(|(m, loc)| ("MAT8", m.mid, m.rho, loc)));
+    for (card, mid, rho, loc) in densities {
+        if rho < 0.0 {
             diags.push(
                 Diagnostic::error(
                     Some(loc),
-                    "MAT1",
-                    format!("RHO {:e} is negative: a density is zero or more", m.rho),
+                    card,
+                    format!("RHO {rho:e} is negative: a density is zero or more"),
                 )
-                .with_id(m.mid),
-            );
-        }
-    }
-    for (m, loc) in d.mat8.iter() {
-        if m.rho < 0.0 {
-            diags.push(
-                Diagnostic::error(
-                    Some(loc),
-                    "MAT8",
-                    format!("RHO {:e} is negative: a density is zero or more", m.rho),
-                )
-                .with_id(m.mid),
+                .with_id(mid),
             );
         }
     }

@@ -149,8 +149,23 @@ pub fn hold_roots(
         .collect();
     let mut held = Vec::new();
     let mut holds = Vec::new();
+    let extent: f64 = axes.iter().map(ReferenceAxis::length).sum();
     for (k, m) in members.iter().enumerate() {
         let named = |e: String| format!("member {}: root: {e}", m.name);
+        // A member whose root stands on an earlier one is tied to it there (the beam model's
+        // ClampedRelative): holding its root too would clamp the joint.
+        if m.root != RootChoice::Spc {
+            if let Some(host) = axes[..k].iter().zip(members).find(|(a, _)| {
+                let d = a.end - a.start;
+                let t = ((axes[k].start - a.start).dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
+                (axes[k].start - (a.start + d * t)).norm() <= 1e-6 * extent
+            }) {
+                return Err(named(format!(
+                    "the member starts on member {}, which holds it there: give `root` only to a member whose root is the structure's",
+                    host.1.name
+                )));
+            }
+        }
         match m.root {
             RootChoice::Spc => {}
             RootChoice::Clamp => {
