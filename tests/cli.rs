@@ -974,7 +974,9 @@ fn a_closed_stdout_is_not_a_panic_and_every_file_is_written() {
 /// 3.0e11 with reactions of Fz 0.41 against an applied 1.0; its residual |K u - P| / |P|
 /// is of order one (measured 2.66), so `solve` refuses it, naming the grids that move,
 /// and the same plate clamped (123456) solves with its residual and load balance printed
-/// at round-off. PARAM,BAILOUT,-1 keeps the hinge's answer with a warning.
+/// at round-off. The hinge's factor-diagonal ratio (1.5e13) passes NASTRAN's MAXRATIO
+/// 1e7 too; a free plate and one held only in rotation fail the factorisation and are named
+/// by their mechanism. PARAM,BAILOUT,-1 keeps the hinge's answer with a warning.
 #[test]
 fn a_plate_pinned_along_a_line_is_refused_as_a_mechanism() {
     let dir = tempfile::tempdir().unwrap();
@@ -1000,11 +1002,13 @@ fn a_plate_pinned_along_a_line_is_refused_as_a_mechanism() {
     deck += "PSHELL,1,1,1.0,1,,1\nMAT1,1,70000.,,0.3,2.7-9\nFORCE,2,36,,1.0,0.,0.,1.\n";
     let solve = |name: &str, spc: &str, extra: &str| {
         let path = dir.path().join(name);
-        std::fs::write(
-            &path,
-            format!("{deck}SPC1,1,{spc},1,2,3,4,5,6\n{extra}ENDDATA\n"),
-        )
-        .unwrap();
+        // No components: a free plate, with no SPC in its subcase.
+        let text = if spc.is_empty() {
+            format!("{}{extra}ENDDATA\n", deck.replace("  SPC = 1\n", ""))
+        } else {
+            format!("{deck}SPC1,1,{spc},1,2,3,4,5,6\n{extra}ENDDATA\n")
+        };
+        std::fs::write(&path, text).unwrap();
         let json = dir.path().join(format!("{name}.json"));
         let out = fem2beam()
             .args(["solve", path.to_str().unwrap(), "--json"])
@@ -1026,6 +1030,22 @@ fn a_plate_pinned_along_a_line_is_refused_as_a_mechanism() {
         "{stdout}"
     );
     assert!(!json.exists(), "nothing written for a refused solve");
+    // The factor's pivot ratio names the hinge too, past NASTRAN's MAXRATIO.
+    assert!(
+        stdout.contains("passes PARAM MAXRATIO 1.0e7 at"),
+        "{stdout}"
+    );
+    // A free plate and a plate held only in rotation: the factorisation fails outright,
+    // and the message names the grids and components that move.
+    for (name, spc) in [("free.bdf", ""), ("rotations.bdf", "456")] {
+        let (code, stdout, json) = solve(name, spc, "");
+        assert_eq!(code, Some(1), "{name}: {stdout}");
+        assert!(
+            stdout.contains("the model is a mechanism") && stdout.contains("component "),
+            "{name}: {stdout}"
+        );
+        assert!(!json.exists(), "{name}: nothing written");
+    }
     let (code, stdout, json) = solve("clamped.bdf", "123456", "");
     assert_eq!(code, Some(0), "{stdout}");
     let v = common::read_json(&json);
@@ -1033,6 +1053,28 @@ fn a_plate_pinned_along_a_line_is_refused_as_a_mechanism() {
     assert!(case["residual"].as_f64().unwrap() < 1e-10, "{case}");
     assert!(case["load_balance"].as_f64().unwrap() < 1e-10, "{case}");
     assert!(stdout.contains("; residual "), "{stdout}");
+    // A clamped plate's pivots stay far below MAXRATIO, and nothing holds it to ground
+    // but its supports, so its loads and reactions must balance.
+    assert!(case["max_ratio"].as_f64().unwrap() < 1e7, "{case}");
+    assert_eq!(case["grounded"], serde_json::json!([]), "{case}");
+    // PARAM MAXRATIO is read: at 10 the clamped plate's own ratios (about 1.9e2) pass it.
+    let (code, stdout, _) = solve("maxratio.bdf", "123456", "PARAM,MAXRATIO,10.\n");
+    assert_eq!(code, Some(1), "{stdout}");
+    assert!(stdout.contains("passes PARAM MAXRATIO 1.0e1 at"), "{stdout}");
+    // A spring to ground at the loaded corner (1000 against the plate's own 7.7 per unit
+    // deflection there) carries most of the load: the balance is reported, not refused.
+    let (code, stdout, json) = solve("grounded.bdf", "123456", "CELAS2,900,1000.,36,3\n");
+    assert_eq!(code, Some(0), "{stdout}");
+    let case = &common::read_json(&json)["subcases"][0];
+    assert!(case["load_balance"].as_f64().unwrap() > 0.5, "{case}");
+    assert!(
+        case["grounded"]
+            .as_array()
+            .unwrap()
+            .contains(&serde_json::json!("translation z")),
+        "{case}"
+    );
+    assert!(stdout.contains("elements to ground resist"), "{stdout}");
     let (code, stdout, _) = solve("bailout.bdf", "123", "PARAM,BAILOUT,-1\n");
     assert_eq!(code, Some(0), "{stdout}");
     assert!(

@@ -13,7 +13,12 @@
 //!                   "applied_load": [fx, fy, fz, mx, my, mz],       about the basic origin
 //!                   "spc_force": [fx, fy, fz, mx, my, mz],          resultant of reactions
 //!                   "residual": r,        |K u - P| / |P| on the free set (refused over 1e-6)
+//!                   "max_ratio": q,       largest K_ii / D_i of the factor (refused over
+//!                   "max_ratio_at": "GRID 12 component 3",   PARAM MAXRATIO, default 1e7)
+//!                   "grounded": ["translation z", ...],   rigid motions elements to ground resist
 //!                   "load_balance": b } ],   |applied + reactions| / (|applied| + |reactions|)
+//!                                            with moments over the model's size,
+//!                                            refused over 1e-6 when "grounded" is empty
 //!   "autospc": ["GRID 12 component 6", ...],
 //!   "modes": [ { "mode": 1, "eigenvalue": l, "frequency_hz": f, "generalized_mass": 1.0 } ],
 //!   "sturm": { "shift": s, "below": n, "found": n, "complete": true } }
@@ -179,17 +184,23 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
                 .chunks(6)
                 .map(|v| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt())
                 .fold(0.0, f64::max);
+            let ratio = s.max_ratio.map_or(String::new(), |(r, d)| {
+                format!("; max ratio {r:.2e} at {}", dof_name(deck, d))
+            });
             say!(
-                "subcase {sc}: LOAD {}, peak translation {peak:.6e}; applied {:?}; reactions {:?}; residual {:.2e}; load balance {:.2e}{}",
+                "subcase {sc}: LOAD {}, peak translation {peak:.6e}; applied {:?}; reactions {:?}; residual {:.2e}{ratio}; load balance {:.2e}{}",
                 s.load_set,
                 s.applied.map(|v| format!("{v:.6e}")),
                 s.spc_resultant.map(|v| format!("{v:.6e}")),
                 s.residual,
                 s.imbalance,
-                if s.imbalance > 1e-6 {
-                    " (the reactions do not carry the whole load: elements to ground carry the rest)"
+                if s.grounded.is_empty() {
+                    String::new()
                 } else {
-                    ""
+                    format!(
+                        " (elements to ground resist {}: they carry what the reactions do not)",
+                        s.grounded.join(", ")
+                    )
                 }
             );
             if let Some(w) = &s.warning {
@@ -204,7 +215,10 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
             }
             let mut case = json!({ "id": sc, "load_set": s.load_set, "displacements": displacement_rows(deck, &s.u),
                 "applied_load": s.applied, "spc_force": s.spc_resultant,
-                "residual": s.residual, "load_balance": s.imbalance });
+                "residual": s.residual, "load_balance": s.imbalance,
+                "max_ratio": s.max_ratio.map(|(r, _)| r),
+                "max_ratio_at": s.max_ratio.map(|(_, d)| dof_name(deck, d)),
+                "grounded": s.grounded });
             if !deck.scalar_points.is_empty() {
                 case["scalar_points"] = json!(scalar_rows(deck, &s.u));
             }

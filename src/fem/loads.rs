@@ -226,6 +226,28 @@ pub fn resultant(deck: &Deck, frames: &GridFrames, p: &[f64]) -> [f64; 6] {
     r
 }
 
+/// The six rigid motions of the model (translations along, then rotations about, the basic
+/// axes through the basic origin) as g-set displacements in CD components: the transpose
+/// of [`resultant`], so that resultant(p)[c] = p . motion[c]. Scalar points do not move.
+pub fn rigid_motions(deck: &Deck, frames: &GridFrames, n_g: usize) -> [Vec<f64>; 6] {
+    std::array::from_fn(|c| {
+        let mut u = vec![0.0; n_g];
+        let e = Vector3::ith(c % 3, 1.0);
+        for g in 0..deck.grids.len() {
+            let (t, r) = if c < 3 {
+                (e, Vector3::zeros())
+            } else {
+                (e.cross(&deck.frames.grid_basic[g]), e)
+            };
+            let axes = frames.axes(g).transpose();
+            let (t, r) = (axes * t, axes * r);
+            u[6 * g..6 * g + 3].copy_from_slice(t.as_slice());
+            u[6 * g + 3..6 * g + 6].copy_from_slice(r.as_slice());
+        }
+        u
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -11,6 +11,7 @@ pub mod constraints;
 pub mod dofs;
 pub mod elements;
 pub mod error;
+pub mod factor;
 pub mod laminate;
 pub mod loads;
 pub mod mass;

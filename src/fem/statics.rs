@@ -3,19 +3,23 @@
 //! forces, and the balance of applied load against reaction.
 //!
 //! Every solution is checked before it is used (docs/method.md, "Checks on a static
-//! solution"): its residual |T^T (K u - P)| / |T^T P| must stay under
+//! solution"): the factor's diagonal ratios K_ii / D_i must stay under PARAM MAXRATIO
+//! (NASTRAN's, default 1e7); its residual |T^T (K u - P)| / |T^T P| must stay under
 //! [`RESIDUAL_LIMIT`], else the model is a near-mechanism whose factorisation succeeded on
-//! round-off (a plate pinned along a line, a hinge), and the answer is refused naming the
-//! degrees of freedom that move. PARAM BAILOUT -1 (NASTRAN's: go on past singularities)
-//! keeps the answer with a warning. The balance of applied loads against reactions is
-//! reported beside it: elements to ground carry the difference, so it is not a refusal.
+//! round-off (a plate pinned along a line, a hinge); and a model that nothing holds to
+//! ground must balance its loads with its reactions. Each refusal names the degrees of
+//! freedom concerned; PARAM BAILOUT -1 (NASTRAN's: go on past singularities) keeps the
+//! answer with a warning. Where elements to ground resist a rigid motion, the balance is
+//! reported with the motions they resist.
 
 use faer::linalg::solvers::Solve;
 use faer::sparse::{SparseColMat, Triplet};
 use faer::{Mat, Side};
+use nalgebra::Vector3;
 
 use super::assembly::Triplets;
-use super::loads::{load_vector, resultant};
+use super::factor::{self, Factor, NotFactored};
+use super::loads::{load_vector, resultant, rigid_motions};
 use super::solve::{dof_name, Assembled};
 use super::FemError;
 use crate::bdf::Deck;
@@ -36,9 +40,17 @@ pub struct StaticSolution {
     /// |T^T (K u - P)|_inf / |T^T P|_inf: 0 for an exact solution, round-off for a sound
     /// model.
     pub residual: f64,
-    /// |applied + reactions| over |applied| + |reactions|, forces only: 0 when the
-    /// constraints carry the whole load (elements to ground carry the rest).
+    /// The largest ratio of K_ff's diagonal to the factor's (NASTRAN's MAXRATIO statistic)
+    /// and the g-set degree of freedom where it stands; None for an empty f-set.
+    pub max_ratio: Option<(f64, usize)>,
+    /// |applied + reactions| over |applied| + |reactions|, moments divided by the model's
+    /// size to weigh as forces: 0 when the constraints carry the whole load (elements to
+    /// ground carry the rest).
     pub imbalance: f64,
+    /// The rigid motions the stiffness itself resists (elements to ground: grounded springs
+    /// and bushes, scalar points), which carry what the reactions do not; empty for a free
+    /// body, whose loads and reactions must balance.
+    pub grounded: Vec<&'static str>,
     /// A warning where the residual passed its limit under PARAM BAILOUT -1.
     pub warning: Option<String>,
 }
@@ -47,6 +59,14 @@ pub struct StaticSolution {
 /// below on this project's decks); a near-mechanism's is the stiffness's condition number
 /// times that.
 pub const RESIDUAL_LIMIT: f64 = 1e-6;
+
+/// The largest imbalance of applied loads against reactions in a model that nothing holds
+/// to ground: round-off, as the residual.
+pub const IMBALANCE_LIMIT: f64 = 1e-6;
+
+/// Below this share of its rows' magnitudes, K R is round-off: the stiffness does not
+/// resist the rigid motion R (NASTRAN's GROUNDCHECK asks the same of K).
+const GROUNDING_LIMIT: f64 = 1e-8;
 
 /// K_ff as a faer matrix (lower triangle) from g-set triplets.
 fn reduced_matrix(a: &Assembled, k: &Triplets) -> Result<SparseColMat<usize, f64>, FemError> {
@@ -145,10 +165,18 @@ fn solve_loads_with(
 ) -> Result<Vec<StaticSolution>, FemError> {
     let n = a.reduction.n_f();
     let k = reduced_matrix(a, &a.k)?;
-    let llt = match k.sp_cholesky(Side::Lower) {
+    let llt = match Factor::new(&k) {
         Ok(l) => l,
-        Err(_) => return Err(FemError::Model(mechanism(deck, a, &k))),
+        Err(NotFactored::NotPositive) => return Err(FemError::Model(mechanism(deck, a, &k))),
+        Err(NotFactored::Failed(why)) => {
+            return Err(FemError::Model(format!(
+                "the stiffness could not be factored: {why}"
+            )))
+        }
     };
+    let ratios = PivotRatios::of(deck, a, &k, &llt);
+    let grounded = grounded_motions(deck, a);
+    let size = model_size(deck);
     // Enforced displacements: P_f = T^T (P - K u_e).
     let ke: Option<Vec<f64>> = (!a.reduction.enforced.is_empty()).then(|| {
         let mut v = vec![0.0; a.reduction.n_g];
@@ -200,28 +228,25 @@ fn solve_loads_with(
         } else {
             0.0
         };
-        let force = |v: &[f64; 6]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-        let total = [
-            applied[0] + spc_resultant[0],
-            applied[1] + spc_resultant[1],
-            applied[2] + spc_resultant[2],
-            0.0,
-            0.0,
-            0.0,
-        ];
-        let scale = force(&applied) + force(&spc_resultant);
-        let imbalance = if scale > 0.0 {
-            force(&total) / scale
-        } else {
-            0.0
-        };
-        let mut warning = None;
-        // A NaN residual fails too.
+        let imbalance = imbalance(&applied, &spc_resultant, size);
+        // Each check that fails says why; a NaN residual fails too.
+        let mut why: Vec<String> = ratios.excessive.iter().cloned().collect();
         if residual.is_nan() || residual > RESIDUAL_LIMIT {
-            let why = format!(
+            why.push(format!(
                 "the static solution's residual |K u - P| / |P| is {residual:.2e}, over {RESIDUAL_LIMIT:.0e}: {}",
                 near_mechanism(deck, a, &k)
-            );
+            ));
+        }
+        // A free body's applied loads and reactions balance to round-off: if not, the
+        // reactions recovered are wrong, whatever the displacements.
+        if grounded.is_empty() && (imbalance.is_nan() || imbalance > IMBALANCE_LIMIT) {
+            why.push(format!(
+                "the applied loads and the reactions do not balance (|sum| / (|applied| + |reactions|) is {imbalance:.2e}, over {IMBALANCE_LIMIT:.0e}) though no element holds the model to ground"
+            ));
+        }
+        let mut warning = None;
+        if !why.is_empty() {
+            let why = why.join("; ");
             if deck.param("BAILOUT").and_then(|p| p.int()).unwrap_or(0) < 0 {
                 warning = Some(format!("{why} (kept: PARAM BAILOUT -1)"));
             } else {
@@ -238,7 +263,9 @@ fn solve_loads_with(
             spc_force: q,
             spc_resultant,
             residual,
+            max_ratio: ratios.max,
             imbalance,
+            grounded: grounded.clone(),
             warning,
         });
     }
@@ -252,4 +279,109 @@ fn near_mechanism(deck: &Deck, a: &Assembled, k: &SparseColMat<usize, f64>) -> S
         "the model is a mechanism (singular stiffness)",
         "the model is a mechanism (its stiffness is singular but for round-off)",
     )
+}
+
+/// The factor's diagonal ratios (docs/method.md, "Checks on a static solution"): the
+/// largest, and the refusal where any passes PARAM MAXRATIO.
+struct PivotRatios {
+    max: Option<(f64, usize)>,
+    excessive: Option<String>,
+}
+
+impl PivotRatios {
+    fn of(deck: &Deck, a: &Assembled, k: &SparseColMat<usize, f64>, f: &Factor) -> Self {
+        let diagonal: Vec<f64> = (0..k.nrows())
+            .map(|j| k.as_ref().get(j, j).copied().unwrap_or(0.0))
+            .collect();
+        let pivots = f.pivots();
+        let f_dof = |i: usize| a.reduction.f_dofs[i];
+        let max = factor::max_ratio(&diagonal, &pivots).map(|(i, r)| (r, f_dof(i)));
+        let limit = deck
+            .param("MAXRATIO")
+            .and_then(|p| p.real())
+            .filter(|l| *l > 0.0)
+            .unwrap_or(factor::MAXRATIO);
+        let over = factor::excessive_ratios(&diagonal, &pivots, limit);
+        let excessive = (!over.is_empty()).then(|| {
+            let named: Vec<String> = over
+                .iter()
+                .take(8)
+                .map(|&(i, r)| format!("{} ({r:.2e})", dof_name(deck, f_dof(i))))
+                .collect();
+            format!(
+                "the ratio of the stiffness's diagonal to its factor's passes PARAM MAXRATIO {limit:.1e} at {} degree{} of freedom, so the model is nearly a mechanism there: {}{}",
+                over.len(),
+                if over.len() == 1 { "" } else { "s" },
+                named.join(", "),
+                if over.len() > 8 { ", ..." } else { "" }
+            )
+        });
+        Self { max, excessive }
+    }
+}
+
+/// The rigid motions that the g-set stiffness resists: K R_c, against the magnitudes that
+/// cancel in it row by row (sum_j |K_ij R_cj|), is more than round-off.
+fn grounded_motions(deck: &Deck, a: &Assembled) -> Vec<&'static str> {
+    const NAMES: [&str; 6] = [
+        "translation x",
+        "translation y",
+        "translation z",
+        "rotation about x",
+        "rotation about y",
+        "rotation about z",
+    ];
+    let n_g = a.reduction.n_g;
+    let motions = rigid_motions(deck, &a.frames, n_g);
+    let mut out = Vec::new();
+    for (name, r) in NAMES.iter().zip(&motions) {
+        let (mut kr, mut scale) = (vec![0.0; n_g], vec![0.0; n_g]);
+        for &(i, j, v) in &a.k {
+            kr[i] += v * r[j];
+            scale[i] += (v * r[j]).abs();
+        }
+        let top = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let (kr, scale) = (top(&kr), top(&scale));
+        if scale > 0.0 && (kr.is_nan() || kr > GROUNDING_LIMIT * scale) {
+            out.push(*name);
+        }
+    }
+    out
+}
+
+/// The size of the model: its grids' bounding-box diagonal (1 for a single point), by which
+/// moments are divided to weigh against forces.
+fn model_size(deck: &Deck) -> f64 {
+    let p = &deck.frames.grid_basic;
+    let (mut lo, mut hi) = (
+        Vector3::repeat(f64::INFINITY),
+        Vector3::repeat(f64::NEG_INFINITY),
+    );
+    for x in p {
+        lo = lo.inf(x);
+        hi = hi.sup(x);
+    }
+    let d = (hi - lo).norm();
+    if d.is_finite() && d > 0.0 {
+        d
+    } else {
+        1.0
+    }
+}
+
+/// |applied + reactions| / (|applied| + |reactions|), each resultant's moment over `size`
+/// added to its force in length (a pure moment load has no force to compare).
+fn imbalance(applied: &[f64; 6], reactions: &[f64; 6], size: f64) -> f64 {
+    let norm = |v: [f64; 6]| {
+        let f = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        let m = (v[3] * v[3] + v[4] * v[4] + v[5] * v[5]).sqrt();
+        f + m / size
+    };
+    let total: [f64; 6] = std::array::from_fn(|c| applied[c] + reactions[c]);
+    let scale = norm(*applied) + norm(*reactions);
+    if scale > 0.0 {
+        norm(total) / scale
+    } else {
+        0.0
+    }
 }

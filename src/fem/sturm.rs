@@ -9,8 +9,7 @@
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
 use faer::sparse::linalg::cholesky::{
-    factorize_symbolic_cholesky, simplicial::SimplicialLdltRef, supernodal::SupernodalLdltRef,
-    CholeskySymbolicParams, SymbolicCholeskyRaw, SymmetricOrdering,
+    factorize_symbolic_cholesky, CholeskySymbolicParams, SymmetricOrdering,
 };
 use faer::{Par, Side};
 use nalgebra::DMatrix;
@@ -68,33 +67,7 @@ pub fn sparse_below(k: &SymSparse, m: &SymSparse, sigma: f64) -> Result<usize, F
             Default::default(),
         )
         .map_err(|e| fail(format!("{e:?}")))?;
-    let mut pivots = Vec::with_capacity(n);
-    match symbolic.raw() {
-        SymbolicCholeskyRaw::Simplicial(s) => {
-            // Each column's first stored entry is its diagonal, which holds D.
-            let l = SimplicialLdltRef::new(s, &values);
-            let f = s.factor();
-            let (col_ptr, rows) = (f.col_ptr(), f.row_idx());
-            for (j, &p) in col_ptr[..n].iter().enumerate() {
-                if rows[p] != j {
-                    return Err(fail(format!("column {j} of the factor has no diagonal")));
-                }
-                pivots.push(l.values()[p]);
-            }
-        }
-        SymbolicCholeskyRaw::Supernodal(s) => {
-            // Each supernode's dense block starts with its diagonal block, whose diagonal
-            // holds D.
-            let l = SupernodalLdltRef::new(s, &values);
-            for i in 0..s.n_supernodes() {
-                let block = l.supernode(i).val();
-                let cols = block.ncols();
-                for j in 0..cols {
-                    pivots.push(block[(j, j)]);
-                }
-            }
-        }
-    }
+    let pivots = super::factor::stored_diagonal(&symbolic, &values);
     if pivots.len() != n {
         return Err(fail(format!("{} pivots for {n} unknowns", pivots.len())));
     }
