@@ -1060,7 +1060,10 @@ fn a_plate_pinned_along_a_line_is_refused_as_a_mechanism() {
     // PARAM MAXRATIO is read: at 10 the clamped plate's own ratios (about 1.9e2) pass it.
     let (code, stdout, _) = solve("maxratio.bdf", "123456", "PARAM,MAXRATIO,10.\n");
     assert_eq!(code, Some(1), "{stdout}");
-    assert!(stdout.contains("passes PARAM MAXRATIO 1.0e1 at"), "{stdout}");
+    assert!(
+        stdout.contains("passes PARAM MAXRATIO 1.0e1 at"),
+        "{stdout}"
+    );
     // A spring to ground at the loaded corner (1000 against the plate's own 7.7 per unit
     // deflection there) carries most of the load: the balance is reported, not refused.
     let (code, stdout, json) = solve("grounded.bdf", "123456", "CELAS2,900,1000.,36,3\n");
@@ -1159,7 +1162,7 @@ fn a_beam_model_file_that_contradicts_itself_is_refused() {
 /// Issue 17, class 7: a result is checked finite before it is printed or written. The Goland
 /// wing with one element's section set to the unit matrix (finite and positive definite)
 /// under a tip force of 1e308: its displacements overflow. Before, `beam` wrote them into its
-/// JSON as null and exited 0.
+/// JSON as null and exited 0. A deck whose masses overflow is refused by `solve` the same way.
 #[test]
 fn a_result_that_is_not_finite_is_not_written() {
     let dir = tempfile::tempdir().unwrap();
@@ -1195,6 +1198,28 @@ fn a_result_that_is_not_finite_is_not_written() {
     assert!(
         text.contains("linear statics: displacements: [")
             && text.contains("is not a finite number: nothing is written"),
+        "{text}"
+    );
+    assert!(!json.exists());
+    // `solve` too: two CONM2 of 1e308 each overflow the total mass.
+    let deck = dir.path().join("heavy.bdf");
+    std::fs::write(
+        &deck,
+        "SOL 103\nCEND\nBEGIN BULK\nGRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\n\
+         CONM2,1,1,,1.+308\nCONM2,2,2,,1.+308\nCELAS2,3,1.,1,1,2,1\nENDDATA\n",
+    )
+    .unwrap();
+    let out = fem2beam()
+        .arg("solve")
+        .arg(&deck)
+        .arg("--json")
+        .arg(&json)
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout).to_string();
+    assert_eq!(out.status.code(), Some(1), "{text}");
+    assert!(
+        text.contains("mass properties: m0[0][0] is not a finite number"),
         "{text}"
     );
     assert!(!json.exists());

@@ -128,6 +128,10 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
         }
         Ok(m) => {
             let mp = grid_point_weight(deck, &m);
+            if let Some(why) = super::non_finite("mass properties", &mp) {
+                say!("error: {why}");
+                return Ok(ExitCode::from(1));
+            }
             say!(
                 "mass {:.6e} (input units; x WTMASS {} for mass units), CG ({:.6}, {:.6}, {:.6})",
                 mp.total(),
@@ -256,6 +260,15 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
                 Err(e) => say!("warning: no Sturm check: {e}"),
             }
             sturm = sol.sturm.clone().ok();
+            let values: Vec<[f64; 2]> = sol
+                .modes
+                .iter()
+                .map(|m| [m.eigenvalue, m.frequency_hz])
+                .collect();
+            if let Some(why) = super::non_finite("modes", &values) {
+                say!("error: {why}");
+                return Ok(ExitCode::from(1));
+            }
             let mut csv = String::from("mode,eigenvalue,frequency_hz,generalized_mass\n");
             for (k, m) in sol.modes.iter().enumerate() {
                 if v1.is_some_and(|f| m.frequency_hz < f) || v2.is_some_and(|f| m.frequency_hz > f)

@@ -254,7 +254,7 @@ pub fn validate_into(
                     .collect();
                 r.check(&tips, &mass, &modal)
             });
-            Ok(SetValidation {
+            let v = SetValidation {
                 set: name.clone(),
                 members: per_member,
                 mass,
@@ -266,7 +266,12 @@ pub fn validate_into(
                     )?),
                     None => None,
                 },
-            })
+            };
+            // serde_json would write a NaN as null: the set fails by name instead.
+            match super::non_finite("validation", &v) {
+                Some(why) => Err(super::Stop::Input(why)),
+                None => Ok(v),
+            }
         })?;
         all.extend(done);
     }
