@@ -195,6 +195,37 @@ fn recipe_numbers_and_sizes_are_checked_before_any_work() {
         ],
         "[flutter]: ",
     );
+    // A selection that picks nothing (issue 17, class 9), named by its cause; before, each
+    // said "tip section: the slice's grids are collinear or too few".
+    let selections = [
+        (
+            "pid",
+            "nodes = [11]\npids = [1, 999]",
+            "",
+            "member beam: `pids` names property 999, which no element of the deck uses (its elements' properties are 1, 2, 3)",
+        ),
+        (
+            "eid",
+            "nodes = [11]\neids = [999999]",
+            "",
+            "member beam: `eids` names element 999999, which is not a structural element of the deck",
+        ),
+        (
+            "reversed",
+            "nodes = [11]\nband = [150.0, -150.0]",
+            "",
+            "`band` [150, -150] runs from high to low, so it holds no grid: give [low, high]",
+        ),
+        (
+            "excluded",
+            "nodes = [11]",
+            "[[element_set]]\nname = \"all\"\npids = [1, 2, 3]\nas = \"exclude\"\n",
+            "no structural element is left in the deck after the element sets' treatments",
+        ),
+    ];
+    for (name, member, more, says) in selections {
+        refused(&["reduce", &case(name, member, more), "--out", o], says);
+    }
     // None of them wrote anything.
     assert!(!out.exists());
 }

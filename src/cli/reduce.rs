@@ -289,15 +289,22 @@ pub fn reduce_into(
         let Some((members, csv)) = reduced else {
             continue;
         };
-        for (member, c) in set_curves {
-            curves.entry(member).or_default().push(c);
-        }
-        summary.extend(set_summary);
         let (model, joined) =
             fem2beam::reduce::model::join_reduced(super::header(prep, &a.recipe), members);
         for w in &joined {
             say!("warning: {w}");
         }
+        // What the beam solver would refuse is not written: the set fails by name.
+        if let Err(why) = fem2beam::beam::check::check_model(&model) {
+            let why = format!("the reduced beam model is not one the beam solver takes: {why}");
+            say!("node set {name}: error: {why}");
+            failed.push(super::FailedSet { set: name, why });
+            continue;
+        }
+        for (member, c) in set_curves {
+            curves.entry(member).or_default().push(c);
+        }
+        summary.extend(set_summary);
         say!("  total mass {:.6e} ({})", model.total_mass(), recipe.units);
         let path = out.join(format!("beam_{name}.json"));
         write_atomic(&path, model.to_json().as_bytes())

@@ -2,6 +2,7 @@
 //! model assembled for the recipe's subcase with its lumped mass, and which grids belong to
 //! which member.
 
+use std::collections::BTreeSet;
 use std::path::Path;
 
 use nalgebra::Vector3;
@@ -9,12 +10,13 @@ use nalgebra::Vector3;
 use super::deck_axis::from_rbe3;
 use super::hold::{deck_supports, hold_roots, RootHold};
 use super::ownership::owned_grids;
-use super::recipe::{Nodes, Recipe};
+use super::recipe::{MemberRecipe, Nodes, Recipe};
 use super::ribs::rib_stations;
+use super::selection::for_each_element;
 use super::treatment::{apply as apply_treatments, Treated};
 use super::{Layout, ReferenceAxis};
 use crate::bdf::reader::read_deck_with;
-use crate::bdf::{ReadOptions, Reading};
+use crate::bdf::{Deck, ReadOptions, Reading};
 use crate::fem::mass::{lumped_only, LumpedMass};
 use crate::fem::solve::{assemble_held, Assembled};
 use crate::fem::FemError;
@@ -85,6 +87,8 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
     let treated = apply_treatments(&mut reading.deck, &recipe.element_sets)
         .map_err(|e| PrepareError::Recipe(format!("{}: {e}", recipe_path.display())))?;
     let deck = &reading.deck;
+    selections_exist(deck, &recipe.members, !recipe.element_sets.is_empty())
+        .map_err(|e| PrepareError::Recipe(format!("{}: {e}", recipe_path.display())))?;
     // Members on the deck's own RBE3 axis: their ends, stations and readings.
     let mut recipe = recipe;
     for m in recipe.members.iter_mut() {
@@ -239,4 +243,53 @@ fn on_chord(
         Ok((p + e3 * (at - p).dot(&e3)).into())
     };
     Ok((place(false, o)?, place(true, end)?))
+}
+
+/// Every property and element id a member's selection names belongs to an element of the
+/// (treated) deck, and some element is left at all: an id that selects nothing would
+/// otherwise surface as a tip that cannot be found.
+fn selections_exist(deck: &Deck, members: &[MemberRecipe], treated: bool) -> Result<(), String> {
+    let (mut pids, mut eids) = (BTreeSet::new(), BTreeSet::new());
+    for_each_element(deck, |eid, pid, _| {
+        pids.insert(pid);
+        eids.insert(eid);
+    });
+    let after = if treated {
+        " after the element sets' treatments"
+    } else {
+        ""
+    };
+    if eids.is_empty() {
+        return Err(format!("no structural element is left in the deck{after}"));
+    }
+    for m in members {
+        for (key, given, known) in [("pids", &m.pids, &pids), ("eids", &m.eids, &eids)] {
+            let missing: Vec<String> = given
+                .iter()
+                .flatten()
+                .filter(|id| !known.contains(id))
+                .map(u32::to_string)
+                .collect();
+            if !missing.is_empty() {
+                let (plural, list) = (missing.len() > 1, missing.join(", "));
+                let said = if key == "pids" {
+                    let some: Vec<String> = known.iter().take(12).map(u32::to_string).collect();
+                    format!(
+                        "propert{} {list}, which no element of the deck uses{after} (its elements' properties are {}{})",
+                        if plural { "ies" } else { "y" },
+                        some.join(", "),
+                        if known.len() > 12 { ", ..." } else { "" }
+                    )
+                } else {
+                    format!(
+                        "element{} {list}, which {} not a structural element of the deck{after}",
+                        if plural { "s" } else { "" },
+                        if plural { "are" } else { "is" }
+                    )
+                };
+                return Err(format!("member {}: `{key}` names {said}", m.name));
+            }
+        }
+    }
+    Ok(())
 }

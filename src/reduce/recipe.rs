@@ -344,7 +344,12 @@ impl MemberRecipe {
                 _ => {}
             }
         }
-        None
+        match self.band {
+            Some([lo, hi]) if lo > hi => Some(format!(
+                "`band` [{lo}, {hi}] runs from high to low, so it holds no grid: give [low, high]"
+            )),
+            _ => None,
+        }
     }
 
     /// The member's axis from `start` to `end` with nodes where `layout` puts them, in the
@@ -515,6 +520,17 @@ impl Recipe {
                         "{}: member {}: stations {s:?}: a list needs 3 or more increasing stations, the root (0) and the tip included",
                         path.display(),
                         m.name
+                    ));
+                }
+                // An element a millionth of the member long has no strain to read.
+                let span = s[s.len() - 1] - s[0];
+                if let Some(w) = s.windows(2).find(|w| w[1] - w[0] < 1e-6 * span) {
+                    return Err(format!(
+                        "{}: member {}: stations {:?} and {:?} are closer than a millionth of the member's length: an element that short has no stiffness to measure",
+                        path.display(),
+                        m.name,
+                        w[0],
+                        w[1]
                     ));
                 }
             }

@@ -1,0 +1,120 @@
+//! Fuzzing the reduction recipe (issue 17: a property test per input kind): box_beam's
+//! recipe with a selection, a frame, a tip load and explicit stations, one number replaced
+//! (huge, zero, negative, tiny, not a number) or one line dropped, reduced by the binary.
+//! Each run must exit 0 or 1, never panic or abort; an exit 0 must have written beam models
+//! whose every number is finite; no temporary file may be left behind.
+//!
+//! Each case is a whole reduction (0.3 s), so the default is 24 cases a property; longer runs:
+//! `PROPTEST_CASES=2000 cargo test --release --test fuzz_recipe`.
+
+mod common;
+
+use proptest::prelude::*;
+
+#[path = "common/fuzz.rs"]
+mod fuzz;
+use fuzz::{with_line_dropped, with_number_replaced};
+
+const VALID: &str = r#"deck = "box_beam.bdf"
+units = "N, mm, t, s"
+subcase = 1
+
+[[member]]
+name = "beam"
+start = [0.0, 0.0, 0.0]
+end = [2000.0, 0.0, 0.0]
+stations = [[0.0, 400.0, 800.0, 1000.0, 1200.0, 1600.0, 2000.0]]
+band = [-150.0, 150.0]
+pids = [1, 2, 3]
+up = [0.0, 0.0, 1.0]
+tip_force = 10.0
+tip_moment = 5000.0
+"#;
+
+/// Reduces `recipe` beside a copy of the box beam; panics on a crash or a non-finite number
+/// written.
+fn exercise(recipe: &str) {
+    let dir = tempfile::tempdir().unwrap();
+    let deck = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("nastran_samples/box_beam/box_beam.bdf");
+    std::fs::copy(deck, dir.path().join("box_beam.bdf")).unwrap();
+    let path = dir.path().join("recipe.toml");
+    std::fs::write(&path, recipe).unwrap();
+    let out = dir.path().join("out");
+    let (code, said) = common::fem2beam_says(&[
+        "reduce",
+        path.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        matches!(code, Some(0) | Some(1)),
+        "exit {code:?} for\n{recipe}\n{said}"
+    );
+    assert!(!said.contains("panicked"), "{said}");
+    let written: Vec<std::path::PathBuf> = std::fs::read_dir(&out)
+        .map(|d| d.flatten().map(|e| e.path()).collect())
+        .unwrap_or_default();
+    for p in &written {
+        let name = p.file_name().unwrap().to_string_lossy().to_string();
+        assert!(!name.contains(".tmp"), "left behind: {name}");
+        if name.starts_with("beam_") && name.ends_with(".json") {
+            let text = std::fs::read_to_string(p).unwrap();
+            assert!(
+                !text.contains("null") && !text.contains("NaN"),
+                "{name} holds a number that is not finite, for\n{recipe}"
+            );
+        }
+    }
+    if code == Some(0) {
+        assert!(
+            written
+                .iter()
+                .any(|p| p.to_string_lossy().ends_with(".json")),
+            "exit 0 without a beam model, for\n{recipe}\n{said}"
+        );
+    }
+}
+
+#[test]
+fn the_recipe_is_valid() {
+    let dir = tempfile::tempdir().unwrap();
+    let deck = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("nastran_samples/box_beam/box_beam.bdf");
+    std::fs::copy(deck, dir.path().join("box_beam.bdf")).unwrap();
+    let path = dir.path().join("recipe.toml");
+    std::fs::write(&path, VALID).unwrap();
+    let out = dir.path().join("out");
+    let (code, said) = common::fem2beam_says(&[
+        "reduce",
+        path.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{said}");
+    let model = common::read_json(out.join("beam_7.json"));
+    assert_eq!(model["members"][0]["nodes"].as_array().unwrap().len(), 7);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig {
+        cases: std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(24),
+        ..ProptestConfig::default()
+    })]
+
+    #[test]
+    fn a_number_replaced_is_reduced_or_refused(k in 0usize..60, v in prop_oneof![
+        Just("1e308".to_string()), Just("0".to_string()), Just("-1".to_string()),
+        Just("-0.0".to_string()), Just("1e-300".to_string()), Just("\"x\"".to_string()),
+        Just("nan".to_string()), Just("inf".to_string()), Just("4999".to_string()),
+        Just("3".to_string()), Just("2000.0".to_string()), Just("99".to_string()),
+        any::<f64>().prop_map(|f| format!("{f:e}")),
+    ]) {
+        exercise(&with_number_replaced(VALID, k, &v));
+    }
+
+    #[test]
+    fn a_line_dropped_is_reduced_or_refused(k in 0usize..20) {
+        exercise(&with_line_dropped(VALID, k));
+    }
+}
