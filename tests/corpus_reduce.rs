@@ -197,7 +197,8 @@ fn coarse_mdo_wingbox_is_the_same_beam_wherever_the_axis_is() {
 /// ribs, its centre body gives sections
 /// that are not a beam's: the reduction names each such element (not positive definite,
 /// asymmetric, EA jumping), and the node set whose beam cannot be solved is named as failed
-/// instead of being validated into numbers (before: no warning, and "not finite").
+/// by the reduction, its model not written, instead of being validated into numbers
+/// (before: no warning, and "not finite").
 #[test]
 fn bwb_centre_body_is_named_not_passed() {
     let Some(corpus) = common::corpus("bwb_centre_body_is_named_not_passed") else {
@@ -238,9 +239,11 @@ fn bwb_centre_body_is_named_not_passed() {
     );
     assert!(stdout.contains("member body: element 4 (station 245.7500): the stiffness is"));
     assert!(
-        stdout.contains("node set 5-7: error: member body: element 1-2: the stiffness has a number that is not finite or a diagonal term that is not positive"),
+        stdout.contains("node set 5-7: error: the reduced beam model is not one the beam solver takes: member body: element 1-2: the stiffness has a number that is not finite or a diagonal term that is not positive"),
         "{stdout}"
     );
+    // `reduce` refuses the set before its model is written.
+    assert!(!out.join("beam_5-7.json").exists());
     // The wing's root stands on the body's tip: no root spring is said for it.
     assert!(
         !stdout.contains("member wing: the built-up root is not rigid"),
