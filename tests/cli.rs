@@ -1057,7 +1057,7 @@ fn a_plate_pinned_along_a_line_is_refused_as_a_mechanism() {
     // but its supports, so its loads and reactions must balance.
     assert!(case["max_ratio"].as_f64().unwrap() < 1e7, "{case}");
     assert_eq!(case["grounded"], serde_json::json!([]), "{case}");
-    // PARAM MAXRATIO is read: at 10 the clamped plate's own ratios (about 1.9e2) pass it.
+    // PARAM MAXRATIO is read: at 10 the clamped plate's own ratios (largest 6.5e2) pass it.
     let (code, stdout, _) = solve("maxratio.bdf", "123456", "PARAM,MAXRATIO,10.\n");
     assert_eq!(code, Some(1), "{stdout}");
     assert!(

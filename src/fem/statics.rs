@@ -51,7 +51,7 @@ pub struct StaticSolution {
     /// and bushes, scalar points), which carry what the reactions do not; empty for a free
     /// body, whose loads and reactions must balance.
     pub grounded: Vec<&'static str>,
-    /// A warning where the residual passed its limit under PARAM BAILOUT -1.
+    /// A warning where a check (ratio, residual, balance) failed under PARAM BAILOUT -1.
     pub warning: Option<String>,
 }
 
