@@ -31,9 +31,9 @@ tip_force = 10.0
 tip_moment = 5000.0
 "#;
 
-/// Reduces `recipe` beside a copy of the box beam; panics on a crash or a non-finite number
-/// written.
-fn exercise(recipe: &str) {
+/// Reduces `recipe` beside a copy of the box beam: the exit code, what was said and the
+/// output folder (in the returned temporary folder).
+fn reduce(recipe: &str) -> (Option<i32>, String, std::path::PathBuf, tempfile::TempDir) {
     let dir = tempfile::tempdir().unwrap();
     let deck = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("nastran_samples/box_beam/box_beam.bdf");
@@ -47,6 +47,12 @@ fn exercise(recipe: &str) {
         "--out",
         out.to_str().unwrap(),
     ]);
+    (code, said, out, dir)
+}
+
+/// Reduces `recipe`; panics on a crash or a non-finite number written.
+fn exercise(recipe: &str) {
+    let (code, said, out, _dir) = reduce(recipe);
     assert!(
         matches!(code, Some(0) | Some(1)),
         "exit {code:?} for\n{recipe}\n{said}"
@@ -78,19 +84,7 @@ fn exercise(recipe: &str) {
 
 #[test]
 fn the_recipe_is_valid() {
-    let dir = tempfile::tempdir().unwrap();
-    let deck = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("nastran_samples/box_beam/box_beam.bdf");
-    std::fs::copy(deck, dir.path().join("box_beam.bdf")).unwrap();
-    let path = dir.path().join("recipe.toml");
-    std::fs::write(&path, VALID).unwrap();
-    let out = dir.path().join("out");
-    let (code, said) = common::fem2beam_says(&[
-        "reduce",
-        path.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let (code, said, out, _dir) = reduce(VALID);
     assert_eq!(code, Some(0), "{said}");
     let model = common::read_json(out.join("beam_7.json"));
     assert_eq!(model["members"][0]["nodes"].as_array().unwrap().len(), 7);
