@@ -1030,6 +1030,11 @@ fn a_plate_pinned_along_a_line_is_refused_as_a_mechanism() {
         "{stdout}"
     );
     assert!(!json.exists(), "nothing written for a refused solve");
+    // The hinge runs along basic y through the origin: the rigid rotation about y is free.
+    assert!(
+        stdout.contains("nothing holds it in rotation about y ("),
+        "{stdout}"
+    );
     // The factor's pivot ratio names the hinge too, past NASTRAN's MAXRATIO.
     assert!(
         stdout.contains("passes PARAM MAXRATIO 1.0e7 at"),
@@ -1037,11 +1042,24 @@ fn a_plate_pinned_along_a_line_is_refused_as_a_mechanism() {
     );
     // A free plate and a plate held only in rotation: the factorisation fails outright,
     // and the message names the grids and components that move.
-    for (name, spc) in [("free.bdf", ""), ("rotations.bdf", "456")] {
+    // Each names the rigid motions nothing holds: all six for the free plate, the three
+    // translations for the plate held in rotation only.
+    let motions = [
+        "translation x, translation y, translation z, rotation about x, rotation about y, rotation about z",
+        "translation x, translation y, translation z (",
+    ];
+    for ((name, spc), free) in [("free.bdf", ""), ("rotations.bdf", "456")]
+        .iter()
+        .zip(motions)
+    {
         let (code, stdout, json) = solve(name, spc, "");
         assert_eq!(code, Some(1), "{name}: {stdout}");
         assert!(
             stdout.contains("the model is a mechanism") && stdout.contains("component "),
+            "{name}: {stdout}"
+        );
+        assert!(
+            stdout.contains(&format!("nothing holds it in {free}")),
             "{name}: {stdout}"
         );
         assert!(!json.exists(), "{name}: nothing written");

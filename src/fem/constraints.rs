@@ -68,11 +68,17 @@ impl Reduction {
     }
     /// u_g = T u_f + u_e.
     pub fn expand(&self, u_f: &[f64]) -> Vec<f64> {
+        let mut u = self.apply_t(u_f);
+        for (v, e) in u.iter_mut().zip(&self.enforced) {
+            *v += e;
+        }
+        u
+    }
+    /// T u_f alone: the g-set motion that the f-set motion u_f makes, no enforced values.
+    pub fn apply_t(&self, u_f: &[f64]) -> Vec<f64> {
         (0..self.n_g)
             .map(|g| {
-                let e = self.enforced.get(g).copied().unwrap_or(0.0);
-                e + self
-                    .terms(g)
+                self.terms(g)
                     .iter()
                     .map(|&(f, c)| c * u_f[f as usize])
                     .sum::<f64>()

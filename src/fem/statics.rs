@@ -118,9 +118,23 @@ fn mechanism(deck: &Deck, a: &Assembled, k: &SparseColMat<usize, f64>) -> String
         .take(8)
         .map(|b| dof_name(deck, a.reduction.f_dofs[b.1]))
         .collect();
+    let rigid = free_rigid_motions(deck, a);
     format!(
-        "the model is a mechanism (singular stiffness); it moves freely at {}",
-        names.join(", ")
+        "the model is a mechanism (singular stiffness); it moves freely at {}{}",
+        names.join(", "),
+        if rigid.is_empty() {
+            String::new()
+        } else {
+            format!(
+                "; nothing holds it in {} (rigid motions about the basic origin{})",
+                rigid.join(", "),
+                if deck.suport.is_empty() {
+                    ""
+                } else {
+                    "; the deck's SUPORT holds nothing: it names NASTRAN's free-body reference"
+                }
+            )
+        }
     )
 }
 
@@ -320,21 +334,51 @@ impl PivotRatios {
     }
 }
 
+/// The rigid motions that nothing holds: R_f (each f-set unknown's share of the rigid
+/// motion R) with K_ff R_f round-off against its rows' magnitudes. An SPC that the motion
+/// moves makes T R_f differ from R there, and the stiffness then resists it; a degree of
+/// freedom with no stiffness (AUTOSPC) does not.
+fn free_rigid_motions(deck: &Deck, a: &Assembled) -> Vec<&'static str> {
+    let r = &a.reduction;
+    let motions = rigid_motions(deck, &a.frames, r.n_g);
+    let mut out = Vec::new();
+    for (name, m) in MOTIONS.iter().zip(&motions) {
+        let rf: Vec<f64> = r.f_dofs.iter().map(|&g| m[g]).collect();
+        if rf.iter().all(|v| *v == 0.0) {
+            continue;
+        }
+        let u = r.apply_t(&rf);
+        let (mut ku, mut scale) = (vec![0.0; r.n_g], vec![0.0; r.n_g]);
+        for &(i, j, v) in &a.k {
+            ku[i] += v * u[j];
+            scale[i] += (v * u[j]).abs();
+        }
+        let top = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let (kf, scale) = (top(&r.reduce_vector(&ku)), top(&scale));
+        if scale > 0.0 && kf <= GROUNDING_LIMIT * scale {
+            out.push(*name);
+        }
+    }
+    out
+}
+
+/// The six rigid motions of [`rigid_motions`], for messages.
+const MOTIONS: [&str; 6] = [
+    "translation x",
+    "translation y",
+    "translation z",
+    "rotation about x",
+    "rotation about y",
+    "rotation about z",
+];
+
 /// The rigid motions that the g-set stiffness resists: K R_c, against the magnitudes that
 /// cancel in it row by row (sum_j |K_ij R_cj|), is more than round-off.
 fn grounded_motions(deck: &Deck, a: &Assembled) -> Vec<&'static str> {
-    const NAMES: [&str; 6] = [
-        "translation x",
-        "translation y",
-        "translation z",
-        "rotation about x",
-        "rotation about y",
-        "rotation about z",
-    ];
     let n_g = a.reduction.n_g;
     let motions = rigid_motions(deck, &a.frames, n_g);
     let mut out = Vec::new();
-    for (name, r) in NAMES.iter().zip(&motions) {
+    for (name, r) in MOTIONS.iter().zip(&motions) {
         let (mut kr, mut scale) = (vec![0.0; n_g], vec![0.0; n_g]);
         for &(i, j, v) in &a.k {
             kr[i] += v * r[j];
