@@ -235,10 +235,9 @@ fn solve_loads_with(
         let applied = resultant(deck, &a.frames, &p);
         let spc_resultant = resultant(deck, &a.frames, &q);
         // The free residual, against the load that was solved.
-        let norm = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        let solved = norm(&(0..n).map(|i| rhs_load[(i, c)]).collect::<Vec<_>>());
+        let solved = largest(&(0..n).map(|i| rhs_load[(i, c)]).collect::<Vec<_>>());
         let residual = if solved > 0.0 {
-            norm(&a.reduction.reduce_vector(&r)) / solved
+            largest(&a.reduction.reduce_vector(&r)) / solved
         } else {
             0.0
         };
@@ -348,13 +347,8 @@ fn free_rigid_motions(deck: &Deck, a: &Assembled) -> Vec<&'static str> {
             continue;
         }
         let u = r.apply_t(&rf);
-        let (mut ku, mut scale) = (vec![0.0; r.n_g], vec![0.0; r.n_g]);
-        for &(i, j, v) in &a.k {
-            ku[i] += v * u[j];
-            scale[i] += (v * u[j]).abs();
-        }
-        let top = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        let (kf, scale) = (top(&r.reduce_vector(&ku)), top(&scale));
+        let (ku, scale) = times_stiffness(&a.k, &u);
+        let kf = largest(&r.reduce_vector(&ku));
         if scale > 0.0 && kf <= GROUNDING_LIMIT * scale {
             out.push(*name);
         }
@@ -379,13 +373,8 @@ fn grounded_motions(deck: &Deck, a: &Assembled) -> Vec<&'static str> {
     let motions = rigid_motions(deck, &a.frames, n_g);
     let mut out = Vec::new();
     for (name, r) in MOTIONS.iter().zip(&motions) {
-        let (mut kr, mut scale) = (vec![0.0; n_g], vec![0.0; n_g]);
-        for &(i, j, v) in &a.k {
-            kr[i] += v * r[j];
-            scale[i] += (v * r[j]).abs();
-        }
-        let top = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        let (kr, scale) = (top(&kr), top(&scale));
+        let (kr, scale) = times_stiffness(&a.k, r);
+        let kr = largest(&kr);
         if scale > 0.0 && (kr.is_nan() || kr > GROUNDING_LIMIT * scale) {
             out.push(*name);
         }
@@ -428,4 +417,27 @@ fn imbalance(applied: &[f64; 6], reactions: &[f64; 6], size: f64) -> f64 {
     } else {
         0.0
     }
+}
+
+/// K u over g-set triplets, and the largest of its rows' magnitudes sum_j |K_ij u_j|: the
+/// scale against which K u is round-off.
+fn times_stiffness(k: &Triplets, u: &[f64]) -> (Vec<f64>, f64) {
+    let (mut ku, mut scale) = (vec![0.0; u.len()], vec![0.0; u.len()]);
+    for &(i, j, v) in k {
+        ku[i] += v * u[j];
+        scale[i] += (v * u[j]).abs();
+    }
+    (ku, largest(&scale))
+}
+
+/// The largest magnitude of a vector (0 for an empty one), NaN if any entry is: f64::max
+/// alone would pass over a NaN and let a broken solution look sound.
+fn largest(v: &[f64]) -> f64 {
+    v.iter().fold(0.0f64, |m, x| {
+        if m.is_nan() || x.is_nan() {
+            f64::NAN
+        } else {
+            m.max(x.abs())
+        }
+    })
 }
