@@ -1082,6 +1082,13 @@ fn a_plate_pinned_along_a_line_is_refused_as_a_mechanism() {
         stdout.contains("passes PARAM MAXRATIO 1.0e1 at"),
         "{stdout}"
     );
+    // A MAXRATIO that is not a positive number is a mistake, not the default.
+    let (code, stdout, _) = solve("badratio.bdf", "123456", "PARAM,MAXRATIO,-5.\n");
+    assert_eq!(code, Some(1), "{stdout}");
+    assert!(
+        stdout.contains("PARAM MAXRATIO -5 must be a positive number"),
+        "{stdout}"
+    );
     // A spring to ground at the loaded corner (1000 against the plate's own 7.7 per unit
     // deflection there) carries most of the load: the balance is reported, not refused.
     let (code, stdout, json) = solve("grounded.bdf", "123456", "CELAS2,900,1000.,36,3\n");
@@ -1202,17 +1209,16 @@ fn a_result_that_is_not_finite_is_not_written() {
         .unwrap()["id"]
         .clone();
     let json = dir.path().join("out.json");
-    let out = fem2beam()
-        .arg("beam")
-        .arg(&path)
-        .arg("--load")
-        .arg(format!("{tip}:0,0,1e308,0,0,0"))
-        .arg("--json")
-        .arg(&json)
-        .output()
-        .unwrap();
-    let text = String::from_utf8_lossy(&out.stdout).to_string();
-    assert_eq!(out.status.code(), Some(1), "{text}");
+    let load = format!("{tip}:0,0,1e308,0,0,0");
+    let (code, text) = common::fem2beam_says(&[
+        "beam",
+        path.to_str().unwrap(),
+        "--load",
+        &load,
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(1), "{text}");
     assert!(
         text.contains("linear statics: displacements: [")
             && text.contains("is not a finite number: nothing is written"),
@@ -1227,15 +1233,13 @@ fn a_result_that_is_not_finite_is_not_written() {
          CONM2,1,1,,1.+308\nCONM2,2,2,,1.+308\nCELAS2,3,1.,1,1,2,1\nENDDATA\n",
     )
     .unwrap();
-    let out = fem2beam()
-        .arg("solve")
-        .arg(&deck)
-        .arg("--json")
-        .arg(&json)
-        .output()
-        .unwrap();
-    let text = String::from_utf8_lossy(&out.stdout).to_string();
-    assert_eq!(out.status.code(), Some(1), "{text}");
+    let (code, text) = common::fem2beam_says(&[
+        "solve",
+        deck.to_str().unwrap(),
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(1), "{text}");
     assert!(
         text.contains("mass properties: m0[0][0] is not a finite number"),
         "{text}"

@@ -188,7 +188,7 @@ fn solve_loads_with(
             )))
         }
     };
-    let ratios = PivotRatios::of(deck, a, &k, &llt);
+    let ratios = PivotRatios::of(deck, a, &k, &llt)?;
     let grounded = grounded_motions(deck, a);
     let size = model_size(deck);
     // Enforced displacements: P_f = T^T (P - K u_e).
@@ -302,18 +302,31 @@ struct PivotRatios {
 }
 
 impl PivotRatios {
-    fn of(deck: &Deck, a: &Assembled, k: &SparseColMat<usize, f64>, f: &Factor) -> Self {
+    fn of(
+        deck: &Deck,
+        a: &Assembled,
+        k: &SparseColMat<usize, f64>,
+        f: &Factor,
+    ) -> Result<Self, FemError> {
         let diagonal: Vec<f64> = (0..k.nrows())
             .map(|j| k.as_ref().get(j, j).copied().unwrap_or(0.0))
             .collect();
         let pivots = f.pivots();
         let f_dof = |i: usize| a.reduction.f_dofs[i];
         let max = factor::max_ratio(&diagonal, &pivots).map(|(i, r)| (r, f_dof(i)));
-        let limit = deck
-            .param("MAXRATIO")
-            .and_then(|p| p.real())
-            .filter(|l| *l > 0.0)
-            .unwrap_or(factor::MAXRATIO);
+        let limit = match deck.param("MAXRATIO") {
+            None => factor::MAXRATIO,
+            Some(p) => match p.real() {
+                Some(l) if l > 0.0 && l.is_finite() => l,
+                given => {
+                    return Err(FemError::Model(format!(
+                        "PARAM MAXRATIO {} must be a positive number (NASTRAN's default is {:.0e})",
+                        given.map_or_else(|| "(not a number)".to_string(), |v| v.to_string()),
+                        factor::MAXRATIO
+                    )))
+                }
+            },
+        };
         let over = factor::excessive_ratios(&diagonal, &pivots, limit);
         let excessive = (!over.is_empty()).then(|| {
             let named: Vec<String> = over
@@ -329,7 +342,7 @@ impl PivotRatios {
                 if over.len() > 8 { ", ..." } else { "" }
             )
         });
-        Self { max, excessive }
+        Ok(Self { max, excessive })
     }
 }
 
