@@ -10,8 +10,8 @@ use std::time::Instant;
 #[path = "../tests/common/goland.rs"]
 mod goland;
 
-use fem2beam::aeroelastic::beam_strips::modal_system;
 use fem2beam::aeroelastic::flutter::sweep;
+use fem2beam::aeroelastic::modal_system::modal_system;
 use fem2beam::aeroelastic::system::{AeroelasticSystem, Wake};
 
 fn median(mut v: Vec<f64>) -> f64 {

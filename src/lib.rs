@@ -1,7 +1,7 @@
 //! fem2beam turns a built-up NASTRAN finite-element model of an aircraft into a beam ("stick")
 //! model for nonlinear aeroelastic analysis, and shows that the beam model is faithful.
 //!
-//! The flow (see ARCHITECTURE.md): [`bdf`] reads a deck as NASTRAN would; later stages solve
+//! The flow (see docs/architecture.md): [`bdf`] reads a deck as NASTRAN would; later stages solve
 //! the built-up model, reduce it to beam properties, and validate the beam model.
 
 pub mod aero;
@@ -9,6 +9,8 @@ pub mod aeroelastic;
 pub mod bdf;
 pub mod beam;
 pub mod fem;
+pub mod finite;
+pub mod job;
 pub mod reduce;
 pub mod report;
 pub mod validate;

@@ -175,7 +175,7 @@ to = 6.096
 #[test]
 fn the_aero_file_written_gives_trim_the_corrected_coefficients() {
     use fem2beam::aero::aero_file::aero_file;
-    use fem2beam::aeroelastic::beam_strips::AeroFile;
+    use fem2beam::aero::aero_file::AeroFile;
     use fem2beam::aeroelastic::trim::{trim, Flight as TrimFlight, TrimSetup};
     let dir = tempfile::tempdir().unwrap();
     let loaded = recipe::load(&setup(dir.path(), "lift = \"vlm\"")).unwrap();
@@ -183,6 +183,14 @@ fn the_aero_file_written_gives_trim_the_corrected_coefficients() {
     let d = distribute(&loaded, &model).unwrap();
     let text = aero_file(&loaded.recipe, &d, "the test").unwrap();
     let aero = AeroFile::parse(&text, "written").unwrap();
+    // Written by serde and read back, every node's law is the same number to the bit.
+    for (k, n) in d.nodes.iter().enumerate() {
+        let s = aero.surface.iter().find(|s| s.member == n.member).unwrap();
+        assert_eq!(s.lift_slope.at(n.station), d.laws[k].lift_slope, "node {k}");
+        assert_eq!(s.alpha0.at(n.station), d.laws[k].alpha0_deg, "node {k}");
+        assert_eq!(s.cm0.at(n.station), d.laws[k].cm0, "node {k}");
+        assert_eq!(s.cd0.at(n.station), d.laws[k].cd0, "node {k}");
+    }
     let t = trim(
         &model,
         &aero,

@@ -4,10 +4,11 @@
 #[path = "common/goland.rs"]
 mod goland;
 
-use fem2beam::aeroelastic::beam_strips::{modal_system, AeroFile};
+use fem2beam::aero::aero_file::AeroFile;
+use fem2beam::aero::section::Section;
 use fem2beam::aeroelastic::flutter::sweep;
+use fem2beam::aeroelastic::modal_system::modal_system;
 use fem2beam::aeroelastic::peters::FiniteState;
-use fem2beam::aeroelastic::section::Section;
 use fem2beam::aeroelastic::system::{AeroelasticSystem, Strip, Structure, Wake};
 use fem2beam::aeroelastic::theodorsen::theodorsen;
 use goland::{goland, goland_aero};

@@ -8,8 +8,9 @@
 #[path = "common/goland.rs"]
 mod goland;
 
-use fem2beam::aeroelastic::beam_strips::{modal_system, AeroFile};
+use fem2beam::aero::aero_file::AeroFile;
 use fem2beam::aeroelastic::flutter::sweep;
+use fem2beam::aeroelastic::modal_system::modal_system;
 use fem2beam::aeroelastic::system::{AeroelasticSystem, Wake};
 use fem2beam::aeroelastic::trim::{trim, Flight, TrimSetup};
 use proptest::prelude::*;

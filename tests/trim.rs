@@ -8,7 +8,8 @@ mod common;
 #[path = "common/goland.rs"]
 mod goland;
 
-use fem2beam::aeroelastic::beam_strips::{modal_system, AeroFile};
+use fem2beam::aero::aero_file::AeroFile;
+use fem2beam::aeroelastic::modal_system::modal_system;
 use fem2beam::aeroelastic::system::AeroelasticSystem;
 use fem2beam::aeroelastic::trim::{trim, Flight, FlightPath, TrimSetup};
 use fem2beam_converters::BeamModel;

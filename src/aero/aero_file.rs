@@ -1,111 +1,255 @@
-//! The aero file `fem2beam aero` writes: the recipe's surfaces (chord, axis, twist) with the
-//! fitted lift slope and zero-lift angle and the corrected drag and moment at the design
-//! angle as tables over each member's nodes, and the recipe's controls and body axes, in
-//! the format [`crate::aeroelastic::beam_strips::AeroFile`] reads (flutter, trim).
+//! The aero file: what the strips of each lifting member of a beam model carry (the
+//! dissertation's strip theory, eq. 2.4), read by `flutter` and `trim` and written by
+//! `fem2beam aero` ([`aero_file`]):
+//!
+//! ```toml
+//! [[surface]]
+//! member = "wing"
+//! chord = 1.8288                      # or a table of [station, chord] pairs
+//! axis = 0.33                         # the reference axis, fraction of chord from the LE
+//! lift_slope = 6.2832                 # optional, 2 pi by default; a number or a table
+//! alpha0 = -2.0                       # steady (trim) coefficients, optional: zero-lift
+//! cm0 = -0.05                         #   angle (deg), moment about the quarter chord,
+//! cd0 = 0.01                          #   drag, and the geometric twist (deg)
+//! twist = 0.0
+//!
+//! [[control]]                         # a control surface, for trim
+//! name = "aileron"
+//! member = "wing"
+//! from = 1800.0                       # stations it spans
+//! to = 2700.0
+//! cl_delta = 2.0                      # per radian of deflection
+//! cm_delta = -0.4
+//!
+//! [body]                              # the aircraft's axes in basic (default: the
+//! forward = [0.0, 1.0, 0.0]           #   dissertation's x to the right wingtip, y
+//! up = [0.0, 0.0, 1.0]                #   forward, z up)
+//! ```
+//!
+//!
+//! [`aero_file`] writes the recipe's surfaces (chord, axis, twist) with the fitted lift
+//! slope and zero-lift angle and the corrected drag and moment at the design angle as
+//! tables over each member's nodes, and the recipe's controls and body axes.
 
 use std::fmt::Write;
+use std::path::Path;
+
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
 
 use super::distribution::Distribution;
 use super::recipe::AeroRecipe;
-use crate::aeroelastic::beam_strips::Spanwise;
 
-/// A float as TOML takes it (Rust's shortest round-trip form); errors on a non-number.
-fn number(v: f64, what: &str) -> Result<String, String> {
-    if !v.is_finite() {
-        return Err(format!("{what} is {v}: the aero file cannot hold it"));
-    }
-    let s = format!("{v:?}");
-    Ok(if s.contains(['.', 'e', 'E']) {
-        s
-    } else {
-        format!("{s}.0")
-    })
+/// A spanwise quantity: one value, or [station, value] pairs interpolated linearly (held
+/// constant beyond the ends).
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(untagged)]
+pub enum Spanwise {
+    Constant(f64),
+    Table(Vec<[f64; 2]>),
 }
 
-fn spanwise(v: &Spanwise, what: &str) -> Result<String, String> {
-    match v {
-        Spanwise::Constant(c) => number(*c, what),
-        Spanwise::Table(t) => table(t.iter().map(|p| (p[0], p[1])), what),
+impl Spanwise {
+    pub fn at(&self, station: f64) -> f64 {
+        match self {
+            Spanwise::Constant(v) => *v,
+            Spanwise::Table(t) => {
+                let i = t.partition_point(|p| p[0] <= station);
+                if i == 0 {
+                    t[0][1]
+                } else if i == t.len() {
+                    t[t.len() - 1][1]
+                } else {
+                    let (a, b) = (t[i - 1], t[i]);
+                    a[1] + (b[1] - a[1]) * (station - a[0]) / (b[0] - a[0])
+                }
+            }
+        }
+    }
+
+    pub(crate) fn check(&self, what: &str, member: &str) -> Result<(), String> {
+        let bad = |m: String| Err(format!("surface {member}: {what}: {m}"));
+        match self {
+            Spanwise::Constant(v) if !v.is_finite() => bad(format!("{v} is not a number")),
+            Spanwise::Table(t) if t.is_empty() => bad("the table is empty".into()),
+            Spanwise::Table(t) if t.iter().flatten().any(|v| !v.is_finite()) => {
+                bad("the table holds a value that is not a number".into())
+            }
+            Spanwise::Table(t) if t.windows(2).any(|w| w[1][0] <= w[0][0]) => {
+                bad("the stations must increase".into())
+            }
+            _ => Ok(()),
+        }
     }
 }
 
-fn table(rows: impl Iterator<Item = (f64, f64)>, what: &str) -> Result<String, String> {
-    let mut parts = Vec::new();
-    for (s, v) in rows {
-        parts.push(format!("[{}, {}]", number(s, what)?, number(v, what)?));
-    }
-    Ok(format!("[{}]", parts.join(", ")))
+fn two_pi() -> Spanwise {
+    Spanwise::Constant(2.0 * std::f64::consts::PI)
 }
 
-/// The aero file's text. `origin` names the recipe and model in its header comment.
+fn zero() -> Spanwise {
+    Spanwise::Constant(0.0)
+}
+
+/// One lifting member.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Surface {
+    pub member: String,
+    pub chord: Spanwise,
+    pub axis: Spanwise,
+    #[serde(default = "two_pi")]
+    pub lift_slope: Spanwise,
+    /// Zero-lift angle, degrees.
+    #[serde(default = "zero")]
+    pub alpha0: Spanwise,
+    /// Moment coefficient about the quarter chord (nose up positive).
+    #[serde(default = "zero")]
+    pub cm0: Spanwise,
+    #[serde(default = "zero")]
+    pub cd0: Spanwise,
+    /// Geometric incidence of the section, degrees, nose up.
+    #[serde(default = "zero")]
+    pub twist: Spanwise,
+}
+
+/// A control surface: the stations of a member it spans, and what a deflection (radians,
+/// trailing edge down positive) adds to the section's lift and quarter-chord moment.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Control {
+    pub name: String,
+    pub member: String,
+    pub from: f64,
+    pub to: f64,
+    pub cl_delta: f64,
+    pub cm_delta: f64,
+}
+
+/// The aircraft's forward and up directions, in basic; pitch (nose up) is about
+/// forward x up.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Body {
+    pub forward: [f64; 3],
+    pub up: [f64; 3],
+}
+
+impl Default for Body {
+    fn default() -> Self {
+        Body {
+            forward: [0.0, 1.0, 0.0],
+            up: [0.0, 0.0, 1.0],
+        }
+    }
+}
+
+/// An aero file.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct AeroFile {
+    pub surface: Vec<Surface>,
+    #[serde(default)]
+    pub control: Vec<Control>,
+    #[serde(default)]
+    pub body: Body,
+}
+
+impl AeroFile {
+    pub fn parse(text: &str, origin: &str) -> Result<AeroFile, String> {
+        let f: AeroFile = toml::from_str(text).map_err(|e| format!("{origin}: {e}"))?;
+        if f.surface.is_empty() {
+            return Err(format!("{origin}: no [[surface]]"));
+        }
+        for s in &f.surface {
+            s.chord.check("chord", &s.member)?;
+            s.axis.check("axis", &s.member)?;
+            s.lift_slope.check("lift_slope", &s.member)?;
+            s.alpha0.check("alpha0", &s.member)?;
+            s.cm0.check("cm0", &s.member)?;
+            s.cd0.check("cd0", &s.member)?;
+            s.twist.check("twist", &s.member)?;
+        }
+        for c in &f.control {
+            if !f.surface.iter().any(|s| s.member == c.member) {
+                return Err(format!(
+                    "{origin}: control {}: no surface on member {}",
+                    c.name, c.member
+                ));
+            }
+            if !(c.from < c.to && c.cl_delta.is_finite() && c.cm_delta.is_finite()) {
+                return Err(format!(
+                    "{origin}: control {}: needs from < to and finite cl_delta, cm_delta",
+                    c.name
+                ));
+            }
+        }
+        let (fw, up) = (Vector3::from(f.body.forward), Vector3::from(f.body.up));
+        if fw.norm() == 0.0 || up.norm() == 0.0 || fw.normalize().dot(&up.normalize()).abs() > 1e-6
+        {
+            return Err(format!(
+                "{origin}: [body] forward and up must be perpendicular, non-zero vectors"
+            ));
+        }
+        Ok(f)
+    }
+
+    pub fn read(path: &Path) -> Result<AeroFile, String> {
+        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        // (A byte-order mark is not TOML.)
+        let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
+        AeroFile::parse(text, &path.display().to_string())
+    }
+}
+
+/// The aero file of a recipe's surfaces, controls and body, and of each node's fitted law
+/// (`Distribution`), as tables over each member's nodes; written by serde, so that it reads
+/// back as [`AeroFile::parse`] reads any aero file. `origin` names the recipe and model in
+/// its header comment. A number that is not finite is refused by its key: TOML would write
+/// it as `nan`, which the aero file's check refuses on reading.
 pub fn aero_file(recipe: &AeroRecipe, d: &Distribution, origin: &str) -> Result<String, String> {
+    let surface = recipe
+        .surface
+        .iter()
+        .map(|s| {
+            let idx: Vec<usize> = (0..d.nodes.len())
+                .filter(|&i| d.nodes[i].member == s.member)
+                .collect();
+            let of = |f: &dyn Fn(usize) -> f64| {
+                Spanwise::Table(idx.iter().map(|&i| [d.nodes[i].station, f(i)]).collect())
+            };
+            Surface {
+                member: s.member.clone(),
+                chord: s.chord.clone(),
+                axis: s.axis.clone(),
+                lift_slope: of(&|i| d.laws[i].lift_slope),
+                alpha0: of(&|i| d.laws[i].alpha0_deg),
+                cm0: of(&|i| d.laws[i].cm0),
+                cd0: of(&|i| d.laws[i].cd0),
+                twist: s.twist.clone(),
+            }
+        })
+        .collect();
+    let file = AeroFile {
+        surface,
+        control: recipe.control.clone(),
+        body: recipe.body.clone(),
+    };
+    if let Some(path) = crate::finite::first_non_finite(&file) {
+        return Err(format!(
+            "{path} is not a finite number: the aero file cannot hold it"
+        ));
+    }
+    let body = toml::to_string(&file).map_err(|e| format!("the aero file: {e}"))?;
     let mut out = String::new();
     let _ = writeln!(
         out,
         "# fem2beam aero file, written by `fem2beam aero` from {origin}.\n\
          # lift_slope (per radian) and alpha0 (deg): each node's line fitted to its corrected\n\
          # cl over body angles {} to {} deg; cd0 and cm0 (quarter chord): corrected, at the\n\
-         # design angle {} deg. Stations along each member, as in the beam model.",
+         # design angle {} deg. Stations along each member, as in the beam model.\n",
         d.fit_deg[0], d.fit_deg[1], d.design_alpha_deg
     );
-    for s in &recipe.surface {
-        let idx: Vec<usize> = (0..d.nodes.len())
-            .filter(|&i| d.nodes[i].member == s.member)
-            .collect();
-        let of = |f: &dyn Fn(usize) -> f64, what: &str| {
-            table(idx.iter().map(|&i| (d.nodes[i].station, f(i))), what)
-        };
-        let m = &s.member;
-        let _ = writeln!(out, "\n[[surface]]\nmember = \"{m}\"");
-        let _ = writeln!(out, "chord = {}", spanwise(&s.chord, "chord")?);
-        let _ = writeln!(out, "axis = {}", spanwise(&s.axis, "axis")?);
-        let _ = writeln!(out, "twist = {}", spanwise(&s.twist, "twist")?);
-        let _ = writeln!(
-            out,
-            "lift_slope = {}",
-            of(&|i| d.laws[i].lift_slope, &format!("{m}: lift_slope"))?
-        );
-        let _ = writeln!(
-            out,
-            "alpha0 = {}",
-            of(&|i| d.laws[i].alpha0_deg, &format!("{m}: alpha0"))?
-        );
-        let _ = writeln!(
-            out,
-            "cm0 = {}",
-            of(&|i| d.laws[i].cm0, &format!("{m}: cm0"))?
-        );
-        let _ = writeln!(
-            out,
-            "cd0 = {}",
-            of(&|i| d.laws[i].cd0, &format!("{m}: cd0"))?
-        );
-    }
-    for c in &recipe.control {
-        let _ = writeln!(
-            out,
-            "\n[[control]]\nname = \"{}\"\nmember = \"{}\"\nfrom = {}\nto = {}\ncl_delta = {}\ncm_delta = {}",
-            c.name,
-            c.member,
-            number(c.from, "from")?,
-            number(c.to, "to")?,
-            number(c.cl_delta, "cl_delta")?,
-            number(c.cm_delta, "cm_delta")?
-        );
-    }
-    let v = |x: [f64; 3]| -> Result<String, String> {
-        Ok(format!(
-            "[{}, {}, {}]",
-            number(x[0], "body")?,
-            number(x[1], "body")?,
-            number(x[2], "body")?
-        ))
-    };
-    let _ = writeln!(
-        out,
-        "\n[body]\nforward = {}\nup = {}",
-        v(recipe.body.forward)?,
-        v(recipe.body.up)?
-    );
+    out += &body;
     Ok(out)
 }

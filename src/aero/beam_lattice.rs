@@ -16,8 +16,8 @@
 use nalgebra::{Matrix3, Vector3};
 
 use super::airfoil::CamberLine;
+use super::strips::NodeStrip;
 use super::vlm::{Lattice, Section, Solution, Spacing, Surface};
-use crate::aeroelastic::beam_strips::NodeStrip;
 
 /// The body's axes: basic to the lattice's and back.
 #[derive(Clone, Copy, Debug)]

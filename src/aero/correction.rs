@@ -1,5 +1,5 @@
 //! The corrections that make the spanwise loads add up to whole-aircraft reference data
-//! (dissertation Section 2.5; ../METHOD.md states eq. 2.8 cleanly):
+//! (dissertation Section 2.5; docs/method.md, "Slips in the dissertation's equations", states eq. 2.8):
 //! - drag and moment, region by region (eqs. 2.5-2.8): the load delta against the reference,
 //!   Delta D = D_ref - D_model (2.5), is shared among the regions as their loads are,
 //!   Delta d_i = Delta D d_i / D_model (2.6), and within a region over its nodes in the shape

@@ -5,7 +5,7 @@
 //! corrected region by region (eqs. 2.5-2.8); then each node's linear lift law, fitted over
 //! the angles, with its drag and moment at the design angle: the aero file's coefficients.
 //!
-//! Each strip sees the free stream as trim's strips do ([`crate::aeroelastic::trim`]): the
+//! Each strip sees the free stream as trim's strips do (`aeroelastic::trim`): the
 //! air's velocity v = -forward cos alpha + up sin alpha, the local angle
 //! atan2(v . e3, -v . e2) plus the twist, the dynamic pressure of v's part normal to e1 (a
 //! share r of the free stream's), lift normal to that part and to e1, drag along it. So
@@ -17,12 +17,13 @@
 
 use nalgebra::Vector3;
 
+use super::aero_file::{AeroFile, Spanwise, Surface};
 use super::beam_lattice::{self, LatticeAxes, MemberSections};
 use super::correction::{regional_correction, trapezoid};
 use super::polar::Polar;
 use super::recipe::{LiftSource, Loaded};
+use super::strips::{node_strips, NodeStrip};
 use super::vlm::{self, Flight, Reference};
-use crate::aeroelastic::beam_strips::{node_strips, AeroFile, NodeStrip, Spanwise, Surface};
 use fem2beam_converters::BeamModel;
 
 /// Dynamic pressure of the unit stream (rho = V = 1), as the lattice's forces have it.

@@ -1,5 +1,6 @@
 //! Aerodynamics of the beam model (issue 6; dissertation Section 2.5): airfoils and their
-//! polars, the steady vortex-lattice method that gives the 3-D lift distribution, the
+//! polars, the aero file and the strips it lays on a beam model, the unsteady loads on a
+//! strip's section (Theodorsen), the steady vortex-lattice method that gives the 3-D lift distribution, the
 //! regional corrections to whole-aircraft data, and the recipe that turns them into the
 //! coefficients at a beam model's nodes (`fem2beam aero`).
 
@@ -11,6 +12,8 @@ pub mod correction;
 pub mod distribution;
 pub mod polar;
 pub mod recipe;
+pub mod section;
 pub mod section_cut;
 pub mod strip;
+pub mod strips;
 pub mod vlm;

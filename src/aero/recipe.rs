@@ -48,10 +48,10 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
+use super::aero_file::{Body, Control, Spanwise};
 use super::airfoil::{naca4_mean_line, read_dat, CamberLine};
 use super::polar::{read_polar, PolarSet};
 use super::vlm::Spacing;
-use crate::aeroelastic::beam_strips::{Body, Control, Spanwise};
 
 fn zero() -> Spanwise {
     Spanwise::Constant(0.0)

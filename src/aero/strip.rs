@@ -1,7 +1,8 @@
 //! Steady strip loads at the beam's nodes (issue 6): the steady part of the dissertation's
 //! eq. 2.4 / 3.17 (no motion, no inflow) with each node's coefficients, and the loads moved
 //! from the aerodynamic centre (the quarter chord) to the reference axis (eq. 3.18, with
-//! ../METHOD.md's correction: the moment's first term is m_ac).
+//! the correction of docs/method.md, "Slips in the dissertation's equations": the
+//! moment's first term is m_ac).
 //!
 //! With b the semichord and q = rho V^2 / 2: l_ac = rho b V^2 c_l = q c c_l,
 //! m_ac = 2 rho b^2 V^2 c_m0 = q c^2 c_m0, d_ac = rho b V^2 c_d = q c c_d; at the reference

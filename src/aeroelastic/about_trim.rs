@@ -5,10 +5,11 @@
 //! turned sections. Modes are tracked across speeds in the nodes' motions, as the modal
 //! basis changes from speed to speed.
 
-use super::beam_strips::{modal_system_about, AeroFile, ModeCharacter};
 use super::flutter::Linearised;
+use super::modal_system::{modal_system_about, ModeCharacter};
 use super::system::AeroelasticSystem;
 use super::trim::{trim, Flight, TrimSetup, Trimmed};
+use crate::aero::aero_file::AeroFile;
 use fem2beam_converters::BeamModel;
 
 /// What a linearisation about the trim needs.

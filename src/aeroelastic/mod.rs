@@ -4,10 +4,9 @@
 //! Section 2.6 and eq. 2.4).
 
 pub mod about_trim;
-pub mod beam_strips;
 pub mod flutter;
+pub mod modal_system;
 pub mod peters;
-pub mod section;
 pub mod system;
 pub mod theodorsen;
 pub mod trim;

@@ -1,6 +1,6 @@
 //! The linear aeroelastic system in generalised coordinates q: a structure (M, C, K) and
 //! airfoil strips whose plunge and pitch are linear in q. Each strip's loads follow
-//! [`super::section`]; with the circulatory load per unit downwash g = U g1, a strip of
+//! [`crate::aero::section`]; with the circulatory load per unit downwash g = U g1, a strip of
 //! width w adds, in generalised forces,
 //!
 //!   Q = -Ma q'' - U Cnc q' + U f (r . q' + U p . q - lambda0)
@@ -19,8 +19,8 @@ use nalgebra::{DMatrix, DVector, Matrix2xX};
 use num_complex::Complex64;
 
 use super::peters::FiniteState;
-use super::section::{Section, PITCH};
 use super::theodorsen::theodorsen;
+use crate::aero::section::{Section, PITCH};
 
 /// The structure in generalised coordinates.
 #[derive(Clone, Debug)]

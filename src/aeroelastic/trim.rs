@@ -32,8 +32,9 @@
 
 use nalgebra::{DMatrix, DVector, Matrix3, Rotation3, Vector3};
 
-use super::beam_strips::{node_strips, AeroFile, NodeStrip};
+use crate::aero::aero_file::AeroFile;
 use crate::aero::strip::{steady_loads, StripSection};
+use crate::aero::strips::{node_strips, NodeStrip};
 use crate::beam::nonlinear::{self, NodalLoad, Options};
 use crate::beam::statics::Factored;
 use fem2beam_converters::beam_model::Constraint;

@@ -29,8 +29,8 @@ use clap::Args;
 use serde_json::json;
 
 use fem2beam::aeroelastic::about_trim::AboutTrim;
-use fem2beam::aeroelastic::beam_strips::{modal_system, ModeCharacter};
 use fem2beam::aeroelastic::flutter::{parse_speeds, sweep_with, Sweep, LEAD};
+use fem2beam::aeroelastic::modal_system::{modal_system, ModeCharacter};
 use fem2beam::aeroelastic::system::{AeroelasticSystem, Wake};
 use fem2beam::aeroelastic::trim::{Flight, TrimSetup};
 use fem2beam::report::atomic::write_atomic;

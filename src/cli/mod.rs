@@ -4,6 +4,8 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+use fem2beam::job::{FailedSet, Job, JobError, JobOptions};
+
 /// `println!` that goes on when stdout is closed (`fem2beam run ... | head -1`): what could
 /// not be printed is lost, as the reader of the pipe chose, and the command still writes
 /// every file and ends with its own exit code. `println!` would panic there.
@@ -85,97 +87,50 @@ pub fn run(cli: Cli) -> Result<ExitCode, String> {
     }
 }
 
-/// Why a command stopped: the input cannot be reduced (reported on stdout, exit 1), or an
-/// output could not be written (an `Err` for main).
-pub enum Stop {
-    Input(String),
-    Output(String),
-}
-
-impl From<fem2beam::fem::FemError> for Stop {
-    fn from(e: fem2beam::fem::FemError) -> Self {
-        Stop::Input(e.to_string())
-    }
-}
-
-impl From<String> for Stop {
-    fn from(e: String) -> Self {
-        Stop::Output(e)
-    }
-}
-
-/// The exit code for a command's outcome.
-fn finish(r: Result<(), Stop>) -> Result<ExitCode, String> {
+/// The exit code for a job's outcome: what the input cannot give is printed (exit 1); a
+/// recipe that cannot be read and a file that cannot be written are an `Err` for main.
+fn finish(r: Result<(), JobError>) -> Result<ExitCode, String> {
     match r {
         Ok(()) => Ok(ExitCode::SUCCESS),
-        Err(Stop::Input(e)) => {
+        Err(e @ (JobError::Recipe(_) | JobError::Write { .. })) => Err(e.to_string()),
+        Err(JobError::Deck(r)) => {
+            for d in r.diagnostics.errors() {
+                say!("{}", d.render(&r.files));
+            }
+            Ok(ExitCode::from(1))
+        }
+        Err(e) => {
+            if let JobError::EverySetFailed(failed) = &e {
+                say_failed(failed);
+            }
             say!("error: {e}");
             Ok(ExitCode::from(1))
         }
-        Err(Stop::Output(e)) => Err(e),
-    }
-}
-
-/// The provenance every beam model written from `prep` carries.
-fn header(
-    prep: &fem2beam::reduce::prepare::Prepared,
-    recipe: &std::path::Path,
-) -> fem2beam_converters::Header {
-    fem2beam_converters::Header::new(fem2beam_converters::Provenance {
-        deck: prep.recipe.deck.display().to_string(),
-        recipe: Some(recipe.display().to_string()),
-        fem2beam_version: env!("CARGO_PKG_VERSION").to_string(),
-        units: prep.recipe.units.clone(),
-    })
-}
-
-/// A node set that could not be reduced or validated, and why: the others go on.
-#[derive(Clone, Debug, serde::Serialize)]
-pub struct FailedSet {
-    pub set: String,
-    pub why: String,
-}
-
-/// Runs one node set's work; an input error (the set cannot be reduced) is recorded in
-/// `failed`, printed, and gives `None`, so that the other sets go on. An output error stops.
-fn per_set<T>(
-    set: &str,
-    failed: &mut Vec<FailedSet>,
-    work: impl FnOnce() -> Result<T, Stop>,
-) -> Result<Option<T>, Stop> {
-    match work() {
-        Ok(t) => Ok(Some(t)),
-        Err(Stop::Input(why)) => {
-            say!("node set {set}: error: {why}");
-            failed.push(FailedSet {
-                set: set.to_string(),
-                why,
-            });
-            Ok(None)
-        }
-        Err(e) => Err(e),
     }
 }
 
 /// The outcome of a command over node sets: every set done, or an input error naming the
 /// sets that failed (exit 1, the others' files written).
-fn sets_outcome(failed: &[FailedSet]) -> Result<(), Stop> {
+fn sets_outcome(failed: &[FailedSet]) -> Result<(), JobError> {
     if failed.is_empty() {
         return Ok(());
     }
     let names: Vec<&str> = failed.iter().map(|f| f.set.as_str()).collect();
-    Err(Stop::Input(format!(
+    Err(JobError::Input(format!(
         "node set{} {} failed (see above); the other sets were written",
         if names.len() > 1 { "s" } else { "" },
         names.join(", ")
     )))
 }
 
-/// A node set's beam model as written: the set's name, the file, the model.
-pub struct WrittenModel {
-    pub set: String,
-    pub path: std::path::PathBuf,
-    pub model: fem2beam_converters::BeamModel,
+/// Each failed set, as the user reads it: the warnings that led to it, then why.
+fn say_failed(failed: &[FailedSet]) {
+    for f in failed {
+        for w in &f.warnings {
+            say!("warning: {w}");
+        }
+        say!("node set {}: error: {}", f.set, f.why);
+    }
 }
 
 /// The output folder when none is given: reduced/ beside the recipe.
@@ -186,85 +141,34 @@ fn default_out(recipe: &std::path::Path) -> std::path::PathBuf {
         .join("reduced")
 }
 
-/// Each member's unit tip-load cases (one factorisation, six solves), solved the first time
-/// a command needs them and shared by the reduction and the validation.
-pub struct TipCache(Vec<Option<fem2beam::reduce::stiffness::TipCases>>);
-
-impl TipCache {
-    fn new(prep: &fem2beam::reduce::prepare::Prepared) -> Self {
-        TipCache(prep.recipe.members.iter().map(|_| None).collect())
+/// The recipe's job prepared (see [`Job::prepare`]), with what the preparation did said:
+/// the element sets' treatment, what holds each root, and what was found in the deck.
+fn prepared(options: JobOptions) -> Result<Job, JobError> {
+    let job = Job::prepare(options)?;
+    let p = &job.prep;
+    for t in &p.treated {
+        say!(
+            "element set {}: {:?} ({} elements, {} grids)",
+            t.name,
+            t.treatment,
+            t.elements,
+            t.grids
+        );
     }
-
-    fn get(
-        &mut self,
-        prep: &fem2beam::reduce::prepare::Prepared,
-        member: usize,
-    ) -> Result<&fem2beam::reduce::stiffness::TipCases, Stop> {
-        if self.0[member].is_none() {
-            let m = &prep.recipe.members[member];
-            self.0[member] = Some(fem2beam::reduce::model::member_tip_cases(
-                &prep.reading.deck,
-                &prep.assembled,
-                m,
-                &prep.owners[member],
-            )?);
-        }
-        Ok(self.0[member].as_ref().expect("solved above"))
+    for h in &p.holds {
+        say!("{}", h.describe());
     }
-}
-
-/// A recipe prepared for reducing, or `None` after reporting why not (exit 1); `Err` for a
-/// recipe that cannot be read at all.
-fn prepared(
-    recipe: &std::path::Path,
-) -> Result<Option<fem2beam::reduce::prepare::Prepared>, String> {
-    use fem2beam::reduce::prepare::{prepare, PrepareError};
-    match prepare(recipe) {
-        Ok(p) => {
-            // The whole recipe is checked before any work: its [flutter]'s aero file and
-            // speeds too, not after the reduction has written its files.
-            if let Some(f) = &p.recipe.flutter {
-                fem2beam::aeroelastic::beam_strips::AeroFile::read(&f.aero)
-                    .map_err(|e| format!("{}: [flutter]: {e}", recipe.display()))?;
-                fem2beam::aeroelastic::flutter::parse_speeds(&f.speeds)
-                    .map_err(|e| format!("{}: [flutter]: {e}", recipe.display()))?;
-            }
-            for t in &p.treated {
-                say!(
-                    "element set {}: {:?} ({} elements, {} grids)",
-                    t.name,
-                    t.treatment,
-                    t.elements,
-                    t.grids
-                );
-            }
-            for h in &p.holds {
-                say!("{}", h.describe());
-            }
-            for n in &p.notes {
-                say!("note: {n}");
-            }
-            Ok(Some(p))
-        }
-        Err(PrepareError::Recipe(m)) => Err(m),
-        Err(PrepareError::Deck(r)) => {
-            for d in r.diagnostics.errors() {
-                say!("{}", d.render(&r.files));
-            }
-            Ok(None)
-        }
-        Err(PrepareError::Model(e)) => {
-            say!("error: {e}");
-            Ok(None)
-        }
+    for n in &p.notes {
+        say!("note: {n}");
     }
+    Ok(job)
 }
 
 /// A result holding a number that is not finite, named by its path (issue 17, class 7):
 /// checked before anything of it is printed or written, since serde_json would write the
 /// number as null and a table as NaN.
 fn non_finite<T: serde::Serialize + ?Sized>(what: &str, value: &T) -> Option<String> {
-    fem2beam::report::finite::first_non_finite(value)
+    fem2beam::finite::first_non_finite(value)
         .map(|path| format!("{what}: {path} is not a finite number: nothing is written"))
 }
 
@@ -284,7 +188,7 @@ fn beam_and_aero(
     Result<
         (
             fem2beam_converters::BeamModel,
-            fem2beam::aeroelastic::beam_strips::AeroFile,
+            fem2beam::aero::aero_file::AeroFile,
         ),
         String,
     >,
@@ -299,5 +203,5 @@ fn beam_and_aero(
         Ok(m) => m,
         Err(e) => return Ok(Err(format!("{}: {e}", model.display()))),
     };
-    Ok(fem2beam::aeroelastic::beam_strips::AeroFile::read(aero).map(|a| (m, a)))
+    Ok(fem2beam::aero::aero_file::AeroFile::read(aero).map(|a| (m, a)))
 }

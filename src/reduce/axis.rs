@@ -1,6 +1,6 @@
 //! A straight reference axis with evenly spaced nodes and the local beam frame: e1 along the
 //! axis toward the tip, e3 up (basic Z made normal to e1), e2 = e3 x e1 toward the leading
-//! edge for a wing along basic Y (../ARCHITECTURE.md, the dissertation's B frame).
+//! edge for a wing along basic Y (docs/architecture.md, the dissertation's B frame).
 
 use nalgebra::{Matrix3, Vector3};
 

@@ -1,6 +1,6 @@
 //! A progress bar for long work (a solve of more than a few seconds, every node set of a
 //! recipe), drawn on stderr only when stdout is a terminal, so that piped and scripted runs
-//! stay quiet (../ARCHITECTURE.md's convention).
+//! stay quiet (docs/architecture.md's conventions).
 
 use std::io::IsTerminal;
 

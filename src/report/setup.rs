@@ -135,3 +135,69 @@ fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
         (lo, hi)
     }
 }
+
+/// Writes `setup.svg` for the recipe's first node set (see [`setup_svg`]): the structure,
+/// each member's axis and nodes, the grids they read and the tip's grids. Returns the path,
+/// and the first member's tip error, if any, for the caller to stop on after the picture is
+/// written.
+pub fn write_setup(
+    job: &mut crate::job::Job,
+    out: &std::path::Path,
+) -> Result<(std::path::PathBuf, Option<crate::job::JobError>), crate::job::JobError> {
+    use crate::reduce::model::member_reading;
+    use crate::reduce::reading::node_grids;
+    let path = out.join("setup.svg");
+    let Some(set) = job
+        .prep
+        .recipe
+        .node_sets(job.options.nodes)
+        .into_iter()
+        .next()
+    else {
+        return Ok((path, None));
+    };
+    let mut members = Vec::new();
+    let mut failure = None;
+    for mi in 0..job.prep.recipe.members.len() {
+        let tip = job
+            .tip_cases(mi)
+            .map(|t| t.tip.loaded_grids())
+            .unwrap_or_else(|e| {
+                failure.get_or_insert(e);
+                Vec::new()
+            });
+        let (p, m) = (&job.prep, &job.prep.recipe.members[mi]);
+        let (deck, x) = (&p.reading.deck, &p.reading.deck.frames.grid_basic);
+        let axis = m.axis(&set.layouts[mi]).ok();
+        let read = axis
+            .as_ref()
+            .and_then(|ax| node_grids(deck, ax, &member_reading(deck, m, ax, &p.owners[mi])).ok())
+            .map_or(Vec::new(), |(grids, _)| {
+                let mut g: Vec<usize> = grids.iter().flat_map(|n| n.iter().map(|r| r.0)).collect();
+                g.sort_unstable();
+                g.dedup();
+                g.into_iter().map(|g| x[g]).collect()
+            });
+        members.push(SetupMember {
+            name: m.name.clone(),
+            nodes: axis.map_or(Vec::new(), |ax| ax.nodes),
+            read,
+            tip: tip.into_iter().map(|g| x[g]).collect(),
+        });
+    }
+    let (p, x) = (&job.prep, &job.prep.reading.deck.frames.grid_basic);
+    let edges: Vec<_> = crate::reduce::selection::element_edges(&p.reading.deck)
+        .into_iter()
+        .map(|(i, j)| (x[i], x[j]))
+        .collect();
+    let frame = p.axes.first().map_or(Matrix3::identity(), |ax| ax.frame);
+    let title = format!(
+        "set-up of {} at node set {}",
+        job.options.recipe.display(),
+        set.name()
+    );
+    let svg = setup_svg(&title, &edges, &members, &frame);
+    super::atomic::write_atomic(&path, svg.as_bytes())
+        .map_err(|e| crate::job::JobError::write(&path, e))?;
+    Ok((path, failure))
+}

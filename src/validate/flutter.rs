@@ -6,8 +6,9 @@
 
 use std::collections::HashMap;
 
-use crate::aeroelastic::beam_strips::{modal_system, shapes_system, AeroFile};
+use crate::aero::aero_file::AeroFile;
 use crate::aeroelastic::flutter::{sweep, Crossing};
+use crate::aeroelastic::modal_system::{modal_system, shapes_system};
 use crate::aeroelastic::system::{AeroelasticSystem, Wake};
 use crate::bdf::Deck;
 use crate::fem::solve::{Assembled, ModalSolution};
@@ -64,7 +65,7 @@ pub fn flutter(
     .map_err(FemError::Model)?;
     let beam =
         modal_system(model, aero, freqs.len(), deck.wtmass(), false).map_err(FemError::Model)?;
-    let run = |ms: crate::aeroelastic::beam_strips::ModalSystem| {
+    let run = |ms: crate::aeroelastic::modal_system::ModalSystem| {
         let sys = AeroelasticSystem::new(ms.structure, &ms.strips, case.density)?;
         sweep(&sys, &case.speeds, case.track, case.wake)
     };

@@ -1,7 +1,7 @@
 //! Uniform cantilever wings as beam models (the Goland wing among them), for
 //! tests/flutter.rs, tests/trim.rs, tests/cli.rs and benches/flutter.rs.
 
-use fem2beam::aeroelastic::beam_strips::AeroFile;
+use fem2beam::aero::aero_file::AeroFile;
 use fem2beam_converters::beam_model::{Constraint, Element, LumpedInertia, Member, Node};
 use fem2beam_converters::{BeamModel, Header, Provenance};
 

@@ -1,0 +1,191 @@
+//! The reduction's files: per node set the beam model (`beam_<N>.json`, the converters
+//! crate's format) and the station table (`stations_<N>.csv`: member, station, length,
+//! k11..k44 and the couplings, the shear stiffness GA2, GA3 (empty when shear-rigid), the
+//! shear centre's offsets ys, zs along e2, e3 (empty where none is carried), asymmetry, and
+//! 1 for an end element); per member the stiffness terms and the mass per unit length
+//! along the span, one curve per node set (the dissertation's Figures 2.6-2.11); and, when
+//! asked, `reduction.json`.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use serde_json::json;
+
+use super::atomic::write_atomic;
+use super::svg::{line_plot, Series};
+use crate::job::{Job, JobError, MemberReduction, SetReduction};
+use fem2beam_converters::beam_model::Member;
+
+/// Writes `text` to `path` whole, and records the path.
+pub(crate) fn put(written: &mut Vec<PathBuf>, path: PathBuf, text: &str) -> Result<(), JobError> {
+    write_atomic(&path, text.as_bytes()).map_err(|e| JobError::write(&path, e))?;
+    written.push(path);
+    Ok(())
+}
+
+/// Writes every set's beam model and station table, the plots, and `reduction.json` at
+/// `json`; returns the paths written.
+pub fn write_reduction(
+    out: &Path,
+    job: &Job,
+    sets: &[SetReduction],
+    json: Option<&Path>,
+) -> Result<Vec<PathBuf>, JobError> {
+    let mut written = Vec::new();
+    for s in sets {
+        let path = out.join(format!("beam_{}.json", s.set));
+        put(&mut written, path, &s.model.to_json())?;
+        let path = out.join(format!("stations_{}.csv", s.set));
+        put(&mut written, path, &stations_csv(s))?;
+    }
+    written.extend(plots(out, &job.prep.recipe.units, sets)?);
+    if let Some(path) = json {
+        let text = serde_json::to_string_pretty(&json!({
+            "schema": "fem2beam-reduce/1",
+            "units": job.prep.recipe.units,
+            "reductions": summary(job, sets),
+        }))
+        .map_err(|e| JobError::Input(e.to_string()))?;
+        put(&mut written, path.to_path_buf(), &text)?;
+    }
+    Ok(written)
+}
+
+/// A set's station table: one row per element of every member.
+pub fn stations_csv(s: &SetReduction) -> String {
+    let mut csv = String::from(
+        "member,station,length,k11,k22,k33,k44,k12,k13,k14,k23,k24,k34,ga2,ga3,ys,zs,asymmetry,end_element\n",
+    );
+    let text = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v:e}"));
+    for (red, member) in s.members.iter().zip(&s.model.members) {
+        let last = red.stiffness.len().saturating_sub(1);
+        for (idx, el) in red.stiffness.iter().enumerate() {
+            let k = &el.k;
+            // As written to the model: none when the recipe asks for shear-rigid elements.
+            let shear = member.elements[idx].shear;
+            let centre = member.elements[idx].shear_centre;
+            let _ = writeln!(
+                csv,
+                "{},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{},{},{},{},{:e},{}",
+                red.name,
+                el.station,
+                el.length,
+                k[(0, 0)],
+                k[(1, 1)],
+                k[(2, 2)],
+                k[(3, 3)],
+                k[(0, 1)],
+                k[(0, 2)],
+                k[(0, 3)],
+                k[(1, 2)],
+                k[(1, 3)],
+                k[(2, 3)],
+                text(shear.map(|g| g[0])),
+                text(shear.map(|g| g[1])),
+                text(centre.map(|c| c[0])),
+                text(centre.map(|c| c[1])),
+                el.asymmetry,
+                u8::from(idx == 0 || idx == last)
+            );
+        }
+    }
+    csv
+}
+
+/// Each member's reduction in `reduction.json`: its nodes, warnings, how it read the
+/// structure and its tip, what held its root, every node's reading, and per element the
+/// station, the stiffness and per node the mass.
+fn summary(job: &Job, sets: &[SetReduction]) -> Vec<serde_json::Value> {
+    let mut v = Vec::new();
+    for s in sets {
+        for (red, member) in s.members.iter().zip(&s.model.members) {
+            let tip = &red.tip;
+            v.push(json!({
+                "member": red.name, "nodes": red.nodes, "warnings": red.warnings,
+                "interpolation": red.interpolation,
+                "root": job.prep.holds.iter().find(|h| h.member() == red.name),
+                "tip": { "loading": tip.kind, "grids": tip.grids,
+                         "note": tip.note, "described": tip.describe() },
+                "readings": red.readings,
+                "stations": red.stiffness.iter().map(|e| e.station).collect::<Vec<_>>(),
+                "stiffness": member.elements.iter().map(|e| e.stiffness).collect::<Vec<_>>(),
+                "mass": member.inertia.iter().map(|i| i.mass).collect::<Vec<_>>() }));
+        }
+    }
+    v
+}
+
+/// Mass per unit length at each node: a slice runs half-way to each neighbour, so its
+/// width is half the two elements' lengths beside its node (one at the ends).
+fn mass_per_length(member: &Member) -> Vec<(f64, f64)> {
+    let lengths: Vec<f64> = member.elements.iter().map(|e| e.length).collect();
+    member
+        .nodes
+        .iter()
+        .zip(&member.inertia)
+        .enumerate()
+        .map(|(k, (node, i))| {
+            let before = if k > 0 { lengths[k - 1] } else { 0.0 };
+            let after = lengths.get(k).copied().unwrap_or(0.0);
+            (node.station, i.mass / (0.5 * (before + after)))
+        })
+        .collect()
+}
+
+/// The stiffness terms plotted, with their names.
+const TERMS: [(usize, usize, &str); 10] = [
+    (0, 0, "k11 (extension)"),
+    (1, 1, "k22 (torsion)"),
+    (2, 2, "k33 (out-of-plane bending)"),
+    (3, 3, "k44 (in-plane bending)"),
+    (0, 1, "k12"),
+    (0, 2, "k13"),
+    (0, 3, "k14"),
+    (1, 2, "k23"),
+    (1, 3, "k24"),
+    (2, 3, "k34"),
+];
+
+/// Every stiffness term and the mass per unit length along the span, per member (by name,
+/// in name order), one curve per node set.
+fn plots(out: &Path, units: &str, sets: &[SetReduction]) -> Result<Vec<PathBuf>, JobError> {
+    let mut by_member: BTreeMap<&str, Vec<(&MemberReduction, &Member)>> = BTreeMap::new();
+    for s in sets {
+        for (red, member) in s.members.iter().zip(&s.model.members) {
+            by_member.entry(&red.name).or_default().push((red, member));
+        }
+    }
+    let mut written = Vec::new();
+    let station = format!("station ({units})");
+    for (name, curves) in by_member {
+        for (i, j, term) in TERMS {
+            let series: Vec<Series> = curves
+                .iter()
+                .map(|(red, member)| Series {
+                    name: format!("{} nodes", red.nodes),
+                    points: red
+                        .stiffness
+                        .iter()
+                        .zip(&member.elements)
+                        .map(|(s, e)| (s.station, e.stiffness[i][j]))
+                        .collect(),
+                })
+                .collect();
+            let svg = line_plot(&format!("{name}: {term}"), &station, "stiffness", &series);
+            let path = out.join(format!("{name}_k{}{}.svg", i + 1, j + 1));
+            put(&mut written, path, &svg)?;
+        }
+        let series: Vec<Series> = curves
+            .iter()
+            .map(|(red, member)| Series {
+                name: format!("{} nodes", red.nodes),
+                points: mass_per_length(member),
+            })
+            .collect();
+        let title = format!("{name}: mass per unit length");
+        let svg = line_plot(&title, &station, "mass / length", &series);
+        put(&mut written, out.join(format!("{name}_mass.svg")), &svg)?;
+    }
+    Ok(written)
+}

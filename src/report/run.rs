@@ -1,0 +1,213 @@
+//! The main job's report, `report.md` and `report.html` (opens in a browser; the plots are
+//! beside it): the deck and recipe, the built-up model's size and mass, the element sets,
+//! the beam models written and the sets that failed, a summary per node set, the
+//! validation's tables, every plot, and where the time went.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use super::reduction::put;
+use crate::fem::mass_properties::grid_point_weight;
+use crate::job::{FailedSet, Job, JobError, SetReduction, SetValidation};
+
+/// What the run did, for its report.
+pub struct RunRecord<'a> {
+    pub reductions: &'a [SetReduction],
+    pub failed: &'a [FailedSet],
+    /// `validation.md` as written.
+    pub validation_md: &'a str,
+    pub validations: &'a [SetValidation],
+    /// Every file the run wrote before the report (its plots are shown).
+    pub written: &'a [PathBuf],
+    /// Each step and its seconds.
+    pub clock: &'a [(&'static str, f64)],
+    pub total: f64,
+}
+
+/// Writes `report.md` and `report.html` into `out`; returns the Markdown and the paths.
+pub fn write_report(
+    out: &Path,
+    job: &Job,
+    run: &RunRecord,
+) -> Result<(String, Vec<PathBuf>), JobError> {
+    let md = report(job, run);
+    let mut written = Vec::new();
+    put(&mut written, out.join("report.md"), &md)?;
+    let html = super::html::page("fem2beam report", &md);
+    put(&mut written, out.join("report.html"), &html)?;
+    Ok((md, written))
+}
+
+/// The headline per node set (printed by `fem2beam run` too): worst tip error over the members, mass and CG, worst
+/// frequency error over the matched pairs with the count of built-up modes no beam mode
+/// matches, and the lowest MAC over the pairs.
+pub fn summary(sets: &[SetValidation]) -> String {
+    let mut md = String::from(
+        "| set | worst tip error | mass error | CG offset | worst frequency error (matched) | unmatched modes | lowest MAC |\n|---|---|---|---|---|---|---|\n",
+    );
+    for s in sets {
+        let tip = s
+            .members
+            .iter()
+            .flat_map(|m| m.tip.iter().map(move |t| (m, t)))
+            .max_by(|a, b| a.1.error.abs().total_cmp(&b.1.error.abs()));
+        let freq = s.modal.worst_matched();
+        let unmatched = s.modal.unmatched();
+        let m = &s.mass;
+        let cg = (0..3)
+            .map(|k| (m.beam_cg[k] - m.deck_cg[k]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        let _ = writeln!(
+            md,
+            "| {} | {} | {:+.2e} | {:.3e} | {} | {} of {} | {} |",
+            s.set,
+            tip.map_or("-".into(), |(m, t)| format!(
+                "{:+.2}% ({}, {})",
+                100.0 * t.error,
+                m.member,
+                t.case
+            )),
+            (m.beam_mass - m.deck_mass) / m.deck_mass,
+            cg,
+            freq.map_or("-".into(), |p| format!(
+                "{:+.2}% (mode {})",
+                100.0 * p.error.unwrap_or(0.0),
+                p.mode
+            )),
+            unmatched,
+            s.modal.modes.len(),
+            s.modal
+                .lowest_mac()
+                .map_or("-".into(), |mac| format!("{mac:.4}")),
+        );
+    }
+    md
+}
+
+fn report(job: &Job, run: &RunRecord) -> String {
+    let (prep, options) = (&job.prep, &job.options);
+    let deck = &prep.reading.deck;
+    let gp = grid_point_weight(deck, &prep.mass);
+    let mut md = format!(
+        "# fem2beam report: {}\n\nDeck `{}`, recipe `{}`, fem2beam {}. Units: {} (as in the deck; none converted).\n\n",
+        options
+            .recipe
+            .parent()
+            .and_then(|p| p.file_name())
+            .map_or("recipe".into(), |n| n.to_string_lossy().to_string()),
+        prep.recipe.deck.display(),
+        options.recipe.display(),
+        env!("CARGO_PKG_VERSION"),
+        prep.recipe.units
+    );
+    let _ = writeln!(
+        md,
+        "## Built-up model\n\n{} grids, {} free degrees of freedom; mass {:.6e} at CG ({:.4}, {:.4}, {:.4}) (grid point weight generator).\n",
+        deck.grids.len(),
+        prep.assembled.reduction.n_f(),
+        gp.total(),
+        gp.cg[0],
+        gp.cg[1],
+        gp.cg[2]
+    );
+    if !prep.treated.is_empty() {
+        let _ = writeln!(md, "## Element sets\n\n{}", treated_table(&prep.treated));
+    }
+    let _ = writeln!(md, "## Beam models\n");
+    for s in run.reductions {
+        let _ = writeln!(md, "- node set {}: `beam_{}.json`", s.set, s.set);
+    }
+    for f in run.failed {
+        let _ = writeln!(
+            md,
+            "- **node set {}: failed**, no beam model: {}",
+            f.set, f.why
+        );
+    }
+    let _ = writeln!(md, "\n## Summary\n\nMass error is the beam's total against the deck's, relative; the CG offset is the distance between the two CGs, in the deck's length unit. The frequency error is over the built-up modes a beam mode matches one to one (MAC at least {}); the others are counted as unmatched, and the lowest MAC is over every pair. {}\n\n{}", options.match_mac, shear_note(job), summary(run.validations));
+    // The validation tables, less their own title.
+    let tables = run.validation_md;
+    md += tables.split_once('\n').map_or(tables, |x| x.1);
+    let _ = writeln!(md, "\n## Plots\n");
+    let mut svgs: Vec<String> = run
+        .written
+        .iter()
+        .map(|p| file_name(p))
+        .filter(|n| n.ends_with(".svg"))
+        .collect();
+    svgs.sort();
+    svgs.dedup();
+    for s in &svgs {
+        let _ = writeln!(md, "![{s}]({s})\n");
+    }
+    let _ = writeln!(
+        md,
+        "## Where the time went\n\n| step | seconds | share |\n|---|---|---|"
+    );
+    let total = run.total;
+    for (what, t) in run.clock {
+        let _ = writeln!(md, "| {what} | {t:.3} | {:.0}% |", 100.0 * t / total);
+    }
+    let _ = writeln!(md, "| total | {total:.3} | 100% |");
+    md
+}
+
+fn file_name(p: &Path) -> String {
+    p.file_name()
+        .map_or(p.display().to_string(), |n| n.to_string_lossy().to_string())
+}
+
+/// Which members carry the measured transverse shear (Timoshenko) and which are shear-rigid.
+fn shear_note(job: &Job) -> String {
+    let rigid: Vec<&str> = job
+        .prep
+        .recipe
+        .members
+        .iter()
+        .filter(|m| !m.shear)
+        .map(|m| m.name.as_str())
+        .collect();
+    if rigid.is_empty() {
+        "The elements carry the transverse shear stiffness measured from the built-up model (Timoshenko).".into()
+    } else {
+        format!(
+            "Members {} are shear-rigid (Euler-Bernoulli, recipe `shear = false`): the built-up model's transverse shear flexibility is not in them.",
+            rigid.join(", ")
+        )
+    }
+}
+
+/// The recipe's element sets and what their treatment did to the deck the run solved.
+pub fn treated_table(treated: &[crate::reduce::treatment::Treated]) -> String {
+    use crate::reduce::recipe::Treatment;
+    let mut t = String::from("| set | as | elements | grids | effect |\n|---|---|---|---|---|\n");
+    for s in treated {
+        let (how, effect) = match s.treatment {
+            Treatment::Keep => ("keep", "none".to_string()),
+            Treatment::Exclude => (
+                "exclude",
+                format!(
+                    "removed with their mass and pressures; {} grids left unconnected (AUTOSPC)",
+                    s.orphaned
+                ),
+            ),
+            Treatment::Rigid => (
+                "rigid",
+                match s.rbe2 {
+                    Some((id, gn)) => format!(
+                        "RBE2 {id} on grid {gn}; {} grids already driven by other rigid elements stay elastic",
+                        s.left_elastic
+                    ),
+                    None => String::new(),
+                },
+            ),
+        };
+        let _ = writeln!(
+            t,
+            "| {} | {how} | {} | {} | {effect} |",
+            s.name, s.elements, s.grids
+        );
+    }
+    t
+}
