@@ -11,6 +11,7 @@ pub mod beam;
 pub mod fem;
 pub mod finite;
 pub mod job;
+pub mod numerics;
 pub mod reduce;
 pub mod report;
 pub mod validate;

@@ -174,8 +174,8 @@ to = 6.096
 /// lift is linear, so within 1e-6) and its corrected drag exactly.
 #[test]
 fn the_aero_file_written_gives_trim_the_corrected_coefficients() {
-    use fem2beam::aero::aero_file::aero_file;
     use fem2beam::aero::aero_file::AeroFile;
+    use fem2beam::aero::fitted_file::aero_file;
     use fem2beam::aeroelastic::trim::{trim, Flight as TrimFlight, TrimSetup};
     let dir = tempfile::tempdir().unwrap();
     let loaded = recipe::load(&setup(dir.path(), "lift = \"vlm\"")).unwrap();

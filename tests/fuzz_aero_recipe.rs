@@ -75,7 +75,7 @@ fn exercise(text: &str) {
     std::fs::write(&p, text).unwrap();
     if let Ok(loaded) = recipe::load(&p) {
         if let Ok(d) = distribute(&loaded, &goland::goland(6)) {
-            let _ = fem2beam::aero::aero_file::aero_file(&loaded.recipe, &d, "fuzz");
+            let _ = fem2beam::aero::fitted_file::aero_file(&loaded.recipe, &d, "fuzz");
         }
     }
 }

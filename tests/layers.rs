@@ -4,7 +4,7 @@
 //! earlier layer, which leaves no circle. Comments are read too: a doc link to a higher
 //! layer is a dependency of the reader's understanding, and is kept out as well.
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
 fn layers() -> Vec<String> {
@@ -148,4 +148,133 @@ fn the_check_reads_module_paths() {
         .map(|s| s.to_string())
         .collect();
     assert_eq!(found, want);
+}
+
+/// A source file's module path: `src/fem/mass.rs` is fem::mass, `src/fem/mod.rs` is fem.
+fn module_of(src: &Path, file: &Path) -> Vec<String> {
+    let rel = file.strip_prefix(src).unwrap().with_extension("");
+    let mut parts: Vec<String> = rel
+        .components()
+        .map(|c| c.as_os_str().to_string_lossy().to_string())
+        .collect();
+    if parts.last().is_some_and(|p| p == "mod" || p == "lib") {
+        parts.pop();
+    }
+    parts
+}
+
+/// The modules a file's code (comments left out) names by `crate::`, `super::` or
+/// `self::` paths, each resolved to the longest path that is a module.
+fn file_arrows(src: &Path, file: &Path, modules: &BTreeSet<Vec<String>>) -> BTreeSet<Vec<String>> {
+    let own = module_of(src, file);
+    let is_dir = file.ends_with("mod.rs") || file.ends_with("lib.rs");
+    let code: String = std::fs::read_to_string(file)
+        .unwrap()
+        .lines()
+        .map(|l| l.split("//").next().unwrap_or(""))
+        .collect::<Vec<_>>()
+        .join("\n");
+    let mut found = BTreeSet::new();
+    for (prefix, base) in [
+        ("crate::", Vec::new()),
+        // `super` of a file is its folder's module; of a folder's mod.rs, the folder's parent.
+        ("super::", own[..own.len().saturating_sub(1)].to_vec()),
+        (
+            "self::",
+            if is_dir {
+                own.clone()
+            } else {
+                own[..own.len().saturating_sub(1)].to_vec()
+            },
+        ),
+    ] {
+        let mut rest = code.as_str();
+        while let Some(i) = rest.find(prefix) {
+            let before = rest[..i].chars().last();
+            rest = &rest[i + prefix.len()..];
+            if before.is_some_and(|c| c.is_alphanumeric() || c == '_') {
+                continue;
+            }
+            let path: String = rest
+                .chars()
+                .take_while(|c| {
+                    c.is_ascii_lowercase() || c.is_ascii_digit() || *c == '_' || *c == ':'
+                })
+                .collect();
+            let mut at = base.clone();
+            let mut best = None;
+            for part in path.split("::").filter(|p| !p.is_empty()) {
+                at.push(part.to_string());
+                if modules.contains(&at) {
+                    best = Some(at.clone());
+                }
+            }
+            if let Some(m) = best.filter(|m| *m != own) {
+                found.insert(m);
+            }
+        }
+    }
+    found
+}
+
+/// A circle among the library's files, if there is one (depth-first search).
+fn file_circle() -> Option<Vec<String>> {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut files = Vec::new();
+    rust_files(&src, &mut files);
+    files.retain(|f| layer_of(&src, f).is_some_and(|l| l != "cli"));
+    let modules: BTreeSet<Vec<String>> = files.iter().map(|f| module_of(&src, f)).collect();
+    let arrows: BTreeMap<Vec<String>, BTreeSet<Vec<String>>> = files
+        .iter()
+        .map(|f| (module_of(&src, f), file_arrows(&src, f, &modules)))
+        .collect();
+    // 0 unseen, 1 on the current path, 2 done.
+    let mut state: BTreeMap<&Vec<String>, u8> = BTreeMap::new();
+    fn visit<'a>(
+        m: &'a Vec<String>,
+        arrows: &'a BTreeMap<Vec<String>, BTreeSet<Vec<String>>>,
+        state: &mut BTreeMap<&'a Vec<String>, u8>,
+        path: &mut Vec<&'a Vec<String>>,
+    ) -> Option<Vec<String>> {
+        state.insert(m, 1);
+        path.push(m);
+        for n in arrows.get(m).into_iter().flatten() {
+            match state.get(n).copied().unwrap_or(0) {
+                1 => {
+                    let start = path.iter().position(|p| *p == n).unwrap();
+                    let mut circle: Vec<String> =
+                        path[start..].iter().map(|p| p.join("::")).collect();
+                    circle.push(n.join("::"));
+                    return Some(circle);
+                }
+                0 => {
+                    if let Some(c) = visit(n, arrows, state, path) {
+                        return Some(c);
+                    }
+                }
+                _ => {}
+            }
+        }
+        path.pop();
+        state.insert(m, 2);
+        None
+    }
+    for m in arrows.keys() {
+        if state.get(m).copied().unwrap_or(0) == 0 {
+            if let Some(c) = visit(m, &arrows, &mut state, &mut Vec::new()) {
+                return Some(c);
+            }
+        }
+    }
+    None
+}
+
+#[test]
+fn no_circle_between_files() {
+    if let Some(c) = file_circle() {
+        panic!(
+            "the library's files use each other in a circle: {}",
+            c.join(" -> ")
+        );
+    }
 }

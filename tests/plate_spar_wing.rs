@@ -12,7 +12,8 @@ use std::process::Command;
 use fem2beam::bdf::{read_deck, ReadOptions};
 use fem2beam::reduce::model::member_tip;
 use fem2beam::reduce::recipe::MemberRecipe;
-use fem2beam::reduce::tip::{TipChoice, TipKind};
+use fem2beam::reduce::recipe::TipChoice;
+use fem2beam::reduce::tip::TipKind;
 
 /// `fem2beam run RECIPE` into a fresh folder: its reduction and validation JSON.
 fn run(recipe: &str) -> (serde_json::Value, serde_json::Value, String) {

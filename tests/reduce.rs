@@ -17,9 +17,10 @@ use fem2beam::fem::solve::assemble;
 use fem2beam::reduce::inertia::inertia_of;
 use fem2beam::reduce::reading::{node_grids, NodeReading};
 use fem2beam::reduce::recipe::Interpolation;
+use fem2beam::reduce::recipe::TipChoice;
 use fem2beam::reduce::slices::grid_slices;
 use fem2beam::reduce::stiffness::{node_fits, section_stiffness, solve_tip_cases};
-use fem2beam::reduce::tip::{find_tip, TipChoice, TipRequest};
+use fem2beam::reduce::tip::{find_tip, TipRequest};
 use fem2beam::reduce::{Layout, ReferenceAxis};
 use nalgebra::{Matrix3, Vector3};
 

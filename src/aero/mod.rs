@@ -10,6 +10,7 @@ pub mod avl_file;
 pub mod beam_lattice;
 pub mod correction;
 pub mod distribution;
+pub mod fitted_file;
 pub mod polar;
 pub mod recipe;
 pub mod section;

@@ -155,7 +155,7 @@ pub struct Lattice {
     /// mirrored surface's halves one).
     pub components: Vec<usize>,
     /// AVL's vortex core between panels of different components: radius
-    /// max(core[0] x chord, core[1] x width) of the inducing strip (width in the y-z
+    /// `max(core[0] x chord, core[1] x width)` of the inducing strip (width in the y-z
     /// plane), which keeps a tail in a wing's wake off its singular legs. AVL 3.40's is
     /// (0, 2) (VRCOREC, VRCOREW); [0, 0], the default: no core.
     pub core: [f64; 2],

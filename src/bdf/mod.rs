@@ -10,6 +10,7 @@ pub mod exec;
 pub mod field;
 pub mod frames;
 pub mod lexer;
+pub mod options;
 pub mod reader;
 pub mod table;
 pub mod writer;
@@ -17,4 +18,5 @@ pub mod xref;
 
 pub use deck::Deck;
 pub use diagnostics::{Diagnostic, Diagnostics, Location, Severity, SourceFiles};
-pub use reader::{read_deck, read_deck_text, ReadOptions, Reading};
+pub use options::ReadOptions;
+pub use reader::{read_deck, read_deck_text, Reading};

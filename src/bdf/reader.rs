@@ -8,13 +8,7 @@ use super::case_control::CaseControl;
 use super::deck::{CardCounts, Deck};
 use super::diagnostics::{Diagnostic, Diagnostics, Location, SourceFiles};
 use super::lexer::CardAssembler;
-
-/// How to read.
-#[derive(Clone, Debug, Default)]
-pub struct ReadOptions {
-    /// Cards fem2beam does not model are errors rather than kept as text.
-    pub strict: bool,
-}
+use super::options::ReadOptions;
 
 /// What a read gives: the deck (usable when there are no errors), where it came from, what
 /// was wrong with it, and how many of each card were read.

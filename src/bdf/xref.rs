@@ -12,7 +12,7 @@ use super::cards::Card;
 use super::deck::Deck;
 use super::diagnostics::{Diagnostic, Location};
 use super::frames::{Frame, Frames};
-use super::reader::ReadOptions;
+use super::options::ReadOptions;
 
 /// A set of ids: a bitmap when the ids are dense, else a sorted list.
 struct IdSet {

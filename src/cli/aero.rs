@@ -21,8 +21,8 @@ use std::process::ExitCode;
 use clap::Args;
 use serde_json::json;
 
-use fem2beam::aero::aero_file::aero_file;
 use fem2beam::aero::distribution::{distribute, AngleLoads, Distribution, Totals};
+use fem2beam::aero::fitted_file::aero_file;
 use fem2beam::aero::recipe;
 use fem2beam::report::atomic::write_atomic;
 use fem2beam::report::svg::{line_plot, Series};

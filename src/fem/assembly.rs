@@ -11,16 +11,16 @@ use super::elements::shear_panel::shear_panel_stiffness;
 use super::elements::shell;
 use super::elements::spring::{bush, scalar_element, scalar_spring};
 use super::elements::ElementMatrix;
-use super::mass::{skew, LumpedMass};
 use super::{section, FemError};
 use crate::bdf::cards::line::BarOrientation;
 use crate::bdf::Deck;
+use crate::numerics::skew;
 
 /// (row, column, value) of a g-set matrix; duplicates add up.
 pub type Triplets = Vec<(usize, usize, f64)>;
 
 /// Scatters an element matrix (basic) into global CD-frame triplets.
-fn scatter(e: &ElementMatrix, frames: &GridFrames, out: &mut Triplets) {
+pub(crate) fn scatter(e: &ElementMatrix, frames: &GridFrames, out: &mut Triplets) {
     let n = e.grids.len();
     // K_cd = T^T K T, T = diag over grids of diag(R, R).
     let rotated;
@@ -627,35 +627,4 @@ pub fn stiffness(deck: &Deck, frames: &GridFrames) -> Result<Triplets, FemError>
     let mut t = parts.concat();
     t.extend(scalar);
     Ok(t)
-}
-
-/// The g-set mass triplets in mass units (PARAM WTMASS applied).
-pub fn mass(lumped: &LumpedMass, frames: &GridFrames, wtmass: f64) -> Triplets {
-    let mut out = Vec::new();
-    for (g, b) in lumped.blocks.iter().enumerate() {
-        if b.iter().all(|&v| v == 0.0) {
-            continue;
-        }
-        let e = ElementMatrix {
-            grids: vec![g],
-            k: DMatrix::from_fn(6, 6, |i, j| b[(i, j)] * wtmass),
-        };
-        scatter(&e, frames, &mut out);
-    }
-    out.extend(lumped.scalar.iter().map(|&(i, j, v)| (i, j, v * wtmass)));
-    for (a, b, c) in &lumped.couplings {
-        let mut k = DMatrix::zeros(12, 12);
-        k.view_mut((0, 6), (6, 6)).copy_from(&(c * wtmass));
-        k.view_mut((6, 0), (6, 6))
-            .copy_from(&(c.transpose() * wtmass));
-        scatter(
-            &ElementMatrix {
-                grids: vec![*a, *b],
-                k,
-            },
-            frames,
-            &mut out,
-        );
-    }
-    out
 }

@@ -228,7 +228,7 @@ pub fn resultant(deck: &Deck, frames: &GridFrames, p: &[f64]) -> [f64; 6] {
 
 /// The six rigid motions of the model (translations along, then rotations about, the basic
 /// axes through the basic origin) as g-set displacements in CD components: the transpose
-/// of [`resultant`], so that resultant(p)[c] = p . motion[c]. Scalar points do not move.
+/// of [`resultant`], so that `resultant(p)[c] = p . motion[c]`. Scalar points do not move.
 pub fn rigid_motions(deck: &Deck, frames: &GridFrames, n_g: usize) -> [Vec<f64>; 6] {
     std::array::from_fn(|c| {
         let mut u = vec![0.0; n_g];

@@ -7,11 +7,14 @@
 //! coupled (consistent) mass instead (`add_shell`, `add_line_coupled`). CONM1, CONM2
 //! and CMASS2 enter as given, with offsets and frames.
 
-use nalgebra::{Matrix3, Matrix6, Vector3};
+use nalgebra::{DMatrix, Matrix3, Matrix6, Vector3};
 
-use super::assembly::cbeam_axes;
+use crate::numerics::skew;
+
+use super::assembly::{cbeam_axes, scatter, Triplets};
 use super::beam_mass::{self, BeamMass};
 use super::dofs::GridFrames;
+use super::elements::ElementMatrix;
 use super::section;
 use super::FemError;
 use crate::bdf::cards::shell::{Corners, Pcomp, Pshell};
@@ -34,11 +37,6 @@ type Coupling = (usize, usize, Matrix6<f64>);
 
 /// The grid blocks and couplings an element adds to.
 type MassParts<'a> = (&'a mut [Matrix6<f64>], &'a mut Vec<Coupling>);
-
-/// The skew matrix of `v`: skew(v) w = v x w.
-pub fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
-    Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
-}
 
 /// A point mass `m` with inertia `j` (about itself, basic) at offset `e` from a grid, as the
 /// grid's 6x6 block: the rigid link u_p = u_g + theta x e, so T = [I, -skew(e)] and the
@@ -677,6 +675,37 @@ fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
         couplings,
         scalar,
     })
+}
+
+/// The g-set mass triplets in mass units (PARAM WTMASS applied).
+pub fn mass_triplets(lumped: &LumpedMass, frames: &GridFrames, wtmass: f64) -> Triplets {
+    let mut out = Vec::new();
+    for (g, b) in lumped.blocks.iter().enumerate() {
+        if b.iter().all(|&v| v == 0.0) {
+            continue;
+        }
+        let e = ElementMatrix {
+            grids: vec![g],
+            k: DMatrix::from_fn(6, 6, |i, j| b[(i, j)] * wtmass),
+        };
+        scatter(&e, frames, &mut out);
+    }
+    out.extend(lumped.scalar.iter().map(|&(i, j, v)| (i, j, v * wtmass)));
+    for (a, b, c) in &lumped.couplings {
+        let mut k = DMatrix::zeros(12, 12);
+        k.view_mut((0, 6), (6, 6)).copy_from(&(c * wtmass));
+        k.view_mut((6, 0), (6, 6))
+            .copy_from(&(c.transpose() * wtmass));
+        scatter(
+            &ElementMatrix {
+                grids: vec![*a, *b],
+                k,
+            },
+            frames,
+            &mut out,
+        );
+    }
+    out
 }
 
 #[cfg(test)]

@@ -6,8 +6,9 @@
 use nalgebra::{Matrix3, Matrix6, Vector3};
 use serde::Serialize;
 
-use super::mass::{skew, LumpedMass};
+use super::mass::LumpedMass;
 use crate::bdf::Deck;
+use crate::numerics::skew;
 
 #[derive(Clone, Debug, Serialize)]
 pub struct MassProperties {

@@ -5,10 +5,10 @@
 use nalgebra::{DMatrix, Matrix6, Vector3};
 
 use super::dofs::{dof, point_dof, GridFrames};
-use super::mass::skew;
 use super::FemError;
 use crate::bdf::cards::Components;
 use crate::bdf::Deck;
+use crate::numerics::skew;
 
 /// A dependent degree of freedom as a combination of others.
 #[derive(Clone, Debug, PartialEq)]
@@ -137,7 +137,7 @@ fn rbe3_rows(
 /// REFC components, one of its independent grids' degrees of freedom to solve the relation
 /// u_ref,c = sum_j a_cj u_j for instead. Chosen by Gaussian elimination with complete
 /// pivoting over the rows a_c, translations first (the rotations' coefficients carry a
-/// length and do not compare with them), so that the block [`rbe3_um`] inverts is as far
+/// length and do not compare with them), so that the block `rbe3_um` inverts is as far
 /// from singular as the grids allow. `avoid` lists degrees of freedom that may not become
 /// dependent (dependent elsewhere, or held). Returns (grid id, components) pairs.
 pub fn rbe3_automatic_um(

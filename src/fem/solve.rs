@@ -104,7 +104,7 @@ fn assemble_unlocated(deck: &Deck, subcase: u32, held: &[usize]) -> Result<Assem
     let frames = GridFrames::new(deck);
     let k = assembly::stiffness(deck, &frames)?;
     let lumped = lumped_mass(deck)?;
-    let m = assembly::mass(&lumped, &frames, deck.wtmass());
+    let m = super::mass::mass_triplets(&lumped, &frames, deck.wtmass());
     let eqs = rigid::equations(deck, &frames, deck.case.selection(subcase, "MPC"))?;
     let mut spc = spc_dofs(deck, deck.case.selection(subcase, "SPC"))?;
     spc.extend(held.iter().map(|&d| (d, 0.0)));

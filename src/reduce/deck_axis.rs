@@ -5,7 +5,7 @@
 
 use nalgebra::Vector3;
 
-use super::reading::NodeGrids;
+use super::node_grid::NodeGrids;
 use crate::bdf::Deck;
 
 /// A member's axis read from RBE3s: root and tip, each node's station (the root's 0) and

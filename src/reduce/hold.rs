@@ -15,9 +15,9 @@
 
 use std::collections::{BTreeMap, HashSet};
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
-use super::recipe::MemberRecipe;
+use super::recipe::{MemberRecipe, RootChoice};
 use super::tip::{local_width, GridRoles};
 use super::ReferenceAxis;
 use crate::bdf::cards::Components;
@@ -25,19 +25,6 @@ use crate::bdf::Deck;
 use crate::fem::dofs::{dof, GridFrames};
 use crate::fem::rigid;
 use crate::fem::solve::spc_dofs;
-
-/// The recipe's `root`: what holds a member's root in the built-up model.
-#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
-#[serde(rename_all = "lowercase")]
-pub enum RootChoice {
-    /// The SPCs of the recipe's subcase.
-    #[default]
-    Spc,
-    /// Every structural grid of the root plane clamped.
-    Clamp,
-    /// The deck's RBE3 with this id, held at its reference grid.
-    Rbe3(u32),
-}
 
 /// What holds one member's root, for the report.
 #[derive(Clone, Debug, Serialize, PartialEq)]

@@ -7,7 +7,8 @@ use nalgebra::{Matrix3, Matrix6, Vector3};
 
 use super::ReferenceAxis;
 use crate::bdf::Deck;
-use crate::fem::mass::{skew, LumpedMass};
+use crate::fem::mass::LumpedMass;
+use crate::numerics::skew;
 
 /// The lumped inertia of one slice.
 #[derive(Clone, Debug)]

@@ -5,7 +5,7 @@
 
 use nalgebra::{Matrix3, Matrix3x6, Matrix6, Vector3, Vector6};
 
-use crate::fem::mass::skew;
+use crate::numerics::skew;
 
 /// S_i = [I, -skew(d_i)]: grid i's translation under a rigid motion (u_r, theta_r).
 fn s_matrix(d: &Vector3<f64>) -> Matrix3x6<f64> {

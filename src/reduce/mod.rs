@@ -9,6 +9,7 @@ pub mod hold;
 pub mod inertia;
 pub mod interpolation;
 pub mod model;
+pub mod node_grid;
 pub mod ownership;
 pub mod prepare;
 pub mod reading;

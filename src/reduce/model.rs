@@ -3,10 +3,10 @@
 
 use nalgebra::Vector3;
 
-use super::hold::RootChoice;
 use super::inertia::inertia_of;
 use super::interpolation::{NodeFit, ILL_CONDITIONED};
 use super::reading::{closest_spacing, crowded, element_width, node_grids, NodeReading};
+use super::recipe::RootChoice;
 use super::recipe::{Interpolation, MemberRecipe};
 use super::root::{root_spring, RootSpring};
 use super::selection::interpolated_grids;

@@ -26,11 +26,9 @@
 
 use std::path::{Path, PathBuf};
 
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
-use super::hold::RootChoice;
-use super::reading::NodeGrids;
-use super::tip::TipChoice;
+use super::node_grid::NodeGrids;
 use super::{Layout, ReferenceAxis};
 
 /// The most reference nodes a member may have (a node count, or a list of stations).
@@ -213,6 +211,36 @@ impl<'de> Deserialize<'de> for Nodes {
         }
         d.deserialize_any(Visit)
     }
+}
+
+/// The recipe's `root`: what holds a member's root in the built-up model.
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum RootChoice {
+    /// The SPCs of the recipe's subcase.
+    #[default]
+    Spc,
+    /// Every structural grid of the root plane clamped.
+    Clamp,
+    /// The deck's RBE3 with this id, held at its reference grid.
+    Rbe3(u32),
+}
+
+/// The recipe's `tip`: how the tip loads enter the structure.
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum TipChoice {
+    /// The first that the deck has of rigid, rbe3, plane, region.
+    #[default]
+    Auto,
+    /// The deck's rigid tip element (RBE2 or RBARs with all six components).
+    Rigid,
+    /// The deck's RBE3 whose reference grid stands at the axis end.
+    Rbe3,
+    /// The load-carrying grids in the end plane.
+    Plane,
+    /// The load-carrying grids within one element width of the end.
+    Region,
 }
 
 /// How a member's nodes read the built-up motion (see [`super::reading`]).

@@ -14,7 +14,7 @@
 //! and so do the sections.
 
 use super::interpolation::{RigidFit, ILL_CONDITIONED};
-use super::reading::{NodeGrid, NodeGrids};
+use super::node_grid::{NodeGrid, NodeGrids};
 use super::ReferenceAxis;
 use crate::bdf::Deck;
 

@@ -10,7 +10,7 @@
 use nalgebra::{Matrix2, Matrix4, SMatrix, Vector2, Vector3, Vector4, Vector6};
 
 use super::interpolation::NodeFit;
-use super::reading::{NodeGrid, NodeGrids};
+use super::node_grid::{NodeGrid, NodeGrids};
 use super::tip::Tip;
 use super::ReferenceAxis;
 use crate::bdf::Deck;

@@ -22,30 +22,14 @@
 use std::collections::BTreeMap;
 
 use nalgebra::{Vector3, Vector6};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::interpolation::{RigidFit, ILL_CONDITIONED};
+use super::recipe::TipChoice;
 use super::selection::for_each_element;
 use super::ReferenceAxis;
 use crate::bdf::Deck;
 use crate::fem::solve::Assembled;
-
-/// The recipe's `tip`: how the tip loads enter the structure.
-#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
-#[serde(rename_all = "lowercase")]
-pub enum TipChoice {
-    /// The first that the deck has of rigid, rbe3, plane, region.
-    #[default]
-    Auto,
-    /// The deck's rigid tip element (RBE2 or RBARs with all six components).
-    Rigid,
-    /// The deck's RBE3 whose reference grid stands at the axis end.
-    Rbe3,
-    /// The load-carrying grids in the end plane.
-    Plane,
-    /// The load-carrying grids within one element width of the end.
-    Region,
-}
 
 /// What a tip is, for the report.
 #[derive(Clone, Debug, Serialize, PartialEq)]

@@ -7,7 +7,7 @@ use nalgebra::{DMatrix, Matrix3, Vector3};
 
 use super::{to_local, ElementMatrix};
 use crate::bdf::cards::Components;
-use crate::fem::mass::skew;
+use crate::numerics::skew;
 
 /// Section constants of a bar.
 #[derive(Clone, Debug)]

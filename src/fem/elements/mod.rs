@@ -5,6 +5,7 @@ pub mod bar;
 pub mod rod;
 pub mod shear_panel;
 pub mod shell;
+pub mod shell_section;
 pub mod spring;
 pub mod tria;
 
@@ -93,7 +94,7 @@ pub fn to_element_plane(r: &Matrix3<f64>, dz: &[f64]) -> DMatrix<f64> {
         let mut block = nalgebra::Matrix6::identity();
         block
             .fixed_view_mut::<3, 3>(0, 3)
-            .copy_from(&(-crate::fem::mass::skew(&nalgebra::Vector3::new(0.0, 0.0, z))));
+            .copy_from(&(-crate::numerics::skew(&nalgebra::Vector3::new(0.0, 0.0, z))));
         t.view_mut((6 * node, 6 * node), (6, 6))
             .copy_from(&(block * rr));
     }

@@ -14,41 +14,12 @@
 
 use nalgebra::{DMatrix, Matrix2, Matrix3, SMatrix, Vector3};
 
+use super::shell_section::ShellSection;
 use super::ElementMatrix;
 use crate::bdf::cards::shell::ShellOrientation;
 use crate::bdf::Deck;
 use crate::fem::laminate::{self, Laminate};
 use crate::fem::FemError;
-
-/// A shell's section in the element axes, the drilling penalty factor and the offset.
-#[derive(Clone, Copy, Debug)]
-pub struct ShellSection {
-    pub lam: Laminate,
-    /// Drilling penalty: 1e-6 K6ROT.
-    pub drill: f64,
-    pub zoffs: f64,
-}
-
-impl ShellSection {
-    /// A homogeneous isotropic shell (tests, samples).
-    #[allow(clippy::too_many_arguments)]
-    pub fn isotropic(
-        e: f64,
-        nu: f64,
-        t: f64,
-        bending_ratio: f64,
-        shear: f64,
-        bending: bool,
-        drill: f64,
-        zoffs: f64,
-    ) -> ShellSection {
-        ShellSection {
-            lam: Laminate::isotropic(e, nu, t, bending_ratio, shear, bending),
-            drill,
-            zoffs,
-        }
-    }
-}
 
 const G: f64 = 0.577_350_269_189_625_8; // 1/sqrt(3)
 const NODES: [(f64, f64); 4] = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)];

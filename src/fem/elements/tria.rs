@@ -7,7 +7,7 @@
 
 use nalgebra::{DMatrix, Matrix2, Matrix3, SMatrix, Vector2, Vector3};
 
-use super::shell::ShellSection;
+use super::shell_section::ShellSection;
 use super::ElementMatrix;
 
 /// The triangle's frame (rows e1 along G1-G2, e2, e3 normal) and its corners in it.

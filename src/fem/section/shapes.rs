@@ -14,7 +14,7 @@ fn require(ok: bool, kind: &str, d: &[f64], what: &str) -> Result<(), String> {
     }
 }
 
-/// The outline of shape `kind` with dimensions `d` (DIM1 = d[0]), or why it cannot be.
+/// The outline of shape `kind` with dimensions `d` (DIM1 = `d[0]`), or why it cannot be.
 pub fn outline(kind: &str, d: &[f64]) -> Result<Vec<Polygon>, String> {
     let n = crate::bdf::cards::line::section_dimensions(kind)
         .ok_or_else(|| format!("unknown cross-section type '{kind}'"))?;
