@@ -5,8 +5,8 @@
 //! corrected region by region (eqs. 2.5-2.8); then each node's linear lift law, fitted over
 //! the angles, with its drag and moment at the design angle: the aero file's coefficients.
 //!
-//! Each strip sees the free stream as trim's strips do (`aeroelastic::trim`): the
-//! air's velocity v = -forward cos alpha + up sin alpha, the local angle
+//! Each strip sees the free stream as trim's strips do (both through
+//! [`super::strips::strip_flow`]): the air's velocity v = -forward cos alpha + up sin alpha, the local angle
 //! atan2(v . e3, -v . e2) plus the twist, the dynamic pressure of v's part normal to e1 (a
 //! share r of the free stream's), lift normal to that part and to e1, drag along it. So
 //! the loads per unit span are l = q r^2 c cl, d = q r^2 c cd, m = q r^2 c^2 cm about the
@@ -22,7 +22,7 @@ use super::beam_lattice::{self, LatticeAxes, MemberSections};
 use super::correction::{regional_correction, trapezoid};
 use super::polar::Polar;
 use super::recipe::{LiftSource, Loaded};
-use super::strips::{node_strips, NodeStrip};
+use super::strips::{node_strips, strip_flow, NodeStrip};
 use super::vlm::{self, Flight, Reference};
 use fem2beam_converters::BeamModel;
 
@@ -163,21 +163,11 @@ struct StripFrame {
     axes: nalgebra::Matrix3<f64>,
 }
 
-/// What the flow does at a strip: local angle (rad, without twist), speed ratio r, lift and
-/// drag directions, all in basic.
+/// What the flow does at a strip (see [`strip_flow`]): local angle (rad, without twist),
+/// speed ratio r, lift and drag directions, all in basic.
 fn flow(frame: &StripFrame, v: &Vector3<f64>) -> (f64, f64, Vector3<f64>, Vector3<f64>) {
-    let (e1, e2, e3) = (
-        frame.axes.column(0).into_owned(),
-        frame.axes.column(1).into_owned(),
-        frame.axes.column(2).into_owned(),
-    );
-    let vn = v - e1 * v.dot(&e1);
-    let r = vn.norm();
-    let alpha = v.dot(&e3).atan2(-v.dot(&e2));
-    if r < 1e-12 {
-        return (alpha, 0.0, e3, -e2);
-    }
-    (alpha, r, vn.cross(&e1).normalize(), vn / r)
+    let f = strip_flow(&frame.axes, v);
+    (f.alpha, f.normal_speed, f.lift_dir, f.drag_dir)
 }
 
 /// The whole aircraft's body directions and reference.

@@ -96,3 +96,70 @@ pub fn node_strips(model: &BeamModel, aero: &AeroFile) -> Result<Vec<NodeStrip>,
     }
     Ok(out)
 }
+
+/// What the air does at a strip: the local angle of attack (radians, the section's twist
+/// not included), the speed of the air's part normal to the span, and the lift and drag
+/// directions, in basic.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StripFlow {
+    pub alpha: f64,
+    pub normal_speed: f64,
+    pub lift_dir: Vector3<f64>,
+    pub drag_dir: Vector3<f64>,
+}
+
+/// The flow at a strip whose `axes` (span, toward the leading edge, up, as columns) see
+/// the air's velocity `v` (basic): the angle atan2(v . e3, -v . e2); sweep independence,
+/// so that only v's part normal to e1, v_n, makes loads; lift normal to v_n and e1, drag
+/// along v_n. Where v runs along the span (|v_n| below 1e-12 |v|), lift is along e3 and
+/// drag along -e2, and the speed is kept as it is, so that the loads vanish with it.
+pub fn strip_flow(axes: &Matrix3<f64>, v: &Vector3<f64>) -> StripFlow {
+    let (e1, e2, e3) = (
+        axes.column(0).into_owned(),
+        axes.column(1).into_owned(),
+        axes.column(2).into_owned(),
+    );
+    let vn = v - e1 * v.dot(&e1);
+    let normal_speed = vn.norm();
+    let alpha = v.dot(&e3).atan2(-v.dot(&e2));
+    let (lift_dir, drag_dir) = if normal_speed <= 1e-12 * v.norm() {
+        (e3, -e2)
+    } else {
+        (vn.cross(&e1).normalize(), vn / normal_speed)
+    };
+    StripFlow {
+        alpha,
+        normal_speed,
+        lift_dir,
+        drag_dir,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A stream from ahead and below at atan(0.1): that angle, lift normal to the stream
+    /// and the span and upward, drag along the stream; a spanwise part added to the stream
+    /// (sweep) changes neither the angle nor the normal speed.
+    #[test]
+    fn a_swept_stream_acts_by_its_part_normal_to_the_span() {
+        let axes = Matrix3::identity(); // span x, leading edge y, up z
+        let v = Vector3::new(0.0, -10.0, 1.0);
+        let f = strip_flow(&axes, &v);
+        assert!((f.alpha - 0.1f64.atan()).abs() < 1e-15);
+        assert!((f.normal_speed - 101f64.sqrt()).abs() < 1e-13);
+        assert!(f.lift_dir.dot(&v).abs() < 1e-13 && f.lift_dir.z > 0.0);
+        assert!((f.drag_dir - v / v.norm()).norm() < 1e-15);
+        let swept = strip_flow(&axes, &(v + Vector3::new(7.0, 0.0, 0.0)));
+        assert_eq!(swept.alpha, f.alpha);
+        assert!((swept.normal_speed - f.normal_speed).abs() < 1e-13);
+        // Along the span: no normal speed, lift up and drag aft by convention.
+        let along = strip_flow(&axes, &Vector3::new(5.0, 0.0, 0.0));
+        assert_eq!(along.normal_speed, 0.0);
+        assert_eq!(
+            (along.lift_dir, along.drag_dir),
+            (Vector3::z(), -Vector3::y())
+        );
+    }
+}

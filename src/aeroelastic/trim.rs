@@ -24,7 +24,8 @@
 //! Each strip sees the free stream v = V (-forward cos alpha + up sin alpha) in its deformed
 //! section plane (e2 toward the leading edge, e3 up): the angle of attack is
 //! atan2(v . e3, -v . e2) plus the section's twist, the dynamic pressure is that of v's part
-//! normal to e1 (sweep independence), lift acts normal to it and to e1, drag along it. The
+//! normal to e1 (sweep independence), lift acts normal to it and to e1, drag along it
+//! ([`crate::aero::strips::strip_flow`], as the aero recipe's strips see it). The
 //! steady strip loads are eq. 2.4's steady part moved to the reference axis (eq. 3.18, in
 //! [`crate::aero::strip`]). At each trial of the unknowns the static aeroelastic equations
 //! are solved by iterating structure and loads; the unknowns then by a damped Newton's
@@ -34,7 +35,7 @@ use nalgebra::{DMatrix, DVector, Matrix3, Rotation3, Vector3};
 
 use crate::aero::aero_file::AeroFile;
 use crate::aero::strip::{steady_loads, StripSection};
-use crate::aero::strips::{node_strips, NodeStrip};
+use crate::aero::strips::{node_strips, strip_flow, NodeStrip};
 use crate::beam::nonlinear::{self, NodalLoad, Options};
 use crate::beam::statics::Factored;
 use fem2beam_converters::beam_model::Constraint;
@@ -323,14 +324,9 @@ impl<'a> Plant<'a> {
         let mut out = Vec::with_capacity(self.strips.len());
         for (k, ns, c, cl_d, cm_d) in &self.strips {
             let f = s.r[*k] * ns.axes;
-            let (e1, e2, e3) = (
-                f.column(0).into_owned(),
-                f.column(1).into_owned(),
-                f.column(2).into_owned(),
-            );
-            let vn = v - e1 * v.dot(&e1);
-            let speed_n = vn.norm();
-            let a_local = v.dot(&e3).atan2(-v.dot(&e2)) + c[3];
+            let e1 = f.column(0).into_owned();
+            let flow = strip_flow(&f, &v);
+            let (speed_n, a_local) = (flow.normal_speed, flow.alpha + c[3]);
             let sec = &ns.section;
             let cl =
                 sec.lift_slope * (a_local - c[0]) + (0..3).map(|g| cl_d[g] * delta[g]).sum::<f64>();
@@ -346,12 +342,7 @@ impl<'a> Plant<'a> {
                 }],
                 q,
             )[0];
-            let (lift_dir, drag_dir) = if speed_n > 0.0 {
-                (vn.cross(&e1).normalize(), vn / speed_n)
-            } else {
-                (e3, -e2)
-            };
-            let force = (lift_dir * l.lift + drag_dir * l.drag) * ns.width;
+            let force = (flow.lift_dir * l.lift + flow.drag_dir * l.drag) * ns.width;
             let moment = e1 * (l.moment * ns.width);
             for i in 0..3 {
                 p[*k][i] += force[i];

@@ -178,129 +178,155 @@ const COMPONENT: [&str; 6] = ["u", "v", "w", "twist", "theta_2", "theta_3"];
 /// built-up ones.
 fn plots(out: &Path, units: &str, sets: &[SetValidation]) -> Result<Vec<PathBuf>, JobError> {
     let mut written = Vec::new();
-    let mut write = |name: String, svg: String| put(&mut written, out.join(name), &svg);
     let Some(first) = sets.first() else {
         return Ok(written);
     };
     for (mi, member) in first.members.iter().map(|m| &m.member).enumerate() {
-        let finest = sets
-            .iter()
-            .max_by_key(|s| s.members[mi].nodes)
-            .expect("one set at least");
-        for (k, curve) in finest.members[mi].span.iter().enumerate() {
-            let mut series = vec![Series {
-                name: "built-up".into(),
-                points: curve
-                    .stations
-                    .iter()
-                    .copied()
-                    .zip(curve.built_up.iter().copied())
-                    .collect(),
-            }];
-            for s in sets {
-                let c = &s.members[mi].span[k];
-                series.push(Series {
-                    name: format!("beam, {} nodes", s.members[mi].nodes),
-                    points: c
-                        .stations
-                        .iter()
-                        .copied()
-                        .zip(c.beam.iter().copied())
-                        .collect(),
-                });
-            }
-            let what = COMPONENT[curve.component - 1];
-            let svg = line_plot(
-                &format!(
-                    "{member}: {what} along the span under the tip {}",
-                    curve.case
-                ),
-                &format!("station ({units})"),
-                what,
-                &series,
-            );
-            write(
-                format!("{member}_span_{}.svg", curve.case.replace(' ', "_")),
-                svg,
-            )?;
+        for (name, svg) in span_plots(units, sets, mi, member) {
+            put(&mut written, out.join(name), &svg)?;
         }
         for s in sets {
-            let m = &s.members[mi];
-            let stations: Vec<f64> = m.span.first().map_or(Vec::new(), |c| c.stations.clone());
-            let length = stations.last().copied().unwrap_or(1.0);
-            let cross = &s.modal.member_cross_mac[mi];
-            let rows: Vec<String> = s
-                .modal
-                .modes
-                .iter()
-                .map(|p| format!("{}: {:.4} Hz", p.mode, p.built_up_hz))
-                .collect();
-            let cols: Vec<String> = s
-                .modal
-                .beam_hz
-                .iter()
-                .enumerate()
-                .map(|(j, f)| format!("{}\n{f:.4}", j + 1))
-                .collect();
-            let marked: Vec<Option<usize>> = s
-                .modal
-                .modes
-                .iter()
-                .map(|p| p.beam_mode.filter(|_| p.matched).map(|j| j - 1))
-                .collect();
-            write(
-                format!("{member}_{}_mac.svg", s.set),
-                matrix_plot(
-                    &format!(
-                        "{member}, set {}: MAC of the modes (matched pairs outlined)",
-                        s.set
-                    ),
-                    "built-up mode",
-                    "beam mode (Hz)",
-                    &rows,
-                    &cols,
-                    cross,
-                    &marked,
-                ),
-            )?;
-            for p in &s.modal.modes {
-                let mut series = Vec::new();
-                for (c, label) in [(2, "w"), (1, "v"), (3, "twist x L")] {
-                    let scale = if c >= 3 { length } else { 1.0 };
-                    let beam = p.beam_shape.get(mi);
-                    for (who, shape) in [("built-up", p.built_up_shape.get(mi)), ("beam", beam)] {
-                        let Some(shape) = shape else { continue };
-                        series.push(Series {
-                            name: format!("{who} {label}"),
-                            points: stations
-                                .iter()
-                                .zip(shape.iter())
-                                .map(|(x, v)| (*x, v[c] * scale))
-                                .collect(),
-                        });
-                    }
-                }
-                let beam = match (p.beam_mode, p.beam_hz) {
-                    (Some(j), Some(f)) if p.matched => {
-                        format!("beam {j} {f:.2} Hz, MAC {:.3}", p.mac)
-                    }
-                    (Some(j), Some(f)) => {
-                        format!("no match: assigned beam {j} {f:.2} Hz, MAC {:.3}", p.mac)
-                    }
-                    _ => "no beam mode".into(),
-                };
-                let svg = line_plot(
-                    &format!(
-                        "{member}, set {}: mode {} {:.2} Hz, {beam}",
-                        s.set, p.mode, p.built_up_hz
-                    ),
-                    &format!("station ({units})"),
-                    "shape (largest motion 1)",
-                    &series,
-                );
-                write(format!("{member}_{}_mode{}.svg", s.set, p.mode), svg)?;
+            let name = format!("{member}_{}_mac.svg", s.set);
+            put(&mut written, out.join(name), &mac_plot(s, mi, member))?;
+            for (name, svg) in mode_plots(units, s, mi, member) {
+                put(&mut written, out.join(name), &svg)?;
             }
         }
     }
     Ok(written)
+}
+
+/// Member `mi`'s displacement along the span under each tip load: the built-up curve at
+/// the finest node set, the beam's at each. (file name, SVG) per load.
+fn span_plots(
+    units: &str,
+    sets: &[SetValidation],
+    mi: usize,
+    member: &str,
+) -> Vec<(String, String)> {
+    let finest = sets
+        .iter()
+        .max_by_key(|s| s.members[mi].nodes)
+        .expect("one set at least");
+    let mut plots = Vec::new();
+    for (k, curve) in finest.members[mi].span.iter().enumerate() {
+        let mut series = vec![Series {
+            name: "built-up".into(),
+            points: curve
+                .stations
+                .iter()
+                .copied()
+                .zip(curve.built_up.iter().copied())
+                .collect(),
+        }];
+        for s in sets {
+            let c = &s.members[mi].span[k];
+            series.push(Series {
+                name: format!("beam, {} nodes", s.members[mi].nodes),
+                points: c
+                    .stations
+                    .iter()
+                    .copied()
+                    .zip(c.beam.iter().copied())
+                    .collect(),
+            });
+        }
+        let what = COMPONENT[curve.component - 1];
+        let svg = line_plot(
+            &format!(
+                "{member}: {what} along the span under the tip {}",
+                curve.case
+            ),
+            &format!("station ({units})"),
+            what,
+            &series,
+        );
+        plots.push((
+            format!("{member}_span_{}.svg", curve.case.replace(' ', "_")),
+            svg,
+        ));
+    }
+    plots
+}
+
+/// Set `s`'s cross-MAC of member `mi`, the matched pairs outlined.
+fn mac_plot(s: &SetValidation, mi: usize, member: &str) -> String {
+    let rows: Vec<String> = s
+        .modal
+        .modes
+        .iter()
+        .map(|p| format!("{}: {:.4} Hz", p.mode, p.built_up_hz))
+        .collect();
+    let cols: Vec<String> = s
+        .modal
+        .beam_hz
+        .iter()
+        .enumerate()
+        .map(|(j, f)| format!("{}\n{f:.4}", j + 1))
+        .collect();
+    let marked: Vec<Option<usize>> = s
+        .modal
+        .modes
+        .iter()
+        .map(|p| p.beam_mode.filter(|_| p.matched).map(|j| j - 1))
+        .collect();
+    matrix_plot(
+        &format!(
+            "{member}, set {}: MAC of the modes (matched pairs outlined)",
+            s.set
+        ),
+        "built-up mode",
+        "beam mode (Hz)",
+        &rows,
+        &cols,
+        &s.modal.member_cross_mac[mi],
+        &marked,
+    )
+}
+
+/// Set `s`'s mode shapes of member `mi`, each built-up mode beside its beam mode: w, v and
+/// the twist times the member's length. (file name, SVG) per mode.
+fn mode_plots(units: &str, s: &SetValidation, mi: usize, member: &str) -> Vec<(String, String)> {
+    let m = &s.members[mi];
+    let stations: Vec<f64> = m.span.first().map_or(Vec::new(), |c| c.stations.clone());
+    let length = stations.last().copied().unwrap_or(1.0);
+    let mut plots = Vec::new();
+    for p in &s.modal.modes {
+        let mut series = Vec::new();
+        for (c, label) in [(2, "w"), (1, "v"), (3, "twist x L")] {
+            let scale = if c >= 3 { length } else { 1.0 };
+            let beam = p.beam_shape.get(mi);
+            for (who, shape) in [("built-up", p.built_up_shape.get(mi)), ("beam", beam)] {
+                let Some(shape) = shape else { continue };
+                series.push(Series {
+                    name: format!("{who} {label}"),
+                    points: stations
+                        .iter()
+                        .zip(shape.iter())
+                        .map(|(x, v)| (*x, v[c] * scale))
+                        .collect(),
+                });
+            }
+        }
+        let beam = match (p.beam_mode, p.beam_hz) {
+            (Some(j), Some(f)) if p.matched => {
+                format!("beam {j} {f:.2} Hz, MAC {:.3}", p.mac)
+            }
+            (Some(j), Some(f)) => {
+                format!("no match: assigned beam {j} {f:.2} Hz, MAC {:.3}", p.mac)
+            }
+            _ => "no beam mode".into(),
+        };
+        let svg = line_plot(
+            &format!(
+                "{member}, set {}: mode {} {:.2} Hz, {beam}",
+                s.set, p.mode, p.built_up_hz
+            ),
+            &format!("station ({units})"),
+            "shape (largest motion 1)",
+            &series,
+        );
+        plots.push((format!("{member}_{}_mode{}.svg", s.set, p.mode), svg));
+    }
+    plots
 }
