@@ -160,9 +160,10 @@ pub fn run(a: FlutterArgs) -> Result<ExitCode, String> {
         say!("error: {e}");
         Ok(ExitCode::from(1))
     };
-    let (model, aero) = match super::beam_and_aero(&a.model, &a.aero)? {
+    let (model, aero) = match super::beam_and_aero(&a.model, &a.aero) {
         Ok(x) => x,
-        Err(e) => return fail(e),
+        Err(super::FlightInput::Unreadable(e)) => return Err(e),
+        Err(super::FlightInput::Invalid(e)) => return fail(e),
     };
     let wake = if a.theodorsen {
         Wake::Theodorsen

@@ -179,29 +179,30 @@ fn write_json(path: &std::path::Path, value: &serde_json::Value) -> Result<(), S
         .map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
-/// A beam-model file and the aero file that flies it. `Err` for a file that cannot be
-/// read at all; `Ok(Err(message))` for one that reads but is not valid (exit 1).
+/// Why a beam-model file and its aero file cannot be flown: a file that cannot be read at
+/// all (an error for main), or one that reads but is not valid (exit 1).
+enum FlightInput {
+    Unreadable(String),
+    Invalid(String),
+}
+
+/// A beam-model file and the aero file that flies it, each checked (see [`FlightInput`]).
 fn beam_and_aero(
     model: &std::path::Path,
     aero: &std::path::Path,
 ) -> Result<
-    Result<
-        (
-            fem2beam_converters::BeamModel,
-            fem2beam::aero::aero_file::AeroFile,
-        ),
-        String,
-    >,
-    String,
+    (
+        fem2beam_converters::BeamModel,
+        fem2beam::aero::aero_file::AeroFile,
+    ),
+    FlightInput,
 > {
     let text = std::fs::read_to_string(model)
-        .map_err(|e| format!("cannot read {}: {e}", model.display()))?;
-    let m = match fem2beam_converters::BeamModel::from_json(&text)
+        .map_err(|e| FlightInput::Unreadable(format!("cannot read {}: {e}", model.display())))?;
+    let m = fem2beam_converters::BeamModel::from_json(&text)
         .map_err(|e| e.to_string())
         .and_then(|m| fem2beam::beam::check::check_model(&m).map(|_| m))
-    {
-        Ok(m) => m,
-        Err(e) => return Ok(Err(format!("{}: {e}", model.display()))),
-    };
-    Ok(fem2beam::aero::aero_file::AeroFile::read(aero).map(|a| (m, a)))
+        .map_err(|e| FlightInput::Invalid(format!("{}: {e}", model.display())))?;
+    let a = fem2beam::aero::aero_file::AeroFile::read(aero).map_err(FlightInput::Invalid)?;
+    Ok((m, a))
 }
