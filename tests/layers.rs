@@ -48,9 +48,10 @@ fn layer_of(src: &Path, file: &Path) -> Option<String> {
     }
 }
 
-/// The top-level modules `text` names by `prefix::module`.
-fn named_modules(text: &str, prefix: &str) -> BTreeSet<String> {
-    let mut found = BTreeSet::new();
+/// Every path `text` writes after `prefix` (`crate::fem::mass::skew` gives
+/// `fem::mass::skew`), where the prefix is not the end of a longer word.
+fn paths_after(text: &str, prefix: &str) -> Vec<String> {
+    let mut found = Vec::new();
     let mut rest = text;
     while let Some(i) = rest.find(prefix) {
         let before = rest[..i].chars().last();
@@ -58,15 +59,28 @@ fn named_modules(text: &str, prefix: &str) -> BTreeSet<String> {
         if before.is_some_and(|c| c.is_alphanumeric() || c == '_') {
             continue;
         }
-        let name: String = rest
+        let path: String = rest
             .chars()
-            .take_while(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || *c == '_')
+            .take_while(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || *c == '_' || *c == ':')
             .collect();
-        if !name.is_empty() {
-            found.insert(name);
+        if !path.is_empty() {
+            found.push(path);
         }
     }
     found
+}
+
+/// The top-level modules `text` names by `prefix::module`.
+fn named_modules(text: &str, prefix: &str) -> BTreeSet<String> {
+    paths_after(text, prefix)
+        .into_iter()
+        .filter_map(|p| {
+            p.split("::")
+                .next()
+                .filter(|m| !m.is_empty())
+                .map(str::to_string)
+        })
+        .collect()
 }
 
 /// Every arrow from a file to a module of its own layer or a higher one.
@@ -188,19 +202,7 @@ fn file_arrows(src: &Path, file: &Path, modules: &BTreeSet<Vec<String>>) -> BTre
             },
         ),
     ] {
-        let mut rest = code.as_str();
-        while let Some(i) = rest.find(prefix) {
-            let before = rest[..i].chars().last();
-            rest = &rest[i + prefix.len()..];
-            if before.is_some_and(|c| c.is_alphanumeric() || c == '_') {
-                continue;
-            }
-            let path: String = rest
-                .chars()
-                .take_while(|c| {
-                    c.is_ascii_lowercase() || c.is_ascii_digit() || *c == '_' || *c == ':'
-                })
-                .collect();
+        for path in paths_after(&code, prefix) {
             let mut at = base.clone();
             let mut best = None;
             for part in path.split("::").filter(|p| !p.is_empty()) {

@@ -19,7 +19,7 @@ pub struct RunRecord<'a> {
     pub validations: &'a [SetValidation],
     /// Every file the run wrote before the report (its plots are shown).
     pub written: &'a [PathBuf],
-    /// Each step and its seconds.
+    /// Each step and its seconds, and the whole run's (none: no table of the time).
     pub clock: &'a [(&'static str, f64)],
     pub total: f64,
 }
@@ -141,11 +141,15 @@ fn report(job: &Job, run: &RunRecord) -> String {
     for s in &svgs {
         let _ = writeln!(md, "![{s}]({s})\n");
     }
+    // (A caller that kept no clock, as examples/main_job.rs, gets no table of it.)
+    let total = run.total;
+    if run.clock.is_empty() || total <= 0.0 {
+        return md;
+    }
     let _ = writeln!(
         md,
         "## Where the time went\n\n| step | seconds | share |\n|---|---|---|"
     );
-    let total = run.total;
     for (what, t) in run.clock {
         let _ = writeln!(md, "| {what} | {t:.3} | {:.0}% |", 100.0 * t / total);
     }
