@@ -173,6 +173,24 @@ fn recipe_numbers_and_sizes_are_checked_before_any_work() {
     refused(
         &[
             "reduce",
+            &case("six", "nodes = [11]\nsection = \"6x6\"\nshear = false", ""),
+            "--out",
+            o,
+        ],
+        "member beam: `section = \"6x6\"` measures the shear with the rest: give no `shear = false` with it",
+    );
+    refused(
+        &[
+            "reduce",
+            &case("five", "nodes = [11]\nsection = \"5x5\"", ""),
+            "--out",
+            o,
+        ],
+        "unknown variant `5x5`, expected `4x4` or `6x6`",
+    );
+    refused(
+        &[
+            "reduce",
             &case("zero", "nodes = [11]\ntip_force = 0.0", ""),
             "--out",
             o,

@@ -188,6 +188,7 @@ fn the_45_degree_bend_of_bathe_and_bolourchi() {
             asymmetry: 0.0,
             shear: None,
             shear_centre: None,
+            stiffness_6x6: None,
         })
         .collect();
     let bend = model(

@@ -1176,6 +1176,28 @@ fn a_beam_model_file_that_contradicts_itself_is_refused() {
             && out.contains("and in member copy at [0.0, 0.0, 0.5]: a node in two members joins them there and must stand at one place"),
         "{out}"
     );
+    // A whole 6x6 section must be an elastic one: symmetric and positive definite.
+    let unit: Vec<Vec<f64>> = (0..6)
+        .map(|i| (0..6).map(|j| if i == j { 1.0 } else { 0.0 }).collect())
+        .collect();
+    let mut indefinite = unit.clone();
+    indefinite[2][4] = 2.0;
+    indefinite[4][2] = 2.0;
+    let mut skew = unit.clone();
+    skew[0][1] = 0.5;
+    for (k6, says) in [
+        (
+            indefinite,
+            "element 2-3: stiffness_6x6 is not positive definite",
+        ),
+        (skew, "element 2-3: stiffness_6x6 is not symmetric"),
+    ] {
+        let mut whole = good.clone();
+        whole["members"][0]["elements"][1]["stiffness_6x6"] = serde_json::json!(k6);
+        let (code, out) = beam(&whole);
+        assert_eq!(code, Some(1), "{out}");
+        assert!(out.contains(says), "{out}");
+    }
     let mut repeated = good.clone();
     let node = repeated["members"][0]["nodes"][1].clone();
     repeated["members"][0]["nodes"][2]["id"] = node["id"].clone();

@@ -108,6 +108,41 @@ fn wingbox_stitched_is_held_by_its_measured_root_spring() {
     assert!(out.join("wing_17_mac.svg").exists());
 }
 
+/// wingbox_stitched asked for whole 6x6 sections: the six tip cases' readings, over sections
+/// whose skins slide on their springs, are not an elastic beam's on 12 of 16 elements (the
+/// whole compliance is indefinite), so the reduction names them and keeps the 4x4 for the
+/// member rather than write a section that is not one.
+#[test]
+fn whole_sections_that_are_not_elastic_are_named_and_not_written() {
+    let Some(corpus) =
+        common::corpus("whole_sections_that_are_not_elastic_are_named_and_not_written")
+    else {
+        return;
+    };
+    let corpus = corpus.canonicalize().unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let deck = corpus.join("wingbox_stitched/wingbox_stitched_together-000.bdf");
+    let r = recipe(
+        dir.path(),
+        &format!(
+            "deck = {:?}\nunits = \"lbf, in, lbf s^2/in, s\"\n[[member]]\nname = \"wing\"\nstart = [123.1638, 0.0, 23.08594]\nend = [123.1638, 96.0, 23.08594]\nnodes = [17]\nsection = \"6x6\"\n",
+            deck.to_str().unwrap()
+        ),
+    );
+    let out = dir.path().join("out");
+    let (code, stdout) = fem2beam(&["reduce", &r, "--out", out.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{stdout}");
+    assert!(
+        stdout.contains("member wing: element(s) 1, 2, 3, 8, 9, 10, 11, 12, 13, 14, 15, 16: the whole section the six tip cases measure is not positive definite")
+            && stdout.contains("the member is reduced with the 4x4 section instead"),
+        "{stdout}"
+    );
+    let model = common::read_json(out.join("beam_17.json"));
+    let elements = model["members"][0]["elements"].as_array().unwrap();
+    assert!(elements.iter().all(|e| e.get("stiffness_6x6").is_none()));
+    assert!(!stdout.contains("whole 6x6 sections"), "{stdout}");
+}
+
 /// The coarse MDO wingbox (N, m, kg; span along basic Z, up along Y): a swept box, x 1.25-4.0
 /// at the root to 7.7-8.6 at the tip, one element per face, a rib at every mesh station
 /// (0.77 m apart), read along straight axes along Z that miss it. The shear centre's offset
@@ -130,30 +165,15 @@ fn coarse_mdo_wingbox_is_the_same_beam_wherever_the_axis_is() {
     else {
         return;
     };
-    let corpus = corpus.canonicalize().unwrap();
-    let deck = corpus.join("tacs_wingboxes/coarse_mdo_tutorial_wingbox.bdf");
-    let sets = [10, 14, 25];
     let mut hz = Vec::new();
     for x in [4.8, 6.0] {
-        let dir = tempfile::tempdir().unwrap();
-        let r = recipe(
-            dir.path(),
-            &format!(
-                "deck = {:?}\nunits = \"N, m, kg, s\"\n[[member]]\nname = \"wing\"\nstart = [{x}, 0.0, 0.0]\nend = [{x}, 0.0, 13.8]\nup = [0.0, 1.0, 0.0]\ntip = \"plane\"\nnodes = {sets:?}\n",
-                deck.to_str().unwrap()
-            ),
-        );
-        let out = dir.path().join("out");
-        let (code, stdout) = fem2beam(&["run", &r, "--out", out.to_str().unwrap()]);
-        assert_eq!(code, Some(0), "{stdout}");
-        let model = common::read_json(out.join("beam_10.json"));
+        let (v, model) = mdo_run(&corpus, x, "");
         assert!(
             model["members"][0]["elements"][4]["shear_centre"].is_array(),
             "x = {x}: no shear centre carried"
         );
-        let v = common::read_json(out.join("validation.json"));
         let mut per_set = Vec::new();
-        for (val, n) in v["validations"].as_array().unwrap().iter().zip(sets) {
+        for (val, n) in v["validations"].as_array().unwrap().iter().zip(MDO_SETS) {
             assert_eq!(val["set"], n.to_string());
             for t in val["members"][0]["tip"].as_array().unwrap() {
                 let e = t["error"].as_f64().unwrap();
@@ -174,19 +194,90 @@ fn coarse_mdo_wingbox_is_the_same_beam_wherever_the_axis_is() {
                     assert!(e.abs() < 0.02, "x = {x}, {n} nodes: {p}");
                 }
             }
-            per_set.push(
-                modes
-                    .iter()
-                    .take(4)
-                    .map(|p| p["beam_hz"].as_f64().unwrap())
-                    .collect::<Vec<_>>(),
-            );
+            per_set.push(beam_hz(modes));
         }
         hz.push(per_set);
     }
     for (a, b) in hz[0].iter().flatten().zip(hz[1].iter().flatten()) {
         assert!((a - b).abs() < 0.01 * a, "{:?}", hz);
     }
+}
+
+/// The same deck and axes with whole 6x6 sections (`section = "6x6"`): each element carries
+/// the flexibility its six tip cases measure, so the tips are the built-up model's by
+/// construction (measured within 0.001%) and the modes are the test. Measured at both axes
+/// alike (the whole section is the same beam wherever the axis is, to the digits printed):
+/// - 10 nodes: +0.32%, -0.60%, +0.27%, +4.72% (the first torsion mode, MAC 0.997);
+/// - 14 nodes: +0.14%, -0.57%, +0.06%, -0.13%;
+/// - 25 nodes: +0.07%, -0.30%, -0.02%, -0.57%; MAC above 0.996 everywhere.
+///
+/// With the 4x4 (the test above) 14 and 25 nodes reach +1.94% and +1.81%.
+#[test]
+fn coarse_mdo_wingbox_with_whole_sections() {
+    let Some(corpus) = common::corpus("coarse_mdo_wingbox_with_whole_sections") else {
+        return;
+    };
+    let mut hz = Vec::new();
+    for x in [4.8, 6.0] {
+        let (v, model) = mdo_run(&corpus, x, "section = \"6x6\"\n");
+        let elements = model["members"][0]["elements"].as_array().unwrap();
+        assert!(elements.iter().all(|e| e["stiffness_6x6"].is_array()));
+        let mut per_set = Vec::new();
+        for (val, n) in v["validations"].as_array().unwrap().iter().zip(MDO_SETS) {
+            for t in val["members"][0]["tip"].as_array().unwrap() {
+                let e = t["error"].as_f64().unwrap();
+                assert!(e.abs() < 1e-3, "x = {x}, {n} nodes: {t}");
+            }
+            let modes = val["modes"].as_array().unwrap();
+            for (i, p) in modes.iter().take(4).enumerate() {
+                assert_eq!(p["mode"], p["beam_mode"], "x = {x}, {n} nodes: {p}");
+                assert!(p["mac"].as_f64().unwrap() > 0.99, "x = {x}, {n} nodes: {p}");
+                let bound = if n == 10 && i == 3 { 0.05 } else { 0.01 };
+                let e = p["error"].as_f64().unwrap();
+                assert!(e.abs() < bound, "x = {x}, {n} nodes: {p}");
+            }
+            per_set.push(beam_hz(modes));
+        }
+        hz.push(per_set);
+    }
+    for (a, b) in hz[0].iter().flatten().zip(hz[1].iter().flatten()) {
+        assert!((a - b).abs() < 1e-3 * a, "{:?}", hz);
+    }
+}
+
+const MDO_SETS: [usize; 3] = [10, 14, 25];
+
+/// `fem2beam run` on the coarse MDO wingbox along a straight axis along Z at `x`, with
+/// `extra` recipe lines for the member: its validation.json and its 10-node beam model.
+fn mdo_run(corpus: &Path, x: f64, extra: &str) -> (serde_json::Value, serde_json::Value) {
+    let deck = corpus
+        .canonicalize()
+        .unwrap()
+        .join("tacs_wingboxes/coarse_mdo_tutorial_wingbox.bdf");
+    let dir = tempfile::tempdir().unwrap();
+    let r = recipe(
+        dir.path(),
+        &format!(
+            "deck = {:?}\nunits = \"N, m, kg, s\"\n[[member]]\nname = \"wing\"\nstart = [{x}, 0.0, 0.0]\nend = [{x}, 0.0, 13.8]\nup = [0.0, 1.0, 0.0]\ntip = \"plane\"\nnodes = {MDO_SETS:?}\n{extra}",
+            deck.to_str().unwrap()
+        ),
+    );
+    let out = dir.path().join("out");
+    let (code, stdout) = fem2beam(&["run", &r, "--out", out.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{stdout}");
+    (
+        common::read_json(out.join("validation.json")),
+        common::read_json(out.join("beam_10.json")),
+    )
+}
+
+/// The beam frequencies of the first four pairs.
+fn beam_hz(modes: &[serde_json::Value]) -> Vec<f64> {
+    modes
+        .iter()
+        .take(4)
+        .map(|p| p["beam_hz"].as_f64().unwrap())
+        .collect()
 }
 
 /// bwb (lbf, in): a half model flying free, on symmetry SPCs (246 at y = 0) and a SUPORT1.

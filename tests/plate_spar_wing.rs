@@ -139,6 +139,57 @@ fn evenly_spaced_nodes_between_the_ribs_read_the_ribs() {
     }
 }
 
+/// With whole 6x6 sections (`whole.toml`): each element carries the flexibility its six tip
+/// cases measure, so the tip responses are the built-up model's by construction (measured
+/// within 0.01%, the in-plane force included, +6.5% with the 4x4) and the test is the modes,
+/// which nothing was fitted to. Measured against the built-up model's first five: +0.03,
+/// +0.04, +1.24, -0.40, +1.35% (with the 4x4: -0.04, -0.43, +1.53, -0.53, -3.01%), MAC 0.996
+/// or more. The 4x4 the elements summarise is the 4x4 route's, EA and in-plane EI within 0.2%
+/// of the hand values away from the ends.
+#[test]
+fn whole_sections_carry_the_in_plane_frame_and_the_fifth_mode() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_fem2beam"))
+        .args([
+            "run",
+            common::sample("plate_spar_wing/whole.toml")
+                .to_str()
+                .unwrap(),
+        ])
+        .args(["--modes", "5", "--out"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout).to_string();
+    assert_eq!(out.status.code(), Some(0), "{stdout}");
+    assert!(stdout.contains("whole 6x6 sections"), "{stdout}");
+    let red = common::read_json(dir.path().join("reduction.json"));
+    assert_eq!(red["reductions"][0]["section"], "6x6");
+    let model = common::read_json(dir.path().join("beam_12.json"));
+    let elements = model["members"][0]["elements"].as_array().unwrap();
+    assert!(elements.iter().all(|e| e["stiffness_6x6"].is_array()));
+    let (ea, ei) = hand_section();
+    for e in &elements[2..9] {
+        let k = &e["stiffness"];
+        let (got_ea, got_ei) = (k[0][0].as_f64().unwrap(), k[3][3].as_f64().unwrap());
+        assert!((got_ea / ea - 1.0).abs() < 0.01, "EA {got_ea} against {ea}");
+        assert!((got_ei / ei - 1.0).abs() < 0.01, "EI {got_ei} against {ei}");
+    }
+    let v = common::read_json(dir.path().join("validation.json"));
+    let v = &v["validations"][0];
+    for t in v["members"][0]["tip"].as_array().unwrap() {
+        let e = t["error"].as_f64().unwrap();
+        assert!(e.abs() < 1e-3, "{t}");
+    }
+    let modes = v["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 5);
+    for p in modes {
+        let (e, mac) = (p["error"].as_f64().unwrap(), p["mac"].as_f64().unwrap());
+        assert!(e.abs() < 0.015 && mac > 0.99, "{p}");
+        assert_eq!(p["mode"], p["beam_mode"], "paired one to one: {p}");
+    }
+}
+
 /// The tip choices on this deck: its rigid tip by default, its RBE3 9012 when asked, and no
 /// end plane, whose load-carrying grids (the plate's edge and the edge members' ends) lie
 /// nearly on a line.

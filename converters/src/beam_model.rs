@@ -43,6 +43,15 @@ pub struct Element {
     /// the shear centre (format 0.4). Absent, the shear centre is on the axis.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub shear_centre: Option<[f64; 2]>,
+    /// The whole section, where the reduction measured it so (format 0.5): the symmetric 6x6
+    /// stiffness over (extension, twist rate, out-of-plane curvature, in-plane curvature,
+    /// shear strain along e2, along e3), in the element's local frame about its axis, its
+    /// couplings included. Present, it is the section the solver uses, and `stiffness`,
+    /// `shear` and `shear_centre` summarise it for tools that read only those: the 4x4 with
+    /// the shear forces zero, the shear stiffness with bending and twist free, the shear
+    /// centre from the twist a shear force makes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stiffness_6x6: Option<[[f64; 6]; 6]>,
 }
 
 /// The inertia lumped at a node: the mass of its span slice.
@@ -187,6 +196,7 @@ mod tests {
                     asymmetry: 0.0,
                     shear: Some([5.0, 6.0]),
                     shear_centre: Some([0.1, -0.2]),
+                    stiffness_6x6: None,
                 }],
                 inertia: vec![LumpedInertia {
                     node: 1,

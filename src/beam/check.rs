@@ -75,6 +75,11 @@ pub fn check_model(model: &BeamModel) -> Result<(), String> {
             if e.shear_centre.is_some_and(|c| !finite(&c)) {
                 return Err(at(format!("{name}: the shear centre is not finite")));
             }
+            if let Some(k6) = &e.stiffness_6x6 {
+                if let Err(why) = whole_section_is_elastic(k6) {
+                    return Err(at(format!("{name}: stiffness_6x6 {why}")));
+                }
+            }
             if e.nodes[0] == e.nodes[1] {
                 return Err(at(format!("{name}: both ends are the same node")));
             }
@@ -138,6 +143,29 @@ pub fn check_model(model: &BeamModel) -> Result<(), String> {
                 ));
             }
         }
+    }
+    Ok(())
+}
+
+/// A whole 6x6 section must be finite, symmetric (to round-off: it is written symmetric) and
+/// positive definite, as an elastic section's stiffness is.
+fn whole_section_is_elastic(k: &[[f64; 6]; 6]) -> Result<(), String> {
+    let m = nalgebra::Matrix6::from_fn(|i, j| k[i][j]);
+    if m.iter().any(|v| !v.is_finite()) {
+        return Err("has a number that is not finite".into());
+    }
+    if (0..6).any(|i| m[(i, i)] <= 0.0) {
+        return Err("has a diagonal term that is not positive".into());
+    }
+    let d = nalgebra::Matrix6::from_diagonal(&nalgebra::Vector6::from_fn(|i, _| {
+        1.0 / m[(i, i)].sqrt()
+    }));
+    let unit = d * m * d;
+    if (unit - unit.transpose()).amax() > 1e-9 {
+        return Err("is not symmetric".into());
+    }
+    if unit.cholesky().is_none() {
+        return Err("is not positive definite".into());
     }
     Ok(())
 }

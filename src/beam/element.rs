@@ -8,7 +8,10 @@
 //!   F = integral of Phi^T S Phi dx (S the section compliance, Phi the end loads' section
 //!   forces), then K_e = G^T F^-1 G with G the rigid-body map of the end motions. With
 //!   shear it is the Timoshenko element; without, it equals the Hermite element for an
-//!   uncoupled section and is exact where the coupled one is not.
+//!   uncoupled section and is exact where the coupled one is not. A section may instead be
+//!   a whole 6x6 over (extension, twist rate, k2, k3, g2, g3), shear couplings included, as
+//!   the reduction measures it from an element's flexibility (docs/method.md, "The whole
+//!   section").
 //!
 //! A section's shear centre may lie off the element's axis (the axis is where the user put
 //! it, not where the structure's shear centre is): a transverse force through the axis then
@@ -32,6 +35,10 @@ pub struct Section {
     pub k: Matrix4<f64>,
     pub shear: Option<[f64; 2]>,
     pub shear_centre: [f64; 2],
+    /// The whole section compliance over (N, T, M2, M3, V2, V3), where the beam model
+    /// carries a 6x6 section (`stiffness_6x6`): it is then the section, and `k`, `shear` and
+    /// `shear_centre` only summarise it.
+    pub whole: Option<Matrix6<f64>>,
 }
 
 impl Section {
@@ -41,6 +48,7 @@ impl Section {
             k,
             shear,
             shear_centre: [0.0; 2],
+            whole: None,
         }
     }
 
@@ -50,6 +58,9 @@ impl Section {
             k: Matrix4::from_fn(|i, j| e.stiffness[i][j]),
             shear: e.shear,
             shear_centre: e.shear_centre.unwrap_or([0.0; 2]),
+            whole: e
+                .stiffness_6x6
+                .and_then(|k| Matrix6::from_fn(|i, j| k[i][j]).try_inverse()),
         }
     }
 
@@ -66,10 +77,13 @@ impl Section {
         a
     }
 
-    /// The section compliance over (N, T, M2, M3, V2, V3): A^T K^-1 A with A
-    /// [`Self::torque_about_shear_centre`], plus 1/GA on the shear forces. None when K is
-    /// singular or a shear stiffness is not positive.
+    /// The section compliance over (N, T, M2, M3, V2, V3): the whole one where the section
+    /// carries it, else A^T K^-1 A with A [`Self::torque_about_shear_centre`], plus 1/GA on
+    /// the shear forces. None when K is singular or a shear stiffness is not positive.
     pub fn compliance(&self) -> Option<Matrix6<f64>> {
+        if let Some(s) = self.whole {
+            return Some(s);
+        }
         let a = self.torque_about_shear_centre();
         let mut s = a.transpose() * self.k.try_inverse()? * a;
         if let Some([ga2, ga3]) = self.shear {
@@ -129,8 +143,25 @@ pub fn flexibility_stiffness(
 
 /// [`flexibility_stiffness`] in the element's own frame.
 pub fn local_flexibility_stiffness(section: &Section, l: f64) -> Option<SMatrix<f64, 12, 12>> {
-    // Section compliance over (N, T, M2, M3, V2, V3).
-    let s = section.compliance()?;
+    let kf = element_flexibility(&section.compliance()?, l).try_inverse()?;
+    // Deformations of b relative to a's rigid motion: u_b - u_a - theta_a x (L e1), and
+    // theta_b - theta_a; theta x e1 = (0, theta3, -theta2).
+    let mut g = SMatrix::<f64, 6, 12>::zeros();
+    for i in 0..6 {
+        g[(i, i)] = -1.0;
+        g[(i, 6 + i)] = 1.0;
+    }
+    g[(1, 5)] = -l;
+    g[(2, 4)] = l;
+    let ke = g.transpose() * kf * g;
+    Some((ke + ke.transpose()) * 0.5)
+}
+
+/// The flexibility of a uniform element of length `l` and section compliance `s` (over N,
+/// T, M2, M3, V2, V3): end b's motion relative to end a's rigid motion, in the element's
+/// frame, under end loads (F1, F2, F3, M1, M2, M3) at b. F = integral of Phi^T S Phi dx
+/// (3-point Gauss, exact for the quadratic integrand).
+pub fn element_flexibility(s: &Matrix6<f64>, l: f64) -> Matrix6<f64> {
     // Section forces at x from end loads (F1, F2, F3, M1, M2, M3) at b = L e1: the force
     // itself and M = M_b + (L - x) e1 x F, e1 x F = (0, -F3, F2).
     let phi = |x: f64| {
@@ -152,18 +183,7 @@ pub fn local_flexibility_stiffness(section: &Section, l: f64) -> Option<SMatrix<
         let p = phi(x);
         f += p.transpose() * s * p * (0.5 * l * w);
     }
-    let kf = f.try_inverse()?;
-    // Deformations of b relative to a's rigid motion: u_b - u_a - theta_a x (L e1), and
-    // theta_b - theta_a; theta x e1 = (0, theta3, -theta2).
-    let mut g = SMatrix::<f64, 6, 12>::zeros();
-    for i in 0..6 {
-        g[(i, i)] = -1.0;
-        g[(i, 6 + i)] = 1.0;
-    }
-    g[(1, 5)] = -l;
-    g[(2, 4)] = l;
-    let ke = g.transpose() * kf * g;
-    Some((ke + ke.transpose()) * 0.5)
+    f
 }
 
 /// A local 12x12 turned into basic components by the local axes `frame` (rows e1, e2, e3).
@@ -179,6 +199,31 @@ fn to_basic(ke: &SMatrix<f64, 12, 12>, frame: &Matrix3<f64>) -> DMatrix<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A section given whole, as its own 4x4's compliance, is the same element: the whole
+    /// route and the 4x4 route meet where the section is a 4x4 one.
+    #[test]
+    fn a_section_given_whole_is_the_same_element() {
+        let mut k = Matrix4::from_diagonal(&nalgebra::Vector4::new(5e6, 2e3, 3e3, 8e4));
+        k[(1, 2)] = 400.0;
+        k[(2, 1)] = 400.0;
+        let four = Section {
+            k,
+            shear: Some([2e5, 9e4]),
+            shear_centre: [0.05, -0.02],
+            whole: None,
+        };
+        let whole = Section {
+            whole: four.compliance(),
+            ..four
+        };
+        let frame = *nalgebra::Rotation3::from_euler_angles(0.1, 0.4, -0.7).matrix();
+        let (a, b) = (
+            flexibility_stiffness(&four, 0.7, &frame).unwrap(),
+            flexibility_stiffness(&whole, 0.7, &frame).unwrap(),
+        );
+        assert!((&a - &b).amax() <= 1e-12 * a.amax(), "{}", (&a - &b).amax());
+    }
 
     #[test]
     fn a_cantilever_bends_and_twists_as_beam_theory_says() {
@@ -248,6 +293,7 @@ mod tests {
             k,
             shear: Some([ga2, ga3]),
             shear_centre: [ys, zs],
+            whole: None,
         };
         let t = flexibility_stiffness(&section, l, &Matrix3::identity()).unwrap();
         let free: Vec<usize> = (6..12).collect();

@@ -80,13 +80,18 @@ fn say_set(s: &SetReduction, units: &str) {
             say!("warning: {w}");
         }
         say!(
-            "member {} at {} nodes (interpolation over {}):",
+            "member {} at {} nodes (interpolation over {}{}):",
             red.name,
             red.nodes,
             match red.interpolation {
                 Interpolation::Sections => "sections",
                 Interpolation::Rbe3 => "the deck's RBE3s",
                 _ => "slices",
+            },
+            if member.elements.iter().any(|e| e.stiffness_6x6.is_some()) {
+                "; whole 6x6 sections, their 4x4 summary below"
+            } else {
+                ""
             }
         );
         say!("  tip: {}", red.tip.describe());

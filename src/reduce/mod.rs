@@ -22,5 +22,6 @@ pub mod slices;
 pub mod stiffness;
 pub mod tip;
 pub mod treatment;
+pub mod whole_section;
 
 pub use axis::{Layout, ReferenceAxis};

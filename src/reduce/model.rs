@@ -1,13 +1,14 @@
 //! A member reduced to beam form for one node count: the stiffness of its elements, the
 //! inertia of its slices, and the checks the dissertation's Section 2.3 asks of them.
 
-use nalgebra::Vector3;
+use nalgebra::{Matrix6, Vector3};
 
 use super::inertia::inertia_of;
 use super::interpolation::{NodeFit, ILL_CONDITIONED};
+use super::node_grid::NodeGrid;
 use super::reading::{closest_spacing, crowded, element_width, node_grids, NodeReading};
 use super::recipe::RootChoice;
-use super::recipe::{Interpolation, MemberRecipe};
+use super::recipe::{Interpolation, MemberRecipe, SectionForm};
 use super::root::{root_spring, RootSpring};
 use super::selection::interpolated_grids;
 use super::slices::grid_slices;
@@ -15,6 +16,7 @@ use super::stiffness::{
     node_fits, readings_agree, section_stiffness, solve_tip_cases, ElementStiffness, TipCases,
 };
 use super::tip::{find_tip, Tip, TipRequest};
+use super::whole_section::{Summary, WholeSection};
 use super::{Layout, ReferenceAxis};
 use crate::bdf::Deck;
 use crate::fem::mass::LumpedMass;
@@ -323,24 +325,13 @@ pub fn reduce_member(
     }
     let mut stiffness = section_stiffness(a, &axis, &fits, tips)
         .map_err(|e| with_crowding(format!("member {}: {e}", m.name)))?;
-    if slices.iter().any(|s| s.split.is_some()) {
-        for d in shear_from_sections(deck, a, m, &axis, &reading, tips, &mut stiffness) {
-            warnings.push(format!(
-                "member {}: nodes stand between sections too close for the shear strain along {} to be read between them; each element takes the shear stiffness measured from section to section there",
-                m.name,
-                ["e2", "e3"][d]
-            ));
+    let elements = match whole_elements(&m.name, m.section, &mut stiffness, &mut warnings) {
+        Some(elements) => elements,
+        None => {
+            let read = (&axis, &reading, slices.as_slice());
+            four_by_four_elements(deck, a, m, read, tips, &mut stiffness, &mut warnings)
         }
-    }
-    for (k, d, ga, median) in reject_shear_outliers(&mut stiffness) {
-        warnings.push(format!(
-            "member {}: element {} (station {:.4}): the shear stiffness measured along {} ({ga:.4e}) lies beyond {SHEAR_SPREAD} times the member's median ({median:.4e}); it is set aside and filled from its neighbours",
-            m.name,
-            k + 1,
-            stiffness[k].station,
-            ["e2", "e3"][d]
-        ));
-    }
+    };
     let nodes: Vec<Node> = axis
         .nodes
         .iter()
@@ -352,7 +343,8 @@ pub fn reduce_member(
             station: axis.station(x),
         })
         .collect();
-    warnings.extend(health(&m.name, &stiffness, &fits.1));
+    let whole = elements.iter().any(|e| e.stiffness_6x6.is_some());
+    warnings.extend(health(&m.name, &stiffness, &fits.1, whole));
     let root = root_spring(deck, a, &axis, &fits, tips);
     let readings = fits
         .0
@@ -372,70 +364,11 @@ pub fn reduce_member(
             }
         })
         .collect();
-    // A direction that nearly no element can read is not filled from the few that did: those
-    // are as likely the noise (wingbox_stitched: one element of 16 along e3; swept_wing at 10
-    // nodes reads 4 of 9 along e3, and filling from them is right, as its tips show).
-    let n_el = stiffness.len();
-    for (d, name) in ["e2", "e3"].iter().enumerate() {
-        let measured = stiffness.iter().filter(|e| e.shear[d].is_some()).count();
-        if m.shear && measured > 0 && 4 * measured < n_el {
-            warnings.push(format!(
-                "member {}: only {measured} of {n_el} elements measure a positive shear strain along {name}, too few to fill the others from; the member is shear-rigid",
-                m.name
-            ));
-            for e in stiffness.iter_mut() {
-                e.shear[d] = None;
-            }
-        }
-    }
-    let (centres, centre_warnings) = shear_centres(&m.name, &stiffness);
-    warnings.extend(centre_warnings);
     warnings.extend(
         tips.notes
             .iter()
             .map(|w| format!("member {}: the tip cases: {w}", m.name)),
     );
-    let mut elements = Vec::new();
-    for (k, el) in stiffness.iter().enumerate() {
-        let shear = if m.shear {
-            let mut ga = [0.0; 2];
-            let mut rigid = false;
-            for (d, name) in ["e2", "e3"].iter().enumerate() {
-                match (el.shear[d], filled_shear(&stiffness, k, d)) {
-                    (Some(g), _) => ga[d] = g,
-                    (None, Some(g)) => {
-                        warnings.push(format!(
-                            "member {}: element {} (station {:.4}): no positive shear strain measured along {name}; its shear stiffness there is interpolated from the nearest elements that measured one",
-                            m.name,
-                            k + 1,
-                            el.station
-                        ));
-                        ga[d] = g;
-                    }
-                    (None, None) => {
-                        warnings.push(format!(
-                            "member {}: element {} (station {:.4}): no positive shear strain measured along {name} on any element; the member is shear-rigid",
-                            m.name,
-                            k + 1,
-                            el.station
-                        ));
-                        rigid = true;
-                    }
-                }
-            }
-            (!rigid).then_some(ga)
-        } else {
-            None
-        };
-        elements.push(Element {
-            nodes: [k as u32 + 1, k as u32 + 2],
-            length: el.length,
-            stiffness: std::array::from_fn(|i| std::array::from_fn(|j| el.k[(i, j)])),
-            asymmetry: el.asymmetry,
-            shear,
-            shear_centre: centres[k],
-        });
-    }
     let inertia = all
         .iter()
         .zip(&axis.nodes)
@@ -468,6 +401,170 @@ pub fn reduce_member(
         root,
         warnings,
     })
+}
+
+/// The elements of the 4x4 route: each element's coupled 4x4, its shear stiffness (read
+/// between sections where nodes stand between them, outliers set aside and filled from
+/// neighbours, a direction too few elements read made shear-rigid) and its shear-centre
+/// offsets, each step that changes a measured value with its warning.
+fn four_by_four_elements(
+    deck: &Deck,
+    a: &Assembled,
+    m: &MemberRecipe,
+    (axis, reading, slices): (&ReferenceAxis, &NodeReading, &[NodeGrid]),
+    tips: &TipCases,
+    stiffness: &mut [ElementStiffness],
+    warnings: &mut Vec<String>,
+) -> Vec<Element> {
+    if slices.iter().any(|s| s.split.is_some()) {
+        for d in shear_from_sections(deck, a, m, axis, reading, tips, stiffness) {
+            warnings.push(format!(
+                "member {}: nodes stand between sections too close for the shear strain along {} to be read between them; each element takes the shear stiffness measured from section to section there",
+                m.name,
+                ["e2", "e3"][d]
+            ));
+        }
+    }
+    for (k, d, ga, median) in reject_shear_outliers(stiffness) {
+        warnings.push(format!(
+            "member {}: element {} (station {:.4}): the shear stiffness measured along {} ({ga:.4e}) lies beyond {SHEAR_SPREAD} times the member's median ({median:.4e}); it is set aside and filled from its neighbours",
+            m.name,
+            k + 1,
+            stiffness[k].station,
+            ["e2", "e3"][d]
+        ));
+    }
+    // A direction that nearly no element can read is not filled from the few that did: those
+    // are as likely the noise (wingbox_stitched: one element of 16 along e3; swept_wing at 10
+    // nodes reads 4 of 9 along e3, and filling from them is right, as its tips show).
+    let n_el = stiffness.len();
+    for (d, name) in ["e2", "e3"].iter().enumerate() {
+        let measured = stiffness.iter().filter(|e| e.shear[d].is_some()).count();
+        if m.shear && measured > 0 && 4 * measured < n_el {
+            warnings.push(format!(
+                "member {}: only {measured} of {n_el} elements measure a positive shear strain along {name}, too few to fill the others from; the member is shear-rigid",
+                m.name
+            ));
+            for e in stiffness.iter_mut() {
+                e.shear[d] = None;
+            }
+        }
+    }
+    let (centres, centre_warnings) = shear_centres(&m.name, stiffness);
+    warnings.extend(centre_warnings);
+    let mut elements = Vec::new();
+    for (k, el) in stiffness.iter().enumerate() {
+        let shear = if m.shear {
+            let mut ga = [0.0; 2];
+            let mut rigid = false;
+            for (d, name) in ["e2", "e3"].iter().enumerate() {
+                match (el.shear[d], filled_shear(stiffness, k, d)) {
+                    (Some(g), _) => ga[d] = g,
+                    (None, Some(g)) => {
+                        warnings.push(format!(
+                            "member {}: element {} (station {:.4}): no positive shear strain measured along {name}; its shear stiffness there is interpolated from the nearest elements that measured one",
+                            m.name,
+                            k + 1,
+                            el.station
+                        ));
+                        ga[d] = g;
+                    }
+                    (None, None) => {
+                        warnings.push(format!(
+                            "member {}: element {} (station {:.4}): no positive shear strain measured along {name} on any element; the member is shear-rigid",
+                            m.name,
+                            k + 1,
+                            el.station
+                        ));
+                        rigid = true;
+                    }
+                }
+            }
+            (!rigid).then_some(ga)
+        } else {
+            None
+        };
+        elements.push(Element {
+            nodes: [k as u32 + 1, k as u32 + 2],
+            length: el.length,
+            stiffness: std::array::from_fn(|i| std::array::from_fn(|j| el.k[(i, j)])),
+            asymmetry: el.asymmetry,
+            shear,
+            shear_centre: centres[k],
+            stiffness_6x6: None,
+        });
+    }
+    elements
+}
+
+/// The elements of the whole-section route (`section = "6x6"`, see
+/// [`super::whole_section`]): none unless it was asked for and every element's whole
+/// section was measured positive definite; where some were not, a warning names them and the
+/// member falls back to the 4x4 route. Each element's 4x4 fields become its whole section's
+/// summary, so that tables and plots show the section the beam carries.
+fn whole_elements(
+    member: &str,
+    form: SectionForm,
+    stiffness: &mut [ElementStiffness],
+    warnings: &mut Vec<String>,
+) -> Option<Vec<Element>> {
+    if form != SectionForm::SixBySix {
+        return None;
+    }
+    let sections: Vec<Option<(WholeSection, Summary, Matrix6<f64>)>> = stiffness
+        .iter()
+        .map(|e| {
+            let w = e.whole.filter(WholeSection::positive_definite)?;
+            Some((w, w.summary()?, w.compliance.try_inverse()?))
+        })
+        .collect();
+    let bad: Vec<String> = (0..stiffness.len())
+        .filter(|&k| sections[k].is_none())
+        .map(|k| (k + 1).to_string())
+        .collect();
+    if !bad.is_empty() {
+        warnings.push(format!(
+            "member {member}: element(s) {}: the whole section the six tip cases measure is not positive definite (the nodes' readings are not an elastic beam's there: sections that are not rigid in their plane, skins on springs); the member is reduced with the 4x4 section instead",
+            bad.join(", ")
+        ));
+        return None;
+    }
+    let skew: Vec<String> = stiffness
+        .iter()
+        .zip(&sections)
+        .enumerate()
+        .filter_map(|(k, (_, s))| {
+            let a = s.as_ref()?.0.asymmetry;
+            (a > ASYMMETRIC).then(|| format!("{} ({:.0}%)", k + 1, 100.0 * a))
+        })
+        .collect();
+    if !skew.is_empty() {
+        warnings.push(format!(
+            "member {member}: the whole section's measured flexibility is more than {:.0}% asymmetric (|C - C^T| / |C|, moments scaled by the element's length) on element(s) {}: an elastic body's is symmetric, so the rotations the transverse forces make and the displacements the moments make disagree there (shear lag, warping restraint near a root, a tip or a joint); its symmetric part is used, which keeps each load's own response and takes the mean of the cross responses",
+            100.0 * ASYMMETRIC,
+            skew.join(", ")
+        ));
+    }
+    let mut elements = Vec::new();
+    for (k, (el, section)) in stiffness.iter_mut().zip(sections).enumerate() {
+        let (whole, summary, k6) = section?;
+        el.k = summary.k;
+        el.asymmetry = whole.asymmetry;
+        el.shear = summary.shear.map(Some);
+        el.shear_centre = summary.shear_centre.map(Some);
+        elements.push(Element {
+            nodes: [k as u32 + 1, k as u32 + 2],
+            length: el.length,
+            stiffness: std::array::from_fn(|i| std::array::from_fn(|j| summary.k[(i, j)])),
+            asymmetry: whole.asymmetry,
+            shear: Some(summary.shear),
+            shear_centre: Some(summary.shear_centre),
+            stiffness_6x6: Some(std::array::from_fn(|i| {
+                std::array::from_fn(|j| 0.5 * (k6[(i, j)] + k6[(j, i)]))
+            })),
+        });
+    }
+    Some(elements)
 }
 
 /// Each element's shear-centre offsets as the beam model carries them: its reading where its
@@ -527,7 +624,12 @@ const JUMP: f64 = 3.0;
 /// between neighbours. Each warning names the element and the likely cause: the worse
 /// conditioned of its two nodes' readings when it is ill-conditioned, else what else moves a
 /// section's strains away from a beam's.
-fn health(member: &str, stiffness: &[ElementStiffness], fits: &[NodeFit]) -> Vec<String> {
+fn health(
+    member: &str,
+    stiffness: &[ElementStiffness],
+    fits: &[NodeFit],
+    whole: bool,
+) -> Vec<String> {
     let mut out = Vec::new();
     let cause = |k: usize| {
         let (a, b) = (fits[k].condition(), fits[k + 1].condition());
@@ -558,7 +660,7 @@ fn health(member: &str, stiffness: &[ElementStiffness], fits: &[NodeFit]) -> Vec
                 cause(k)
             ));
         }
-        if el.asymmetry > ASYMMETRIC {
+        if el.asymmetry > ASYMMETRIC && !whole {
             out.push(format!(
                 "{at}: the stiffness is {:.0}% asymmetric (|K - K^T| / |K|; a beam section's is symmetric): {}",
                 100.0 * el.asymmetry,

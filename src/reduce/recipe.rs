@@ -96,6 +96,11 @@ pub struct MemberRecipe {
     /// writes shear-rigid (Euler-Bernoulli) elements, as a solver without shear wants.
     #[serde(default = "yes")]
     pub shear: bool,
+    /// What each element's section is: "4x4" (default: the coupled 4x4 from the shear-free
+    /// cases, with shear and the shear centre from the transverse forces) or "6x6" (the
+    /// whole section the six cases measure together; see [`super::whole_section`]).
+    #[serde(default)]
+    pub section: SectionForm,
     /// How the nodes read the structure: "auto" (default), "sections" or "slice".
     #[serde(default)]
     pub interpolation: Interpolation,
@@ -145,6 +150,7 @@ impl Default for MemberRecipe {
             tip_force: None,
             tip_moment: None,
             shear: true,
+            section: SectionForm::FourByFour,
             interpolation: Interpolation::Auto,
             up: None,
             tip: TipChoice::Auto,
@@ -241,6 +247,19 @@ pub enum TipChoice {
     Plane,
     /// The load-carrying grids within one element width of the end.
     Region,
+}
+
+/// What a member's element sections are made of.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq, serde::Serialize)]
+pub enum SectionForm {
+    /// The coupled 4x4 with shear stiffness and shear-centre offsets (the dissertation's
+    /// eqs. 2.1-2.3 with shear).
+    #[default]
+    #[serde(rename = "4x4")]
+    FourByFour,
+    /// The whole 6x6 the six tip cases measure (see [`super::whole_section`]).
+    #[serde(rename = "6x6")]
+    SixBySix,
 }
 
 /// How a member's nodes read the built-up motion (see [`super::reading`]).
@@ -505,6 +524,11 @@ impl Recipe {
                 return Err(named(&format!("a member has at most {MAX_NODES} nodes")));
             }
             let given = |p: &[f64; 3]| p.iter().all(|v| !v.is_nan());
+            if m.section == SectionForm::SixBySix && !m.shear {
+                return Err(named(
+                    "`section = \"6x6\"` measures the shear with the rest: give no `shear = false` with it",
+                ));
+            }
             if m.tip_grid.is_some() && m.tip != TipChoice::Auto {
                 return Err(named(
                     "`tip_grid` names the tip itself: give no `tip` with it",

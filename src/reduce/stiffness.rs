@@ -12,6 +12,7 @@ use nalgebra::{Matrix2, Matrix4, SMatrix, Vector2, Vector3, Vector4, Vector6};
 use super::interpolation::NodeFit;
 use super::node_grid::{NodeGrid, NodeGrids};
 use super::tip::Tip;
+use super::whole_section::WholeSection;
 use super::ReferenceAxis;
 use crate::bdf::Deck;
 use crate::beam::element::Section;
@@ -40,6 +41,8 @@ pub struct ElementStiffness {
     pub shear_centre_readings: [Option<(f64, f64)>; 2],
     /// The RMS radius of the grids its two nodes read: the size its readings are judged by.
     pub section_size: f64,
+    /// The whole 6x6 section the six cases measure together (see [`super::whole_section`]).
+    pub whole: Option<WholeSection>,
 }
 
 fn to_err(m: String) -> FemError {
@@ -218,6 +221,7 @@ pub fn section_stiffness(
             k: k4,
             shear: None,
             shear_centre: centre.unwrap_or([0.0; 2]),
+            whole: None,
         };
         // A pure unit torque: the combination of the four shear-free cases whose section
         // loads at the midpoint are (0, 1, 0, 0); constant along the element.
@@ -258,7 +262,14 @@ pub fn section_stiffness(
             let (by_twist, by_shear) = r?;
             readings_agree(by_twist, by_shear, section_size).then_some(by_twist)
         });
+        let whole = WholeSection::measured(
+            &std::array::from_fn(|c| (motion[c][k], motion[c][k + 1], cases[c])),
+            (xa, xb),
+            xt,
+            &axis.frame,
+        );
         out.push(ElementStiffness {
+            whole,
             station: axis.station(&xm),
             length: l,
             k: k4,

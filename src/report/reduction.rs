@@ -104,6 +104,11 @@ fn summary(job: &Job, sets: &[SetReduction]) -> Vec<serde_json::Value> {
             v.push(json!({
                 "member": red.name, "nodes": red.nodes, "warnings": red.warnings,
                 "interpolation": red.interpolation,
+                "section": if member.elements.iter().any(|e| e.stiffness_6x6.is_some()) {
+                    "6x6"
+                } else {
+                    "4x4"
+                },
                 "root": job.prep.holds.iter().find(|h| h.member() == red.name),
                 "tip": { "loading": tip.kind, "grids": tip.grids,
                          "note": tip.note, "described": tip.describe() },

@@ -76,6 +76,7 @@ pub fn uniform_member(
             asymmetry: 0.0,
             shear: None,
             shear_centre: None,
+            stiffness_6x6: None,
         })
         .collect();
     let inertia = if s.mass > 0.0 || s.polar > 0.0 {

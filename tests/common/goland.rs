@@ -51,6 +51,7 @@ pub fn uniform_wing(
             asymmetry: 0.0,
             shear: None,
             shear_centre: None,
+            stiffness_6x6: None,
         })
         .collect();
     let inertia = (0..=elements)
