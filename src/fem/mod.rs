@@ -12,6 +12,7 @@ pub mod dofs;
 pub mod elements;
 pub mod error;
 pub mod factor;
+pub mod free_motion;
 pub mod laminate;
 pub mod loads;
 pub mod mass;

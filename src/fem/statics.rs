@@ -22,6 +22,7 @@ use nalgebra::Vector3;
 
 use super::assembly::Triplets;
 use super::factor::{self, Factor, NotFactored};
+use super::free_motion::{free_motions, MOTIONS};
 use super::loads::{load_vector, resultant, rigid_motions};
 use super::solve::{dof_name, Assembled};
 use super::FemError;
@@ -79,7 +80,7 @@ pub const ROUND_OFF_NOTE: f64 = 1e-6;
 
 /// Below this share of its rows' magnitudes, K R is round-off: the stiffness does not
 /// resist the rigid motion R (NASTRAN's GROUNDCHECK asks the same of K).
-const GROUNDING_LIMIT: f64 = 1e-8;
+pub(super) const GROUNDING_LIMIT: f64 = 1e-8;
 
 /// K_ff as a faer matrix (lower triangle) from g-set triplets.
 fn reduced_matrix(a: &Assembled, k: &Triplets) -> Result<SparseColMat<usize, f64>, FemError> {
@@ -131,7 +132,7 @@ fn mechanism(deck: &Deck, a: &Assembled, k: &SparseColMat<usize, f64>) -> String
         .take(8)
         .map(|b| dof_name(deck, a.reduction.f_dofs[b.1]))
         .collect();
-    let rigid = free_rigid_motions(deck, a);
+    let rigid = free_motions(deck, a, model_size(deck));
     format!(
         "the model is a mechanism (singular stiffness); it moves freely at {}{}",
         names.join(", "),
@@ -139,7 +140,7 @@ fn mechanism(deck: &Deck, a: &Assembled, k: &SparseColMat<usize, f64>) -> String
             String::new()
         } else {
             format!(
-                "; nothing holds it in {} (rigid motions about the basic origin{})",
+                "; nothing holds it in {} (rigid motions about the basic origin, or the line they turn about{})",
                 rigid.join(", "),
                 if deck.suport.is_empty() {
                     ""
@@ -390,39 +391,6 @@ impl PivotRatios {
     }
 }
 
-/// The rigid motions that nothing holds: R_f (each f-set unknown's share of the rigid
-/// motion R) with K_ff R_f round-off against its rows' magnitudes. An SPC that the motion
-/// moves makes T R_f differ from R there, and the stiffness then resists it; a degree of
-/// freedom with no stiffness (AUTOSPC) does not.
-fn free_rigid_motions(deck: &Deck, a: &Assembled) -> Vec<&'static str> {
-    let r = &a.reduction;
-    let motions = rigid_motions(deck, &a.frames, r.n_g);
-    let mut out = Vec::new();
-    for (name, m) in MOTIONS.iter().zip(&motions) {
-        let rf: Vec<f64> = r.f_dofs.iter().map(|&g| m[g]).collect();
-        if rf.iter().all(|v| *v == 0.0) {
-            continue;
-        }
-        let u = r.apply_t(&rf);
-        let (ku, scale) = times_stiffness(&a.k, &u);
-        let kf = largest(&r.reduce_vector(&ku));
-        if scale > 0.0 && kf <= GROUNDING_LIMIT * scale {
-            out.push(*name);
-        }
-    }
-    out
-}
-
-/// The six rigid motions of [`rigid_motions`], for messages.
-const MOTIONS: [&str; 6] = [
-    "translation x",
-    "translation y",
-    "translation z",
-    "rotation about x",
-    "rotation about y",
-    "rotation about z",
-];
-
 /// The rigid motions that the g-set stiffness resists: K R_c, against the magnitudes that
 /// cancel in it row by row (sum_j |K_ij R_cj|), is more than round-off.
 fn grounded_motions(deck: &Deck, a: &Assembled) -> Vec<&'static str> {
@@ -478,7 +446,7 @@ fn imbalance(applied: &[f64; 6], reactions: &[f64; 6], size: f64) -> f64 {
 
 /// K u over g-set triplets, and the largest of its rows' magnitudes sum_j |K_ij u_j|: the
 /// scale against which K u is round-off.
-fn times_stiffness(k: &Triplets, u: &[f64]) -> (Vec<f64>, f64) {
+pub(super) fn times_stiffness(k: &Triplets, u: &[f64]) -> (Vec<f64>, f64) {
     let (mut ku, mut scale) = (vec![0.0; u.len()], vec![0.0; u.len()]);
     for &(i, j, v) in k {
         ku[i] += v * u[j];
@@ -489,7 +457,7 @@ fn times_stiffness(k: &Triplets, u: &[f64]) -> (Vec<f64>, f64) {
 
 /// The largest magnitude of a vector (0 for an empty one), NaN if any entry is: f64::max
 /// alone would pass over a NaN and let a broken solution look sound.
-fn largest(v: &[f64]) -> f64 {
+pub(super) fn largest(v: &[f64]) -> f64 {
     v.iter().fold(0.0f64, |m, x| {
         if m.is_nan() || x.is_nan() {
             f64::NAN
