@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 use super::reduction::put;
 use crate::fem::mass_properties::grid_point_weight;
 use crate::job::{FailedSet, Job, JobError, SetReduction, SetValidation};
+use crate::reduce::recipe::SectionForm;
 
 /// What the run did, for its report.
 pub struct RunRecord<'a> {
@@ -125,7 +126,7 @@ fn report(job: &Job, run: &RunRecord) -> String {
             f.set, f.why
         );
     }
-    let _ = writeln!(md, "\n## Summary\n\nMass error is the beam's total against the deck's, relative; the CG offset is the distance between the two CGs, in the deck's length unit. The frequency error is over the built-up modes a beam mode matches one to one (MAC at least {}); the others are counted as unmatched, and the lowest MAC is over every pair. {}\n\n{}", options.match_mac, shear_note(job), summary(run.validations));
+    let _ = writeln!(md, "\n## Summary\n\nMass error is the beam's total against the deck's, relative; the CG offset is the distance between the two CGs, in the deck's length unit. The frequency error is over the built-up modes a beam mode matches one to one (MAC at least {}); the others are counted as unmatched, and the lowest MAC is over every pair. {}\n\n{}", options.match_mac, shear_note(job, run.reductions), summary(run.validations));
     // The validation tables, less their own title.
     let tables = run.validation_md;
     md += tables.split_once('\n').map_or(tables, |x| x.1);
@@ -162,24 +163,57 @@ fn file_name(p: &Path) -> String {
         .map_or(p.display().to_string(), |n| n.to_string_lossy().to_string())
 }
 
-/// Which members carry the measured transverse shear (Timoshenko) and which are shear-rigid.
-fn shear_note(job: &Job) -> String {
-    let rigid: Vec<&str> = job
-        .prep
-        .recipe
-        .members
+/// Which members carry the measured transverse shear (Timoshenko), which are shear-rigid,
+/// and which carry whole 6x6 sections (whose tip responses match by construction).
+fn shear_note(job: &Job, reductions: &[SetReduction]) -> String {
+    let members = &job.prep.recipe.members;
+    let rigid: Vec<&str> = members
         .iter()
         .filter(|m| !m.shear)
         .map(|m| m.name.as_str())
         .collect();
-    if rigid.is_empty() {
-        "The elements carry the transverse shear stiffness measured from the built-up model (Timoshenko).".into()
+    let mut note = if rigid.is_empty() {
+        "The elements carry the transverse shear stiffness measured from the built-up model (Timoshenko).".to_string()
     } else {
         format!(
             "Members {} are shear-rigid (Euler-Bernoulli, recipe `shear = false`): the built-up model's transverse shear flexibility is not in them.",
             rigid.join(", ")
         )
+    };
+    let (mut whole, mut kept) = (Vec::new(), Vec::new());
+    for m in members
+        .iter()
+        .filter(|m| m.section == SectionForm::SixBySix)
+    {
+        let carried = reductions.iter().any(|s| {
+            s.model
+                .members
+                .iter()
+                .filter(|b| b.name == m.name)
+                .any(|b| b.elements.iter().any(|e| e.stiffness_6x6.is_some()))
+        });
+        if carried { &mut whole } else { &mut kept }.push(m.name.as_str());
     }
+    let who = |names: &[&str], one: &str, many: &str| {
+        if names.len() == 1 {
+            format!("Member {} {one}", names[0])
+        } else {
+            format!("Members {} {many}", names.join(", "))
+        }
+    };
+    if !whole.is_empty() {
+        note += &format!(
+            " {} whole 6x6 sections (`section = \"6x6\"`): each element has the flexibility its six tip cases measure, so the tip responses are the built-up model's by construction and the modes are the check.",
+            who(&whole, "carries", "carry")
+        );
+    }
+    if !kept.is_empty() {
+        note += &format!(
+            " {} for whole 6x6 sections and kept the 4x4: the measured ones were not positive definite (see the reduction's warnings).",
+            who(&kept, "asked", "asked")
+        );
+    }
+    note
 }
 
 /// The recipe's element sets and what their treatment did to the deck the run solved.
