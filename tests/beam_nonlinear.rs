@@ -56,6 +56,72 @@ fn a_small_load_gives_the_linear_answer() {
     }
 }
 
+/// A whole 6x6 section (beam-model format 0.5) with couplings a 4x4 cannot hold (shear with
+/// bending, shear with extension) is the section both solvers use: ten elements of it along
+/// a straight cantilever give, under a tip load, end b's motion F(S, L) p of one uniform
+/// element of the whole length (the flexibility element is exact for a uniform beam, and
+/// composes exactly), and the nonlinear solver gives the same at a small load.
+#[test]
+fn a_whole_section_is_the_section_of_both_solvers() {
+    let k = [2.0e8, 3.0e4, 5.0e4, 8.0e5];
+    let length = 2.0;
+    let m = uniform_member(
+        "whole",
+        1,
+        [0.0; 3],
+        [length, 0.0, 0.0],
+        10,
+        Uniform::stiffness(k),
+    );
+    let mut b = model(vec![m], vec![Clamped { node: 1 }]);
+    let mut k6 = nalgebra::Matrix6::from_diagonal(&nalgebra::Vector6::new(
+        k[0], k[1], k[2], k[3], 4.0e6, 3.0e6,
+    ));
+    for (i, j, c) in [(2, 5, 0.2), (3, 4, -0.15), (0, 4, 0.1), (1, 2, 0.3)] {
+        k6[(i, j)] = c * (k6[(i, i)] * k6[(j, j)]).sqrt();
+        k6[(j, i)] = k6[(i, j)];
+    }
+    for e in &mut b.members[0].elements {
+        e.stiffness_6x6 = Some(std::array::from_fn(|i| std::array::from_fn(|j| k6[(i, j)])));
+    }
+    let s = k6.try_inverse().unwrap();
+    let f = fem2beam::beam::element::element_flexibility(&s, length);
+    let p = nalgebra::Vector6::new(30.0, 0.2, -0.4, 0.05, 0.1, -0.2) * 1e-3;
+    let want = f * p;
+    let lin = fem2beam::beam::statics::solve(&b, &[(11, p.into())])
+        .unwrap()
+        .at(11)
+        .unwrap();
+    for c in 0..6 {
+        assert!(
+            (lin[c] - want[c]).abs() < 1e-9 * want.amax(),
+            "component {c}: beam {} against F p {}",
+            lin[c],
+            want[c]
+        );
+    }
+    let load = NodalLoad {
+        node: 11,
+        force: [p[0], p[1], p[2]],
+        moment: [p[3], p[4], p[5]],
+        follower: false,
+    };
+    let opts = Options {
+        steps: 1,
+        ..Options::default()
+    };
+    let non = solve(&b, &[load], &opts).unwrap().displacement(11).unwrap();
+    let scale = want.fixed_rows::<3>(0).amax();
+    for c in 0..3 {
+        assert!(
+            (non[c] - want[c]).abs() < 1e-4 * scale,
+            "component {c}: nonlinear {} against {}",
+            non[c],
+            want[c]
+        );
+    }
+}
+
 #[test]
 fn a_tip_moment_rolls_the_cantilever_into_a_circle() {
     // Closed form: under a tip moment M an inextensible cantilever bends to a circle of
