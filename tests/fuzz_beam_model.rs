@@ -22,6 +22,14 @@ fn valid() -> String {
     };
     let mut a = uniform_member("a", 1, [0.0; 3], [1.0, 0.0, 0.0], 3, s);
     a.elements[1].shear = Some([1e6, 1e6]);
+    // A whole 6x6 section (format 0.5), coupled, so that its numbers are mutated too.
+    let mut k6 = [[0.0; 6]; 6];
+    for (i, d) in [1e7, 1e4, 2e4, 4e5, 1e6, 1e6].iter().enumerate() {
+        k6[i][i] = *d;
+    }
+    k6[2][5] = 0.2 * (2e4f64 * 1e6).sqrt();
+    k6[5][2] = k6[2][5];
+    a.elements[2].stiffness_6x6 = Some(k6);
     let b = uniform_member("b", 11, [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], 2, s);
     model(
         vec![a, b],
@@ -74,7 +82,7 @@ proptest! {
     })]
 
     #[test]
-    fn one_number_changed_never_panics(which in 0usize..400, with in replacement()) {
+    fn one_number_changed_never_panics(which in 0usize..600, with in replacement()) {
         let text = valid();
         // The `which`-th number in the text (digits after a ':' , '[' or ',').
         let bytes = text.as_bytes();
