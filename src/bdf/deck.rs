@@ -372,13 +372,42 @@ impl Deck {
         self.param("WTMASS").and_then(Param::real).unwrap_or(1.0)
     }
 
-    /// Index of grid `id` (the tables are sorted by id after cross-referencing).
+    /// Index of grid `id` (the tables are sorted by id after cross-referencing). Most decks
+    /// number their grids in runs without gaps, so the index the id would have in such a run
+    /// is tried first, and only a miss searches.
     pub fn grid_index(&self, id: u32) -> Option<usize> {
+        let g = &self.grids.items;
+        let guess = g.first().map(|f| id.wrapping_sub(f.id) as usize)?;
+        if g.get(guess).is_some_and(|x| x.id == id) {
+            return Some(guess);
+        }
         self.grids.find(id, |g| g.id)
     }
 
     /// Index of scalar point `id` among [`Deck::scalar_points`].
     pub fn scalar_index(&self, id: u32) -> Option<usize> {
         self.scalar_points.binary_search(&id).ok()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::bdf::{read_deck_text, ReadOptions};
+    use std::path::Path;
+
+    /// Grid ids in runs with gaps, and out of order in the file: each found at its sorted
+    /// index, and ids between the runs or beyond them not found.
+    #[test]
+    fn grids_are_found_by_id_across_gaps() {
+        let text = "BEGIN BULK\nGRID,11,,1.,0.,0.\nGRID,1,,0.,0.,0.\nGRID,2,,0.,1.,0.\nGRID,3,,0.,2.,0.\nGRID,10,,1.,1.,0.\nGRID,20,,2.,0.,0.\nENDDATA\n";
+        let r = read_deck_text(text, "g.bdf", Path::new("."), &ReadOptions::default());
+        let d = &r.deck;
+        for (k, id) in [1, 2, 3, 10, 11, 20].into_iter().enumerate() {
+            assert_eq!(d.grid_index(id), Some(k), "GRID {id}");
+            assert_eq!(d.grids.items[k].id, id);
+        }
+        for id in [0, 4, 9, 12, 19, 21, u32::MAX] {
+            assert_eq!(d.grid_index(id), None, "GRID {id}");
+        }
     }
 }
