@@ -173,7 +173,13 @@ pub fn parallel_worthwhile(text: &str) -> bool {
 fn read_stretch(text: &str, file: u32, first_line: u32) -> Bulk {
     let mut bulk = Bulk::default();
     let mut asm = CardAssembler::default();
-    for (n, raw) in text.split('\n').enumerate() {
+    // Lines found with memchr: str::split('\n') costs a char search and compare per line.
+    let bytes = text.as_bytes();
+    let ends = memchr::memchr_iter(b'\n', bytes).chain(std::iter::once(bytes.len()));
+    let mut start = 0;
+    for (n, end) in ends.enumerate() {
+        let raw = &text[start..end];
+        start = end + 1;
         if raw.starts_with('$') {
             continue;
         }
