@@ -157,14 +157,11 @@ fn whole_section_is_elastic(k: &[[f64; 6]; 6]) -> Result<(), String> {
     if (0..6).any(|i| m[(i, i)] <= 0.0) {
         return Err("has a diagonal term that is not positive".into());
     }
-    let d = nalgebra::Matrix6::from_diagonal(&nalgebra::Vector6::from_fn(|i, _| {
-        1.0 / m[(i, i)].sqrt()
-    }));
-    let unit = d * m * d;
+    let unit = nalgebra::Matrix6::from_fn(|i, j| m[(i, j)] / (m[(i, i)] * m[(j, j)]).sqrt());
     if (unit - unit.transpose()).amax() > 1e-9 {
         return Err("is not symmetric".into());
     }
-    if unit.cholesky().is_none() {
+    if !crate::numerics::positive_definite_scaled(&m) {
         return Err("is not positive definite".into());
     }
     Ok(())

@@ -8,6 +8,8 @@
 
 use nalgebra::{Matrix3, Matrix4, Matrix6, Vector3, Vector6};
 
+use crate::numerics::positive_definite_scaled;
+
 /// A section measured whole.
 #[derive(Clone, Copy, Debug)]
 pub struct WholeSection {
@@ -70,12 +72,7 @@ impl WholeSection {
     /// Whether the compliance is positive definite (an elastic section's is): Cholesky on
     /// the matrix scaled to a unit diagonal.
     pub fn positive_definite(&self) -> bool {
-        let s = &self.compliance;
-        if (0..6).any(|i| s[(i, i)] <= 0.0) {
-            return false;
-        }
-        let d = Matrix6::from_diagonal(&Vector6::from_fn(|i, _| 1.0 / s[(i, i)].sqrt()));
-        (d * s * d).cholesky().is_some()
+        positive_definite_scaled(&self.compliance)
     }
 
     /// The 4x4 route's fields for this section (see [`Summary`]). None where the 4x4 block
