@@ -1038,36 +1038,26 @@ fn a_plate_pinned_along_a_line_is_refused_as_a_mechanism() {
     // The same plate pinned along its far edge, x = 50, and loaded at the near corner: no
     // rigid motion about the basic origin is free by itself, and the hinge is named as the
     // line it turns about.
-    let far = dir.path().join("far.bdf");
     let text = deck.replace("FORCE,2,36,", "FORCE,2,6,");
-    std::fs::write(
-        &far,
-        format!("{text}SPC1,1,123,31,32,33,34,35,36\nENDDATA\n"),
-    )
-    .unwrap();
-    let out = fem2beam()
-        .args(["solve", far.to_str().unwrap()])
-        .output()
-        .unwrap();
-    let said = String::from_utf8_lossy(&out.stdout);
-    assert_eq!(out.status.code(), Some(1), "{said}");
-    assert!(
-        said.contains(
-            "nothing holds it in rotation about the line through (50, 0, 0) along (0, 1, 0)"
-        ),
-        "{said}"
+    let hinge = |pins: &str, says: &str| {
+        let path = dir.path().join("hinge.bdf");
+        std::fs::write(&path, format!("{text}SPC1,1,123,{pins}\nENDDATA\n")).unwrap();
+        let out = fem2beam()
+            .args(["solve", path.to_str().unwrap()])
+            .output()
+            .unwrap();
+        let said = String::from_utf8_lossy(&out.stdout).to_string();
+        assert_eq!(out.status.code(), Some(1), "{said}");
+        assert!(said.contains(says), "{said}");
+    };
+    hinge(
+        "31,32,33,34,35,36",
+        "nothing holds it in rotation about the line through (50, 0, 0) along (0, 1, 0)",
     );
     // Pinned along its diagonal: a hinge through the origin off the basic axes.
-    std::fs::write(&far, format!("{text}SPC1,1,123,1,8,15,22,29,36\nENDDATA\n")).unwrap();
-    let out = fem2beam()
-        .args(["solve", far.to_str().unwrap()])
-        .output()
-        .unwrap();
-    let said = String::from_utf8_lossy(&out.stdout);
-    assert_eq!(out.status.code(), Some(1), "{said}");
-    assert!(
-        said.contains("nothing holds it in rotation about the line through (0, 0, 0) along (0.7071, 0.7071, 0)"),
-        "{said}"
+    hinge(
+        "1,8,15,22,29,36",
+        "nothing holds it in rotation about the line through (0, 0, 0) along (0.7071, 0.7071, 0)",
     );
     // The factor's pivot ratio names the hinge too, past NASTRAN's MAXRATIO.
     assert!(

@@ -45,13 +45,7 @@ fn wingbox_stitched_is_held_by_its_measured_root_spring() {
     let corpus = corpus.canonicalize().unwrap();
     let dir = tempfile::tempdir().unwrap();
     let deck = corpus.join("wingbox_stitched/wingbox_stitched_together-000.bdf");
-    let r = recipe(
-        dir.path(),
-        &format!(
-            "deck = {:?}\nunits = \"lbf, in, lbf s^2/in, s\"\n[[member]]\nname = \"wing\"\nstart = [123.1638, 0.0, 23.08594]\nend = [123.1638, 96.0, 23.08594]\nnodes = [17]\n",
-            deck.to_str().unwrap()
-        ),
-    );
+    let r = recipe(dir.path(), &stitched_recipe(&deck, ""));
     let out = dir.path().join("out");
     let (code, stdout) = fem2beam(&["run", &r, "--out", out.to_str().unwrap()]);
     assert_eq!(code, Some(0), "{stdout}");
@@ -108,6 +102,15 @@ fn wingbox_stitched_is_held_by_its_measured_root_spring() {
     assert!(out.join("wing_17_mac.svg").exists());
 }
 
+/// wingbox_stitched's recipe: a straight axis along Y through the root RBE2's independent
+/// grid, 17 nodes, with `extra` member lines.
+fn stitched_recipe(deck: &Path, extra: &str) -> String {
+    format!(
+        "deck = {:?}\nunits = \"lbf, in, lbf s^2/in, s\"\n[[member]]\nname = \"wing\"\nstart = [123.1638, 0.0, 23.08594]\nend = [123.1638, 96.0, 23.08594]\nnodes = [17]\n{extra}",
+        deck.to_str().unwrap()
+    )
+}
+
 /// wingbox_stitched asked for whole 6x6 sections: the six tip cases' readings, over sections
 /// whose skins slide on their springs, are not an elastic beam's on 12 of 16 elements (the
 /// whole compliance is indefinite), so the reduction names them and keeps the 4x4 for the
@@ -122,13 +125,7 @@ fn whole_sections_that_are_not_elastic_are_named_and_not_written() {
     let corpus = corpus.canonicalize().unwrap();
     let dir = tempfile::tempdir().unwrap();
     let deck = corpus.join("wingbox_stitched/wingbox_stitched_together-000.bdf");
-    let r = recipe(
-        dir.path(),
-        &format!(
-            "deck = {:?}\nunits = \"lbf, in, lbf s^2/in, s\"\n[[member]]\nname = \"wing\"\nstart = [123.1638, 0.0, 23.08594]\nend = [123.1638, 96.0, 23.08594]\nnodes = [17]\nsection = \"6x6\"\n",
-            deck.to_str().unwrap()
-        ),
-    );
+    let r = recipe(dir.path(), &stitched_recipe(&deck, "section = \"6x6\"\n"));
     let out = dir.path().join("out");
     let (code, stdout) = fem2beam(&["reduce", &r, "--out", out.to_str().unwrap()]);
     assert_eq!(code, Some(0), "{stdout}");
