@@ -12,8 +12,8 @@
 use nalgebra::{Matrix6, Vector3, Vector6};
 
 use super::loads::rigid_motions;
+use super::round_off::{largest, times_stiffness, GROUNDING_LIMIT};
 use super::solve::Assembled;
-use super::statics::{largest, times_stiffness, GROUNDING_LIMIT};
 use crate::bdf::Deck;
 
 /// The six rigid motions about the basic origin, as [`rigid_motions`] orders them.

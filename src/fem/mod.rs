@@ -19,6 +19,7 @@ pub mod mass;
 pub mod mass_properties;
 pub mod modal;
 pub mod rigid;
+pub mod round_off;
 pub mod section;
 pub mod solve;
 pub mod sparse;

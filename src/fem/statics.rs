@@ -24,6 +24,7 @@ use super::assembly::Triplets;
 use super::factor::{self, Factor, NotFactored};
 use super::free_motion::{free_motions, MOTIONS};
 use super::loads::{load_vector, resultant, rigid_motions};
+use super::round_off::{largest, times_stiffness, GROUNDING_LIMIT};
 use super::solve::{dof_name, Assembled};
 use super::FemError;
 use crate::bdf::Deck;
@@ -77,10 +78,6 @@ pub const IMBALANCE_LIMIT: f64 = RESIDUAL_LIMIT;
 /// Over this, a residual or imbalance under its limit is printed as a note of the digits
 /// the answer keeps.
 pub const ROUND_OFF_NOTE: f64 = 1e-6;
-
-/// Below this share of its rows' magnitudes, K R is round-off: the stiffness does not
-/// resist the rigid motion R (NASTRAN's GROUNDCHECK asks the same of K).
-pub(super) const GROUNDING_LIMIT: f64 = 1e-8;
 
 /// K_ff as a faer matrix (lower triangle) from g-set triplets.
 fn reduced_matrix(a: &Assembled, k: &Triplets) -> Result<SparseColMat<usize, f64>, FemError> {
@@ -442,27 +439,4 @@ fn imbalance(applied: &[f64; 6], reactions: &[f64; 6], size: f64) -> f64 {
     } else {
         0.0
     }
-}
-
-/// K u over g-set triplets, and the largest of its rows' magnitudes sum_j |K_ij u_j|: the
-/// scale against which K u is round-off.
-pub(super) fn times_stiffness(k: &Triplets, u: &[f64]) -> (Vec<f64>, f64) {
-    let (mut ku, mut scale) = (vec![0.0; u.len()], vec![0.0; u.len()]);
-    for &(i, j, v) in k {
-        ku[i] += v * u[j];
-        scale[i] += (v * u[j]).abs();
-    }
-    (ku, largest(&scale))
-}
-
-/// The largest magnitude of a vector (0 for an empty one), NaN if any entry is: f64::max
-/// alone would pass over a NaN and let a broken solution look sound.
-pub(super) fn largest(v: &[f64]) -> f64 {
-    v.iter().fold(0.0f64, |m, x| {
-        if m.is_nan() || x.is_nan() {
-            f64::NAN
-        } else {
-            m.max(x.abs())
-        }
-    })
 }
