@@ -391,3 +391,77 @@ fn bwb_ribs_include_the_corpus_readme_stations() {
         }
     }
 }
+
+/// wing_b1_nx (N, m, kg): a thin wing swept about 19 degrees on its mid-box line, its nine
+/// ribs and its root streamwise (planes y = const), a tip fin on the deck's RBE3 1 and
+/// springs. Read as a new user first would, straight from the root box's middle to RBE3 1
+/// with 11 nodes, cut normal to the axis: the reduction warns that the ribs lean 18.9
+/// degrees from its planes and names the cut (the torsion mode was +10.2% so). Cut along the
+/// ribs, a node at each (read at its plane) and whole sections: every element's section is
+/// positive definite (read over slices, five of eight were not), the tips are the built-up
+/// model's (by construction), and the first four modes pair one to one, measured +0.18,
+/// +3.96, +2.05, +5.35% with MAC 0.96 or more. The beam carries the fin as the tip's lumped
+/// inertia while the built-up fin bends on its springs: made rigid (`as = "rigid"`), the
+/// same recipe gives +0.17, +3.28, +0.87, +1.50%. The first torsion mode's +3.3% to +4.0%
+/// stays open (issue 16).
+#[test]
+fn wing_b1_cut_along_its_streamwise_ribs() {
+    let Some(corpus) = common::corpus("wing_b1_cut_along_its_streamwise_ribs") else {
+        return;
+    };
+    let deck = corpus
+        .canonicalize()
+        .unwrap()
+        .join("wing_b1_nx/wing_b1.bdf");
+    let dir = tempfile::tempdir().unwrap();
+    let head = format!(
+        "deck = {:?}\nunits = \"N, m, kg, s\"\n[[member]]\nname = \"wing\"\nstart = [0.29, 0.0, 0.0]\nend = [0.654361, 1.0762, 0.01905]\n",
+        deck.to_str().unwrap()
+    );
+    let plain = recipe(dir.path(), &format!("{head}nodes = [11]\n"));
+    let (code, stdout) = fem2beam(&[
+        "reduce",
+        &plain,
+        "--out",
+        dir.path().join("a").to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{stdout}");
+    assert!(
+        stdout.contains(
+            "warning: member wing: the ribs lean 18.9 degrees from the planes that cut the member"
+        ) && stdout.contains("give `cut = [-0.0020, 0.9992, 0.0408]`"),
+        "{stdout}"
+    );
+    for (fin, bounds) in [
+        ("", [0.005, 0.045, 0.025, 0.06]),
+        (
+            "[[element_set]]\nname = \"fin\"\npids = [17, 18, 19, 20, 22]\nas = \"rigid\"\n",
+            [0.005, 0.035, 0.01, 0.02],
+        ),
+    ] {
+        let along = recipe(
+            dir.path(),
+            &format!("{head}nodes = \"ribs\"\ncut = [0.0, 1.0, 0.0]\nsection = \"6x6\"\n{fin}"),
+        );
+        let out = dir.path().join("b");
+        let (code, stdout) = fem2beam(&["run", &along, "--out", out.to_str().unwrap()]);
+        assert_eq!(code, Some(0), "{stdout}");
+        assert!(
+            stdout.contains("member wing at 9 nodes (interpolation over the nodes' planes; cut by planes normal to (0.0000, 1.0000, 0.0000); whole 6x6 sections"),
+            "{stdout}"
+        );
+        assert!(!stdout.contains("not positive definite"), "{stdout}");
+        assert!(!stdout.contains("ribs lean"), "{stdout}");
+        let val = common::read_json(out.join("validation.json"));
+        let v = &val["validations"][0];
+        for t in v["members"][0]["tip"].as_array().unwrap() {
+            assert!(t["error"].as_f64().unwrap().abs() < 1e-3, "{t}");
+        }
+        for (p, bound) in v["modes"].as_array().unwrap().iter().zip(bounds) {
+            let (e, mac) = (p["error"].as_f64().unwrap(), p["mac"].as_f64().unwrap());
+            assert!(e.abs() < bound && mac > 0.95, "{fin}: {p}");
+            assert_eq!(p["mode"], p["beam_mode"], "paired one to one");
+        }
+        std::fs::remove_dir_all(&out).unwrap();
+    }
+}

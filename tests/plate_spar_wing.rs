@@ -278,3 +278,32 @@ fn the_set_up_picture_is_written_when_the_tip_fails() {
     );
     assert!(!dir.path().join("reduced/beam_12.json").exists());
 }
+
+/// Read at the nodes' planes, the 16 even nodes between the ribs find only the plate and its
+/// two edge members there (nearly a line): the 14 inner nodes read their slices, and the
+/// reduction names them.
+#[test]
+fn planes_without_ribs_fall_back_to_slices_and_say_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let even = std::fs::read_to_string(common::sample("plate_spar_wing/even.toml")).unwrap();
+    let deck = common::sample("plate_spar_wing/plate_spar_wing.bdf");
+    let text = even.replace(
+        "deck = \"plate_spar_wing.bdf\"",
+        &format!("deck = {:?}", deck.to_str().unwrap()),
+    ) + "interpolation = \"planes\"\n";
+    assert!(text.contains(deck.to_str().unwrap()));
+    let recipe = dir.path().join("planes.toml");
+    std::fs::write(&recipe, text).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_fem2beam"))
+        .args(["reduce", recipe.to_str().unwrap(), "--out"])
+        .arg(dir.path().join("o"))
+        .output()
+        .unwrap();
+    let said = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{said}");
+    assert!(
+        said.contains("warning: member wing: node(s) 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15 at 16 nodes stand where no section fixes a rigid motion well in their plane (no rib there): they read their slices"),
+        "{said}"
+    );
+    assert!(said.contains("member wing at 16 nodes (interpolation over the nodes' planes)"));
+}

@@ -79,13 +79,20 @@ fn say_set(s: &SetReduction, units: &str) {
         for w in &red.warnings {
             say!("warning: {w}");
         }
+        let cut = red.cut.map_or(String::new(), |c| {
+            format!(
+                "; cut by planes normal to ({:.4}, {:.4}, {:.4})",
+                c[0], c[1], c[2]
+            )
+        });
         say!(
-            "member {} at {} nodes (interpolation over {}{}):",
+            "member {} at {} nodes (interpolation over {}{cut}{}):",
             red.name,
             red.nodes,
             match red.interpolation {
                 Interpolation::Sections => "sections",
                 Interpolation::Rbe3 => "the deck's RBE3s",
+                Interpolation::Planes => "the nodes' planes",
                 _ => "slices",
             },
             if member.elements.iter().any(|e| e.stiffness_6x6.is_some()) {

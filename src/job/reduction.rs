@@ -20,6 +20,9 @@ pub struct MemberReduction {
     /// The member's node count in this set.
     pub nodes: usize,
     pub interpolation: Interpolation,
+    /// The normal of the planes that cut the member (unit, toward the tip) where the recipe
+    /// gives a `cut`; None for planes normal to the axis.
+    pub cut: Option<[f64; 3]>,
     pub readings: Vec<NodeRead>,
     pub stiffness: Vec<ElementStiffness>,
     pub tip: Tip,
@@ -80,6 +83,10 @@ impl Job {
                 name: m.name.clone(),
                 nodes: layout.count(),
                 interpolation: red.interpolation,
+                cut: m
+                    .cut
+                    .and_then(|_| m.axis(&layout).ok())
+                    .map(|a| a.cut.into()),
                 readings: red.readings.clone(),
                 stiffness: red.stiffness.clone(),
                 tip: cases.tip.clone(),

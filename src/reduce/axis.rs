@@ -13,7 +13,18 @@ pub struct ReferenceAxis {
     pub nodes: Vec<Vector3<f64>>,
     /// The local frame: rows e1, e2, e3 in basic.
     pub frame: Matrix3<f64>,
+    /// The unit normal of the planes that cut the member into sections and slices: e1 by
+    /// default, or the recipe's `cut` (a swept wing's streamwise ribs; docs/method.md,
+    /// "Oblique sections"). A point's station is where its plane meets the axis.
+    pub cut: Vector3<f64>,
+    /// n . e1: exactly 1 for planes normal to the axis, so that stations are then the
+    /// projections to the last bit.
+    pub cut_along: f64,
 }
+
+/// The most a cut may lean from the axis: 60 degrees (|n . e1| >= 0.5). Beyond it a plane
+/// through one node reaches far along the span at the section's edges.
+const MOST_OBLIQUE: f64 = 0.5;
 
 /// Where a member's reference nodes stand for one node set: `n` evenly spaced, root and tip
 /// included, or at explicit stations (distances from the root along the axis, at ribs say).
@@ -110,7 +121,41 @@ impl ReferenceAxis {
             end,
             nodes,
             frame: Matrix3::from_rows(&[e1.transpose(), e2.transpose(), e3.transpose()]),
+            cut: e1,
+            cut_along: 1.0,
         })
+    }
+
+    /// The axis with its sections and slices cut by planes normal to `cut` (None keeps the
+    /// planes normal to the axis). The normal is taken pointing toward the tip; one that
+    /// leans more than 60 degrees from the axis, or is not a finite, non-zero vector, is
+    /// refused.
+    pub fn with_cut(mut self, cut: Option<Vector3<f64>>) -> Result<ReferenceAxis, String> {
+        let Some(c) = cut else {
+            return Ok(self);
+        };
+        let n = c
+            .try_normalize(1e-300)
+            .filter(|n| n.iter().all(|v| v.is_finite()))
+            .ok_or("`cut` must be a finite, non-zero vector")?;
+        let along = n.dot(&self.e(0));
+        if along.abs() < MOST_OBLIQUE {
+            return Err(format!(
+                "`cut` [{}, {}, {}] leans {:.1} degrees from the axis: a section plane may lean at most 60 degrees from normal to it",
+                c.x,
+                c.y,
+                c.z,
+                along.abs().min(1.0).acos().to_degrees()
+            ));
+        }
+        self.cut = n * along.signum();
+        self.cut_along = along.abs();
+        Ok(self)
+    }
+
+    /// How far the cut leans from normal to the axis, in degrees (0 for planes normal to it).
+    pub fn cut_angle(&self) -> f64 {
+        self.cut_along.min(1.0).acos().to_degrees()
     }
     /// Each node's station: its distance from the root along the axis.
     pub fn stations(&self) -> Vec<f64> {
@@ -122,9 +167,16 @@ impl ReferenceAxis {
     pub fn length(&self) -> f64 {
         (self.end - self.start).norm()
     }
-    /// Distance along the axis from the root of a point's projection.
+    /// A point's station: the distance from the root along the axis to where the point's
+    /// cutting plane meets it, (x - start) . n / (n . e1); with planes normal to the axis,
+    /// its projection's.
     pub fn station(&self, x: &Vector3<f64>) -> f64 {
-        (x - self.start).dot(&self.e(0))
+        self.along(&(x - self.start))
+    }
+
+    /// How far along the axis `d` carries a point's plane: d . n / (n . e1).
+    pub fn along(&self, d: &Vector3<f64>) -> f64 {
+        d.dot(&self.cut) / self.cut_along
     }
 }
 
@@ -154,4 +206,49 @@ fn checked_stations(listed: &[f64], length: f64) -> Result<Vec<f64>, String> {
     let n = s.len();
     (s[0], s[n - 1]) = (0.0, length);
     Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A cut along basic Y on an axis swept 30 degrees: every point of the plane y = y0 has
+    /// the station where that plane meets the axis, y0 / cos 30 (and planes normal to the
+    /// axis give a point its projection's).
+    #[test]
+    fn a_point_stands_where_its_plane_meets_the_axis() {
+        let (s, c) = 30f64.to_radians().sin_cos();
+        let end = Vector3::new(2000.0 * s, 2000.0 * c, 0.0);
+        let normal = ReferenceAxis::straight(Vector3::zeros(), end, 5).unwrap();
+        let cut = normal.clone().with_cut(Some(Vector3::y() * 3.0)).unwrap();
+        assert!((cut.cut_angle() - 30.0).abs() < 1e-9);
+        for p in [
+            Vector3::new(-115.0, 500.0, 40.0),
+            Vector3::new(300.0, 500.0, -50.0),
+        ] {
+            assert!((cut.station(&p) - 500.0 / c).abs() < 1e-9);
+            assert!((normal.station(&p) - p.dot(&normal.e(0))).abs() < 1e-9);
+        }
+        // The nodes keep their stations, and a cut given toward the root is turned.
+        let back = normal.clone().with_cut(Some(-Vector3::y())).unwrap();
+        for (a, b) in back.stations().iter().zip(normal.stations()) {
+            assert!((a - b).abs() < 1e-9);
+        }
+        assert!(back.cut.dot(&back.e(0)) > 0.0);
+    }
+
+    #[test]
+    fn a_cut_leaning_past_60_degrees_or_of_no_direction_is_refused() {
+        let axis = ReferenceAxis::straight(Vector3::zeros(), Vector3::x() * 10.0, 3).unwrap();
+        let e = axis
+            .clone()
+            .with_cut(Some(Vector3::new(1.0, 2.0, 0.0)))
+            .unwrap_err();
+        assert!(e.contains("leans 63.4 degrees"), "{e}");
+        for bad in [Vector3::zeros(), Vector3::new(f64::NAN, 1.0, 0.0)] {
+            let e = axis.clone().with_cut(Some(bad)).unwrap_err();
+            assert!(e.contains("finite, non-zero"), "{e}");
+        }
+        assert!(axis.with_cut(Some(Vector3::new(1.0, 1.0, 0.0))).is_ok());
+    }
 }

@@ -5,6 +5,7 @@
 
 use nalgebra::{Matrix3, Matrix3x6, Matrix6, Vector3, Vector6};
 
+use super::ReferenceAxis;
 use crate::numerics::skew;
 
 /// S_i = [I, -skew(d_i)]: grid i's translation under a rigid motion (u_r, theta_r).
@@ -172,21 +173,21 @@ pub enum NodeFit {
 
 impl NodeFit {
     /// The fit at `xr` over `x` with weights `w`; with `split`, the grids before it are one
-    /// section (weight 1 - t each), those from it the other (weight t each), `e1` the axis.
+    /// section (weight 1 - t each), those from it the other (weight t each), on `axis`.
     pub fn new(
         xr: Vector3<f64>,
         x: Vec<Vector3<f64>>,
         w: Vec<f64>,
         split: Option<usize>,
-        e1: Vector3<f64>,
+        axis: &ReferenceAxis,
     ) -> Result<NodeFit, String> {
         match split {
             Some(k) if k > 0 && k < x.len() => {
                 let t = w[k];
-                // The node's offset along the axis from a section's mean station.
+                // The node's offset along the axis from where a section's plane meets it.
                 let offset = |xs: &[Vector3<f64>]| {
                     let c = xs.iter().sum::<Vector3<f64>>() / xs.len() as f64;
-                    e1 * (xr - c).dot(&e1)
+                    axis.e(0) * axis.along(&(xr - c))
                 };
                 let (da, db) = (offset(&x[..k]), offset(&x[k..]));
                 let (xa, xb) = (x[..k].to_vec(), x[k..].to_vec());

@@ -6,9 +6,12 @@ use nalgebra::{Matrix6, Vector3};
 use super::inertia::inertia_of;
 use super::interpolation::{NodeFit, ILL_CONDITIONED};
 use super::node_grid::NodeGrid;
-use super::reading::{closest_spacing, crowded, element_width, node_grids, NodeReading};
+use super::reading::{
+    closest_spacing, crowded, element_width, node_grids, planes_fell_back, NodeReading,
+};
 use super::recipe::RootChoice;
 use super::recipe::{Interpolation, MemberRecipe, SectionForm};
+use super::ribs::{lean_advice, rib_lean};
 use super::root::{root_spring, RootSpring};
 use super::selection::interpolated_grids;
 use super::slices::grid_slices;
@@ -204,6 +207,9 @@ pub fn member_reading(
         grids: interpolated_grids(deck, m, axis, owned),
         interpolation: m.interpolation,
         rbe3: m.deck_axis.clone(),
+        ribs: (m.nodes == super::recipe::Nodes::Ribs)
+            .then(|| m.stations.first().cloned())
+            .flatten(),
     }
 }
 
@@ -298,6 +304,26 @@ pub fn reduce_member(
         ));
     }
     let crowding = warnings.first().cloned();
+    if interpolation == Interpolation::Planes {
+        let fell_back = planes_fell_back(deck, &axis, &reading);
+        if !fell_back.is_empty() {
+            let listed: Vec<String> = fell_back.iter().map(|k| (k + 1).to_string()).collect();
+            warnings.push(format!(
+                "member {}: node(s) {} at {n} nodes stand where no section fixes a rigid motion well in their plane (no rib there): they read their slices",
+                m.name,
+                listed.join(", ")
+            ));
+        }
+    }
+    if interpolation != Interpolation::Rbe3 {
+        if let Some((lean, n)) = rib_lean(deck, &axis, owned) {
+            warnings.push(format!(
+                "member {}: {}",
+                m.name,
+                lean_advice(lean, &n, &axis)
+            ));
+        }
+    }
     let with_crowding = |msg: String| match &crowding {
         Some(w) => FemError::Model(format!("{msg}; {w}")),
         None => FemError::Model(msg),

@@ -4,7 +4,9 @@
 //! - the sections normal to the axis either side of it, weighted by linear interpolation
 //!   ([`super::sections`]): the default wherever the mesh is built of such sections, or
 //! - its slice, centred on it ([`super::slices::fit_slices`]): the dissertation's RBE3 over
-//!   the structure of its region, and the reading of a mesh without such sections.
+//!   the structure of its region, and the reading of a mesh without such sections, or
+//! - the section in its own plane, a rib's ([`super::slices::fit_planes`]): what nodes at
+//!   the ribs read where the mesh has no sections.
 //!
 //! The reduction and the validation read through the same choice, so that the built-up
 //! motion at the nodes means the same in the stiffness and in the comparison.
@@ -12,7 +14,7 @@
 use super::node_grid::{NodeGrid, NodeGrids};
 use super::recipe::Interpolation;
 use super::sections::Sections;
-use super::slices::fit_slices;
+use super::slices::{fit_planes, fit_slices};
 use super::ReferenceAxis;
 use crate::bdf::Deck;
 
@@ -24,6 +26,9 @@ pub struct NodeReading {
     pub interpolation: Interpolation,
     /// The deck's own RBE3s, node by node, when the member's axis is theirs.
     pub rbe3: Option<NodeGrids>,
+    /// The member's rib stations (`nodes = "ribs"`): `Auto` reads each node's plane where
+    /// the mesh has no sections and the nodes stand there (not under `--nodes N`).
+    pub ribs: Option<Vec<f64>>,
 }
 
 impl NodeReading {
@@ -33,6 +38,7 @@ impl NodeReading {
             grids: vec![true; n_grids],
             interpolation: Interpolation::Auto,
             rbe3: None,
+            ribs: None,
         }
     }
 }
@@ -87,8 +93,8 @@ pub fn section_stations(deck: &Deck, axis: &ReferenceAxis, grids: &[bool]) -> Op
 
 /// For each node of `axis`, the grids it reads with their weights, and which interpolation
 /// that is (`Sections`, `Slice` or `Rbe3`, never `Auto`). A member on the deck's RBE3 axis
-/// reads its RBE3s; else `Auto` takes the sections when the mesh has them, else the slices,
-/// and `Sections` insists (an error names why not).
+/// reads its RBE3s; else `Auto` takes the sections when the mesh has them, else each node's
+/// plane for nodes at the ribs, else the slices; `Sections` insists (an error names why not).
 pub fn node_grids(
     deck: &Deck,
     axis: &ReferenceAxis,
@@ -103,6 +109,22 @@ pub fn node_grids(
             Interpolation::Slice,
         )
     };
+    let planes = || {
+        let (grids, _) = fit_planes(deck, axis, &reading.grids, plane_depth(deck, axis));
+        (
+            grids.into_iter().map(NodeGrid::from).collect(),
+            Interpolation::Planes,
+        )
+    };
+    let at_ribs = || {
+        reading.ribs.as_ref().is_some_and(|r| {
+            let s = axis.stations();
+            r.len() == s.len()
+                && r.iter()
+                    .zip(&s)
+                    .all(|(a, b)| (a - b).abs() <= 1e-9 * axis.length())
+        })
+    };
     if let Some(own) = &reading.rbe3 {
         if own.len() != axis.nodes.len() {
             return Err(format!(
@@ -115,6 +137,7 @@ pub fn node_grids(
     }
     match reading.interpolation {
         Interpolation::Slice => Ok(slices()),
+        Interpolation::Planes => Ok(planes()),
         Interpolation::Sections => sections()
             .map(|s| (s.bracketing(axis), Interpolation::Sections))
             .ok_or_else(|| {
@@ -123,7 +146,19 @@ pub fn node_grids(
         Interpolation::Rbe3 => Err("`interpolation = \"rbe3\"` needs the member's `rbe3` ids".into()),
         Interpolation::Auto => Ok(match sections() {
             Some(s) => (s.bracketing(axis), Interpolation::Sections),
+            None if at_ribs() => planes(),
             None => slices(),
         }),
     }
+}
+
+/// How deep a node's plane is read: a tenth of the elements' width along the axis.
+fn plane_depth(deck: &Deck, axis: &ReferenceAxis) -> f64 {
+    0.1 * element_width(deck, axis).unwrap_or(0.0)
+}
+
+/// Reading each node's plane (`Planes`), the nodes (from 0) whose plane holds no section
+/// that fixes a rigid motion well, and which read their slices instead.
+pub fn planes_fell_back(deck: &Deck, axis: &ReferenceAxis, reading: &NodeReading) -> Vec<usize> {
+    fit_planes(deck, axis, &reading.grids, plane_depth(deck, axis)).1
 }

@@ -19,6 +19,7 @@
 //! tip_force = 1.0            # optional: stiffness-case magnitudes (tip_moment likewise)
 //! shear = true               # optional: measure shear stiffness (Timoshenko; default)
 //! up = [0.0, 0.0, 1.0]       # optional: the member's e3 before it is made normal to the axis
+//! cut = [0.0, 1.0, 0.0]      # optional: the section planes' normal (default the axis)
 //! tip = "auto"               # optional: "auto", "rigid", "rbe3", "plane" or "region"
 //! # tip_grid = 9999          # optional: load the tip at this grid, all six components
 //! root = "spc"               # optional: "spc" (the subcase's), "clamp", or { rbe3 = N }
@@ -108,6 +109,10 @@ pub struct MemberRecipe {
     /// -X for an axis along Z).
     #[serde(default)]
     pub up: Option<[f64; 3]>,
+    /// The normal of the planes that cut the member into sections and slices (default: the
+    /// axis). A swept wing whose ribs run streamwise is cut along them, `[0, 1, 0]`.
+    #[serde(default)]
+    pub cut: Option<[f64; 3]>,
     /// How the tip loads enter the structure (see [`super::tip`]).
     #[serde(default)]
     pub tip: TipChoice,
@@ -153,6 +158,7 @@ impl Default for MemberRecipe {
             section: SectionForm::FourByFour,
             interpolation: Interpolation::Auto,
             up: None,
+            cut: None,
             tip: TipChoice::Auto,
             tip_grid: None,
             root: RootChoice::Spc,
@@ -273,6 +279,9 @@ pub enum Interpolation {
     Sections,
     /// Every selected grid of the node's slice, centred on it (the dissertation's RBE3s).
     Slice,
+    /// The section standing in each node's own plane (a rib's), where it fixes a rigid
+    /// motion well; the node's slice where it does not (see [`super::slices::fit_planes`]).
+    Planes,
     /// The deck's own RBE3s (what a member with `rbe3` reads; not chosen).
     Rbe3,
 }
@@ -358,13 +367,14 @@ impl MemberRecipe {
                 return Some(format!("`{key}` {p:?} must be three finite numbers"));
             }
         }
-        let lists: [(&str, Vec<f64>); 4] = [
+        let lists: [(&str, Vec<f64>); 5] = [
             (
                 "stations",
                 self.stations.iter().flatten().copied().collect(),
             ),
             ("band", self.band.map_or(Vec::new(), |b| b.to_vec())),
             ("up", self.up.map_or(Vec::new(), |u| u.to_vec())),
+            ("cut", self.cut.map_or(Vec::new(), |u| u.to_vec())),
             (
                 "points",
                 self.points.iter().flatten().flatten().copied().collect(),
@@ -400,14 +410,15 @@ impl MemberRecipe {
     }
 
     /// The member's axis from `start` to `end` with nodes where `layout` puts them, in the
-    /// member's own frame (its `up`).
+    /// member's own frame (its `up`), cut as its `cut` says.
     pub fn axis(&self, layout: &Layout) -> Result<ReferenceAxis, String> {
         ReferenceAxis::oriented(
             self.start.into(),
             self.end.into(),
             layout,
             self.up.map(Into::into),
-        )
+        )?
+        .with_cut(self.cut.map(Into::into))
     }
 
     /// The member's node layouts, one per node set: its counts or its station lists.

@@ -7,6 +7,8 @@
 
 use super::selection::for_each_element;
 use super::tip::local_width;
+use nalgebra::Vector3;
+
 use super::ReferenceAxis;
 use crate::bdf::Deck;
 
@@ -21,12 +23,18 @@ pub struct Rib {
     pub shells: usize,
 }
 
-/// The member's ribs, root to tip, over the shells whose grids it owns (all of them).
-pub fn ribs(deck: &Deck, axis: &ReferenceAxis, owned: &[bool]) -> Vec<Rib> {
+/// The shells standing across the member among those whose grids it owns: (station, area,
+/// unit normal turned toward the tip) of each shell whose normal lies within acos(`within`)
+/// of `dir`.
+fn rib_shells(
+    deck: &Deck,
+    axis: &ReferenceAxis,
+    owned: &[bool],
+    (dir, within): (Vector3<f64>, f64),
+) -> Vec<(f64, f64, Vector3<f64>)> {
     let x = &deck.frames.grid_basic;
-    let e1 = axis.e(0);
-    // (station, area) of every rib-like shell.
-    let mut shells: Vec<(f64, f64)> = Vec::new();
+    let e1 = dir;
+    let mut shells = Vec::new();
     for_each_element(deck, |_, _, nodes| {
         let g: Vec<usize> = nodes.iter().filter_map(|&n| deck.grid_index(n)).collect();
         if g.len() < 3 || g.len() != nodes.len() || !g.iter().all(|&k| owned[k]) {
@@ -40,11 +48,75 @@ pub fn ribs(deck: &Deck, axis: &ReferenceAxis, owned: &[bool]) -> Vec<Rib> {
             (x[g[1]] - x[g[0]]).cross(&(x[g[2]] - x[g[0]])) * 0.5
         };
         let area = n.norm();
-        if area > 0.0 && (n.dot(&e1) / area).abs() >= RIB_NORMAL {
+        let along = if area > 0.0 { n.dot(&e1) / area } else { 0.0 };
+        if along.abs() >= within {
             let s = g.iter().map(|&k| axis.station(&x[k])).sum::<f64>() / g.len() as f64;
-            shells.push((s, area));
+            shells.push((s, area, n / area * along.signum()));
         }
     });
+    shells
+}
+
+/// How far the ribs may lean from the cutting planes before `nodes = "ribs"` refuses them
+/// and the reduction warns: 3 degrees. A rib leaning more spans stations across the chord,
+/// and the planes cut it into pieces.
+const RIB_LEAN_DEG: f64 = 3.0;
+
+/// Shells whose normal lies within 60 degrees of the axis stand across the member: ribs,
+/// bulkheads, a streamwise root or tip closure (skins and spars lie along it, their normals
+/// normal to it within a taper's angle).
+const ACROSS: f64 = 0.5;
+
+/// Where the member's ribs lean from its cutting planes by more than 3 degrees: the angle
+/// and the ribs' normal. The ribs are the largest family of shells standing across the
+/// member (normals within 60 degrees of the axis) that share one plane direction within 3
+/// degrees: their area-weighted mean normal, when they hold a third of the across area and
+/// three shells at least. A swept wing whose ribs run streamwise, cut normal to its axis;
+/// not a blended body's sloping skins or canted fins, which scatter in direction.
+pub fn rib_lean(deck: &Deck, axis: &ReferenceAxis, owned: &[bool]) -> Option<(f64, Vector3<f64>)> {
+    let shells = rib_shells(deck, axis, owned, (axis.e(0), ACROSS));
+    let n = dominant_normal(&shells)?;
+    let lean = n.dot(&axis.cut).min(1.0).acos().to_degrees();
+    (lean > RIB_LEAN_DEG).then_some((lean, n))
+}
+
+/// The area-weighted mean normal of the largest family of `shells` whose normals lie
+/// within 3 degrees of one of them (the candidates a sample of at most 2000 shells), if it
+/// holds a third of their area and three shells at least.
+fn dominant_normal(shells: &[(f64, f64, Vector3<f64>)]) -> Option<Vector3<f64>> {
+    let near = RIB_LEAN_DEG.to_radians().cos();
+    let total: f64 = shells.iter().map(|s| s.1).sum();
+    let step = shells.len().div_ceil(2000).max(1);
+    let family = |c: Vector3<f64>| shells.iter().filter(move |s| s.2.dot(&c) >= near);
+    let (best, area) = shells
+        .iter()
+        .step_by(step)
+        .map(|s| (s.2, family(s.2).map(|f| f.1).sum::<f64>()))
+        .max_by(|a, b| a.1.total_cmp(&b.1))?;
+    if family(best).count() < 3 || area < total / 3.0 {
+        return None;
+    }
+    family(best)
+        .map(|f| f.2 * f.1)
+        .sum::<Vector3<f64>>()
+        .try_normalize(1e-300)
+}
+
+/// What to say of ribs that lean `lean` degrees from the cut, their mean normal `n`.
+pub fn lean_advice(lean: f64, n: &Vector3<f64>, axis: &ReferenceAxis) -> String {
+    format!(
+        "the ribs lean {lean:.1} degrees from the planes that cut the member into sections and slices (their mean normal ({:.4}, {:.4}, {:.4}); the cut's ({:.4}, {:.4}, {:.4})), so each plane cuts them into pieces and no node reads a whole rib: give `cut = [{:.4}, {:.4}, {:.4}]` to cut the member along its ribs (docs/method.md, \"Oblique sections\")",
+        n.x, n.y, n.z, axis.cut.x, axis.cut.y, axis.cut.z, n.x, n.y, n.z
+    )
+}
+
+/// The member's ribs, root to tip, over the shells whose grids it owns (all of them).
+pub fn ribs(deck: &Deck, axis: &ReferenceAxis, owned: &[bool]) -> Vec<Rib> {
+    let mut shells: Vec<(f64, f64)> = // The cutting planes' normal: a swept wing's streamwise ribs stand in its `cut`.
+    rib_shells(deck, axis, owned, (axis.cut, RIB_NORMAL))
+        .into_iter()
+        .map(|(s, a, _)| (s, a))
+        .collect();
     shells.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut out: Vec<Rib> = Vec::new();
     let mut group: Vec<(f64, f64)> = Vec::new();
@@ -82,6 +154,9 @@ pub fn rib_stations(
     owned: &[bool],
 ) -> Result<(Vec<f64>, Vec<Rib>), String> {
     let l = axis.length();
+    if let Some((lean, n)) = rib_lean(deck, axis, owned) {
+        return Err(format!("nodes = \"ribs\": {}", lean_advice(lean, &n, axis)));
+    }
     let found = ribs(deck, axis, owned);
     let (near_root, near_tip) = (
         0.1 * local_width(deck, axis, owned, 0.0),

@@ -8,7 +8,7 @@
 //! reads the motion of its own centre, not the node's (uneven stations: EA 47% low between a
 //! 50 mm and a 100 mm spacing on box_beam with the inertia slices).
 
-use super::interpolation::RigidFit;
+use super::interpolation::{RigidFit, ILL_CONDITIONED};
 use super::ReferenceAxis;
 use crate::bdf::Deck;
 
@@ -101,4 +101,45 @@ pub fn fit_slices(deck: &Deck, axis: &ReferenceAxis, owned: &[bool]) -> Vec<Vec<
         }
     }
     out
+}
+
+/// For each node, the grids of its own plane: those within `depth` of its station (a tenth
+/// of the elements' width, so that a rib's grids scattered by the deck's printed digits stay
+/// one section), when they fix a rigid motion well (condition at most [`ILL_CONDITIONED`]);
+/// else the grids its slice reads ([`fit_slices`]). A rib holds its section's shape, so a
+/// node on a rib reads a section that moves as one body; its slice would take in the skins
+/// either side, which distort between ribs. Returns the grids and the nodes that fell back.
+pub fn fit_planes(
+    deck: &Deck,
+    axis: &ReferenceAxis,
+    owned: &[bool],
+    depth: f64,
+) -> (Vec<Vec<(usize, f64)>>, Vec<usize>) {
+    let x = &deck.frames.grid_basic;
+    let mut out = fit_slices(deck, axis, owned);
+    let mut fell_back = Vec::new();
+    let mut planes = vec![Vec::new(); axis.nodes.len()];
+    let s = axis.stations();
+    for (g, p) in x.iter().enumerate() {
+        if !owned[g] {
+            continue;
+        }
+        let u = axis.station(p);
+        let j = s.partition_point(|&v| v < u - depth);
+        for (k, &sk) in s.iter().enumerate().skip(j) {
+            if sk > u + depth {
+                break;
+            }
+            planes[k].push(g);
+        }
+    }
+    for (k, plane) in planes.into_iter().enumerate() {
+        let fit = RigidFit::new(axis.nodes[k], plane.iter().map(|&g| x[g]).collect());
+        if fit.is_ok_and(|f| f.condition() <= ILL_CONDITIONED) {
+            out[k] = plane.into_iter().map(|g| (g, 1.0)).collect();
+        } else {
+            fell_back.push(k);
+        }
+    }
+    (out, fell_back)
 }

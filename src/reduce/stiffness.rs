@@ -71,7 +71,7 @@ pub fn node_fits(
                 gs.iter().map(|&(g, _)| x[g]).collect(),
                 gs.iter().map(|&(_, w)| w).collect(),
                 gs.split,
-                axis.e(0),
+                axis,
             )
             .map_err(|m| to_err(format!("node {}: {m}", k + 1)))
         })

@@ -165,7 +165,8 @@ pub struct GridRoles {
 impl GridRoles {
     pub fn of(deck: &Deck, axis: &ReferenceAxis) -> GridRoles {
         let x = &deck.frames.grid_basic;
-        let e1 = axis.e(0);
+        // A rib stands in a cutting plane, whichever way the planes are cut.
+        let e1 = axis.cut;
         let mut structural = vec![false; x.len()];
         let mut carries = vec![false; x.len()];
         for_each_element(deck, |_, _, nodes| {

@@ -104,6 +104,7 @@ fn summary(job: &Job, sets: &[SetReduction]) -> Vec<serde_json::Value> {
             v.push(json!({
                 "member": red.name, "nodes": red.nodes, "warnings": red.warnings,
                 "interpolation": red.interpolation,
+                "cut": red.cut,
                 "section": if member.elements.iter().any(|e| e.stiffness_6x6.is_some()) {
                     "6x6"
                 } else {
