@@ -4,6 +4,8 @@
 //! return a value or an error, never panic.
 //!
 //! Longer runs: `PROPTEST_CASES=10000 cargo test --release --test fuzz_aero_file`.
+//! For a time: `FEM2BEAM_FUZZ_SECONDS=600 cargo test --release --test fuzz_aero_file -- --nocapture`
+//! (README, "Fuzzing").
 
 #[path = "common/goland.rs"]
 mod goland;
@@ -17,7 +19,7 @@ use proptest::prelude::*;
 
 #[path = "common/fuzz.rs"]
 mod fuzz;
-use fuzz::{with_line_dropped, with_number_replaced};
+use fuzz::{property, with_line_dropped, with_number_replaced};
 
 const SAMPLE: &str = include_str!("../nastran_samples/swept_wing/aero.toml");
 
@@ -63,23 +65,53 @@ fn the_sample_is_valid_as_retargeted() {
     assert!(modal_system(&goland::goland(6), &aero, 4, 1.0, false).is_ok());
 }
 
-proptest! {
-    #[test]
-    fn a_number_replaced_never_panics(k in 0usize..64, v in prop_oneof![
-        Just("1e308".to_string()), Just("0".to_string()), Just("-1".to_string()),
-        Just("-0.0".to_string()), Just("1e-300".to_string()), Just("\"x\"".to_string()),
-        Just("nan".to_string()), Just("inf".to_string()), any::<f64>().prop_map(|f| format!("{f:e}")),
-    ]) {
-        exercise(&with_number_replaced(&valid(), k, &v));
-    }
+/// A replacement for one number: huge, zero, negative, tiny, a string, not a number, any.
+fn replacement() -> impl Strategy<Value = String> {
+    prop_oneof![
+        Just("1e308".to_string()),
+        Just("0".to_string()),
+        Just("-1".to_string()),
+        Just("-0.0".to_string()),
+        Just("1e-300".to_string()),
+        Just("\"x\"".to_string()),
+        Just("nan".to_string()),
+        Just("inf".to_string()),
+        any::<f64>().prop_map(|f| format!("{f:e}")),
+    ]
+}
 
-    #[test]
-    fn a_line_dropped_never_panics(k in 0usize..80) {
+#[test]
+fn a_number_replaced_never_panics() {
+    property(
+        file!(),
+        "aero file: a number replaced",
+        256,
+        (0usize..64, replacement()),
+        |(k, v)| {
+            exercise(&with_number_replaced(&valid(), k, &v));
+            Ok(())
+        },
+    );
+}
+
+#[test]
+fn a_line_dropped_never_panics() {
+    property(file!(), "aero file: a line dropped", 256, 0usize..80, |k| {
         exercise(&with_line_dropped(&valid(), k));
-    }
+        Ok(())
+    });
+}
 
-    #[test]
-    fn raw_text_never_panics(s in "\\PC{0,200}") {
-        exercise(&s);
-    }
+#[test]
+fn raw_text_never_panics() {
+    property(
+        file!(),
+        "aero file: raw text",
+        256,
+        "\\PC{0,200}",
+        |s: String| {
+            exercise(&s);
+            Ok(())
+        },
+    );
 }

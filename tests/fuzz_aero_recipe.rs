@@ -4,6 +4,8 @@
 //! beam model. Each must give a distribution or an error, never panic.
 //!
 //! Longer runs: `PROPTEST_CASES=10000 cargo test --release --test fuzz_aero_recipe`.
+//! For a time: `FEM2BEAM_FUZZ_SECONDS=600 cargo test --release --test fuzz_aero_recipe -- --nocapture`
+//! (README, "Fuzzing").
 
 #[path = "common/goland.rs"]
 mod goland;
@@ -16,7 +18,7 @@ use proptest::prelude::*;
 
 #[path = "common/fuzz.rs"]
 mod fuzz;
-use fuzz::{with_line_dropped, with_number_replaced};
+use fuzz::{property, with_line_dropped, with_number_replaced};
 
 fn valid() -> String {
     let polar = Path::new(env!("CARGO_MANIFEST_DIR")).join("airfoils/xhale/naca0012_re150k.tsv");
@@ -90,24 +92,60 @@ fn the_recipe_is_valid() {
     assert_eq!(d.nodes.len(), 7);
 }
 
-proptest! {
-    #[test]
-    fn a_number_replaced_never_panics(k in 0usize..200, v in prop_oneof![
-        Just("1e308".to_string()), Just("0".to_string()), Just("-1".to_string()),
-        Just("-0.0".to_string()), Just("1e-300".to_string()), Just("\"x\"".to_string()),
-        Just("nan".to_string()), Just("inf".to_string()), Just("100000".to_string()),
+/// A replacement for one number: huge, zero, negative, tiny, a string, not a number, many.
+fn replacement() -> impl Strategy<Value = String> {
+    prop_oneof![
+        Just("1e308".to_string()),
+        Just("0".to_string()),
+        Just("-1".to_string()),
+        Just("-0.0".to_string()),
+        Just("1e-300".to_string()),
+        Just("\"x\"".to_string()),
+        Just("nan".to_string()),
+        Just("inf".to_string()),
+        Just("100000".to_string()),
         any::<f64>().prop_map(|f| format!("{f:e}")),
-    ]) {
-        exercise(&with_number_replaced(&valid(), k, &v));
-    }
+    ]
+}
 
-    #[test]
-    fn a_line_dropped_never_panics(k in 0usize..80) {
-        exercise(&with_line_dropped(&valid(), k));
-    }
+#[test]
+fn a_number_replaced_never_panics() {
+    property(
+        file!(),
+        "aero recipe: a number replaced",
+        256,
+        (0usize..200, replacement()),
+        |(k, v)| {
+            exercise(&with_number_replaced(&valid(), k, &v));
+            Ok(())
+        },
+    );
+}
 
-    #[test]
-    fn raw_text_never_panics(s in "\\PC{0,200}") {
-        exercise(&s);
-    }
+#[test]
+fn a_line_dropped_never_panics() {
+    property(
+        file!(),
+        "aero recipe: a line dropped",
+        256,
+        0usize..80,
+        |k| {
+            exercise(&with_line_dropped(&valid(), k));
+            Ok(())
+        },
+    );
+}
+
+#[test]
+fn raw_text_never_panics() {
+    property(
+        file!(),
+        "aero recipe: raw text",
+        256,
+        "\\PC{0,200}",
+        |s: String| {
+            exercise(&s);
+            Ok(())
+        },
+    );
 }

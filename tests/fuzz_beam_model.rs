@@ -4,6 +4,8 @@
 //! an error, never panic.
 //!
 //! Longer runs: `PROPTEST_CASES=100000 cargo test --release --test fuzz_beam_model`.
+//! For a time: `FEM2BEAM_FUZZ_SECONDS=600 cargo test --release --test fuzz_beam_model -- --nocapture`
+//! (README, "Fuzzing").
 
 mod common;
 
@@ -12,6 +14,10 @@ use fem2beam::beam::{modal, nonlinear, statics};
 use fem2beam_converters::beam_model::Constraint;
 use fem2beam_converters::BeamModel;
 use proptest::prelude::*;
+
+#[path = "common/fuzz.rs"]
+mod fuzz;
+use fuzz::property;
 
 fn valid() -> String {
     let s = Uniform {
@@ -74,37 +80,55 @@ fn replacement() -> impl Strategy<Value = String> {
     ]
 }
 
-proptest! {
-    // PROPTEST_CASES sets the count (a count in the config would override it).
-    #![proptest_config(ProptestConfig {
-        cases: std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(300),
-        ..ProptestConfig::default()
-    })]
-
-    #[test]
-    fn one_number_changed_never_panics(which in 0usize..600, with in replacement()) {
-        let text = valid();
-        // The `which`-th number in the text (digits after a ':' , '[' or ',').
-        let bytes = text.as_bytes();
-        let mut starts = Vec::new();
-        for i in 1..bytes.len() {
-            let prev = bytes[i - 1];
-            if (bytes[i].is_ascii_digit() || bytes[i] == b'-') && matches!(prev, b' ' | b'[' | b',' | b'\n') {
-                starts.push(i);
+#[test]
+fn one_number_changed_never_panics() {
+    property(
+        file!(),
+        "beam model: one number changed",
+        300,
+        (0usize..600, replacement()),
+        |(which, with)| {
+            let text = valid();
+            // The `which`-th number in the text (digits after a ':' , '[' or ',').
+            let bytes = text.as_bytes();
+            let mut starts = Vec::new();
+            for i in 1..bytes.len() {
+                let prev = bytes[i - 1];
+                if (bytes[i].is_ascii_digit() || bytes[i] == b'-')
+                    && matches!(prev, b' ' | b'[' | b',' | b'\n')
+                {
+                    starts.push(i);
+                }
             }
-        }
-        let i = starts[which % starts.len()];
-        let end = i + text[i..].find([',', ']', '\n', '}']).unwrap_or(text.len() - i);
-        let mutated = format!("{}{}{}", &text[..i], with, &text[end..]);
-        exercise(&mutated);
-    }
+            let i = starts[which % starts.len()];
+            let end = i + text[i..]
+                .find([',', ']', '\n', '}'])
+                .unwrap_or(text.len() - i);
+            let mutated = format!("{}{}{}", &text[..i], with, &text[end..]);
+            exercise(&mutated);
+            Ok(())
+        },
+    );
+}
 
-    #[test]
-    fn truncated_or_garbage_never_panics(cut in 0usize..20_000, junk in proptest::collection::vec(any::<u8>(), 0..200)) {
-        let text = valid();
-        exercise(&text[..cut.min(text.len())]);
-        exercise(&String::from_utf8_lossy(&junk));
-    }
+#[test]
+fn truncated_or_garbage_never_panics() {
+    let strategy = (
+        0usize..20_000,
+        proptest::collection::vec(any::<u8>(), 0..200),
+    );
+    property(
+        file!(),
+        "beam model: truncated or garbage",
+        300,
+        strategy,
+        |(cut, junk)| {
+            let text = valid();
+            exercise(&text[..cut.min(text.len())]);
+            exercise(&String::from_utf8_lossy(&junk));
+            Ok(())
+        },
+    );
 }
 
 #[test]

@@ -9,6 +9,8 @@
 //! Each case is a process (most take under 0.1 s), so the default is 24 cases a command;
 //! longer runs:
 //! `PROPTEST_CASES=2000 cargo test --release --test fuzz_options`.
+//! For a time: `FEM2BEAM_FUZZ_SECONDS=600 cargo test --release --test fuzz_options -- --nocapture`
+//! (README, "Fuzzing").
 
 mod common;
 
@@ -16,6 +18,10 @@ mod common;
 mod goland;
 
 use proptest::prelude::*;
+
+#[path = "common/fuzz.rs"]
+mod fuzz;
+use fuzz::property;
 
 /// The values an option may be given instead of its own.
 const HOSTILE: &[&str] = &[
@@ -250,26 +256,44 @@ fn exercise(command: usize, how: &Spoil) {
     assert!(left.is_empty(), "left behind: {left:?}");
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig {
-        cases: std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(24),
-        ..ProptestConfig::default()
-    })]
+#[test]
+fn beam_options() {
+    property(file!(), "options: beam", 24, spoil(), |how| {
+        exercise(0, &how);
+        Ok(())
+    });
+}
 
-    #[test]
-    fn beam_options(how in spoil()) { exercise(0, &how) }
+#[test]
+fn flutter_options() {
+    property(file!(), "options: flutter", 24, spoil(), |how| {
+        exercise(1, &how);
+        Ok(())
+    });
+}
 
-    #[test]
-    fn flutter_options(how in spoil()) { exercise(1, &how) }
+#[test]
+fn trim_options() {
+    property(file!(), "options: trim", 24, spoil(), |how| {
+        exercise(2, &how);
+        Ok(())
+    });
+}
 
-    #[test]
-    fn trim_options(how in spoil()) { exercise(2, &how) }
+#[test]
+fn vlm_options() {
+    property(file!(), "options: vlm", 24, spoil(), |how| {
+        exercise(3, &how);
+        Ok(())
+    });
+}
 
-    #[test]
-    fn vlm_options(how in spoil()) { exercise(3, &how) }
-
-    #[test]
-    fn solve_options(how in spoil()) { exercise(4, &how) }
+#[test]
+fn solve_options() {
+    property(file!(), "options: solve", 24, spoil(), |how| {
+        exercise(4, &how);
+        Ok(())
+    });
 }
 
 /// The valid lines themselves run (else every spoiled case could be refused for the

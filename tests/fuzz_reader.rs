@@ -3,11 +3,17 @@
 //! must never panic, and a well-formed GRID must read back to the values it was written from.
 //!
 //! Longer runs: `PROPTEST_CASES=200000 cargo test --release --test fuzz_reader`.
+//! For a time: `FEM2BEAM_FUZZ_SECONDS=600 cargo test --release --test fuzz_reader -- --nocapture`
+//! (README, "Fuzzing").
 
 use std::path::Path;
 
 use fem2beam::bdf::{read_deck_text, ReadOptions};
 use proptest::prelude::*;
+
+#[path = "common/fuzz.rs"]
+mod fuzz;
+use fuzz::property;
 
 const NAMES: &[&str] = &[
     "GRID", "CQUAD4", "CTRIA3", "CBAR", "CBEAM", "CROD", "CONROD", "CELAS1", "CELAS2", "CBUSH",
@@ -123,53 +129,93 @@ fn deck_text() -> impl Strategy<Value = String> {
         })
 }
 
-proptest! {
-    // PROPTEST_CASES sets the count (a count in the config would override it).
-    #![proptest_config(ProptestConfig {
-        cases: std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(2000),
-        ..ProptestConfig::default()
-    })]
+#[test]
+fn generated_decks_never_panic() {
+    property(
+        file!(),
+        "deck reader: generated decks",
+        2000,
+        deck_text(),
+        |text| {
+            let dir = tempfile::tempdir().unwrap();
+            let r = read_deck_text(&text, "fuzz.bdf", dir.path(), &ReadOptions::default());
+            // Every diagnostic renders (quoting a line of a file that is not on disk is allowed to
+            // find nothing, but must not panic).
+            for d in &r.diagnostics.items {
+                let _ = d.render(&r.files);
+            }
+            Ok(())
+        },
+    );
+}
 
-    #[test]
-    fn generated_decks_never_panic(text in deck_text()) {
-        let dir = tempfile::tempdir().unwrap();
-        let r = read_deck_text(&text, "fuzz.bdf", dir.path(), &ReadOptions::default());
-        // Every diagnostic renders (quoting a line of a file that is not on disk is allowed to
-        // find nothing, but must not panic).
-        for d in &r.diagnostics.items {
-            let _ = d.render(&r.files);
-        }
-    }
-
-    #[test]
-    fn raw_bytes_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..2048)) {
+#[test]
+fn raw_bytes_never_panic() {
+    let strategy = prop::collection::vec(any::<u8>(), 0..2048);
+    property(file!(), "deck reader: raw bytes", 2000, strategy, |bytes| {
         let text = String::from_utf8_lossy(&bytes);
-        let _ = read_deck_text(&text, "bytes.bdf", Path::new("/nonexistent"), &ReadOptions { strict: true });
-    }
+        let _ = read_deck_text(
+            &text,
+            "bytes.bdf",
+            Path::new("/nonexistent"),
+            &ReadOptions { strict: true },
+        );
+        Ok(())
+    });
+}
 
-    #[test]
-    fn a_grid_reads_back_to_its_values(id in 1u32..99_999_999, x in prop::array::uniform3(-1e5f64..1e5), large in any::<bool>()) {
-        // Written with Rust's shortest round-trip form in a large field, or the NASTRAN
-        // writer's 8-column form; the reader must give back exactly what the text says.
-        let texts: Vec<String> = x.iter().map(|v| if large {
-            fem2beam::bdf::writer::format_real(*v, 16)
-        } else {
-            fem2beam::bdf::writer::format_real(*v, 8)
-        }).collect();
-        let deck = if large {
-            format!("GRID*   {id:>16}{:16}{:>16}{:>16}\n*       {:>16}\n", "", texts[0], texts[1], texts[2])
-        } else {
-            format!("GRID    {id:>8}{:8}{:>8}{:>8}{:>8}\n", "", texts[0], texts[1], texts[2])
-        };
-        let r = read_deck_text(&deck, "g.bdf", Path::new("."), &ReadOptions::default());
-        prop_assert!(r.is_usable(), "{deck}: {:?}", r.diagnostics.items);
-        let g = &r.deck.grids.items[0];
-        prop_assert_eq!(g.id, id);
-        for k in 0..3 {
-            let want = fem2beam::bdf::field::parse_real(&texts[k]).unwrap();
-            prop_assert_eq!(g.x[k], want);
-            let tol = if large { 1e-9 } else { 5e-5 };
-            prop_assert!((g.x[k] - x[k]).abs() <= tol * x[k].abs().max(1e-3), "{} -> {}", x[k], texts[k]);
-        }
-    }
+#[test]
+fn a_grid_reads_back_to_its_values() {
+    let strategy = (
+        1u32..99_999_999,
+        prop::array::uniform3(-1e5f64..1e5),
+        any::<bool>(),
+    );
+    property(
+        file!(),
+        "deck reader: a grid reads back",
+        2000,
+        strategy,
+        |(id, x, large)| {
+            // Written with Rust's shortest round-trip form in a large field, or the NASTRAN
+            // writer's 8-column form; the reader must give back exactly what the text says.
+            let texts: Vec<String> = x
+                .iter()
+                .map(|v| {
+                    if large {
+                        fem2beam::bdf::writer::format_real(*v, 16)
+                    } else {
+                        fem2beam::bdf::writer::format_real(*v, 8)
+                    }
+                })
+                .collect();
+            let deck = if large {
+                format!(
+                    "GRID*   {id:>16}{:16}{:>16}{:>16}\n*       {:>16}\n",
+                    "", texts[0], texts[1], texts[2]
+                )
+            } else {
+                format!(
+                    "GRID    {id:>8}{:8}{:>8}{:>8}{:>8}\n",
+                    "", texts[0], texts[1], texts[2]
+                )
+            };
+            let r = read_deck_text(&deck, "g.bdf", Path::new("."), &ReadOptions::default());
+            prop_assert!(r.is_usable(), "{deck}: {:?}", r.diagnostics.items);
+            let g = &r.deck.grids.items[0];
+            prop_assert_eq!(g.id, id);
+            for k in 0..3 {
+                let want = fem2beam::bdf::field::parse_real(&texts[k]).unwrap();
+                prop_assert_eq!(g.x[k], want);
+                let tol = if large { 1e-9 } else { 5e-5 };
+                prop_assert!(
+                    (g.x[k] - x[k]).abs() <= tol * x[k].abs().max(1e-3),
+                    "{} -> {}",
+                    x[k],
+                    texts[k]
+                );
+            }
+            Ok(())
+        },
+    );
 }

@@ -1,11 +1,13 @@
 //! Fuzzing the reduction recipe (issue 17: a property test per input kind): box_beam's
-//! recipe with a selection, a frame, a tip load and explicit stations, one number replaced
+//! recipe with a selection, a frame, a cut, a tip load and explicit stations, one number replaced
 //! (huge, zero, negative, tiny, not a number) or one line dropped, reduced by the binary.
 //! Each run must exit 0 or 1, never panic or abort; an exit 0 must have written beam models
 //! whose every number is finite; no temporary file may be left behind.
 //!
 //! Each case is a whole reduction (0.3 s), so the default is 24 cases a property; longer runs:
 //! `PROPTEST_CASES=2000 cargo test --release --test fuzz_recipe`.
+//! For a time: `FEM2BEAM_FUZZ_SECONDS=600 cargo test --release --test fuzz_recipe -- --nocapture`
+//! (README, "Fuzzing").
 
 mod common;
 
@@ -13,7 +15,7 @@ use proptest::prelude::*;
 
 #[path = "common/fuzz.rs"]
 mod fuzz;
-use fuzz::{with_line_dropped, with_number_replaced};
+use fuzz::{property, with_line_dropped, with_number_replaced};
 
 const VALID: &str = r#"deck = "box_beam.bdf"
 units = "N, mm, t, s"
@@ -27,6 +29,7 @@ stations = [[0.0, 400.0, 800.0, 1000.0, 1200.0, 1600.0, 2000.0]]
 band = [-150.0, 150.0]
 pids = [1, 2, 3]
 up = [0.0, 0.0, 1.0]
+cut = [0.1, 0.0, 1.0e-3]
 tip_force = 10.0
 tip_moment = 5000.0
 "#;
@@ -90,25 +93,44 @@ fn the_recipe_is_valid() {
     assert_eq!(model["members"][0]["nodes"].as_array().unwrap().len(), 7);
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig {
-        cases: std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(24),
-        ..ProptestConfig::default()
-    })]
-
-    #[test]
-    fn a_number_replaced_is_reduced_or_refused(k in 0usize..60, v in prop_oneof![
-        Just("1e308".to_string()), Just("0".to_string()), Just("-1".to_string()),
-        Just("-0.0".to_string()), Just("1e-300".to_string()), Just("\"x\"".to_string()),
-        Just("nan".to_string()), Just("inf".to_string()), Just("4999".to_string()),
-        Just("3".to_string()), Just("2000.0".to_string()), Just("99".to_string()),
+/// A replacement for one number: huge, zero, negative, tiny, a string, not a number, a
+/// node count at and beyond the limit, a plausible station, any.
+fn replacement() -> impl Strategy<Value = String> {
+    prop_oneof![
+        Just("1e308".to_string()),
+        Just("0".to_string()),
+        Just("-1".to_string()),
+        Just("-0.0".to_string()),
+        Just("1e-300".to_string()),
+        Just("\"x\"".to_string()),
+        Just("nan".to_string()),
+        Just("inf".to_string()),
+        Just("4999".to_string()),
+        Just("3".to_string()),
+        Just("2000.0".to_string()),
+        Just("99".to_string()),
         any::<f64>().prop_map(|f| format!("{f:e}")),
-    ]) {
-        exercise(&with_number_replaced(VALID, k, &v));
-    }
+    ]
+}
 
-    #[test]
-    fn a_line_dropped_is_reduced_or_refused(k in 0usize..20) {
+#[test]
+fn a_number_replaced_is_reduced_or_refused() {
+    property(
+        file!(),
+        "recipe: a number replaced",
+        24,
+        (0usize..64, replacement()),
+        |(k, v)| {
+            exercise(&with_number_replaced(VALID, k, &v));
+            Ok(())
+        },
+    );
+}
+
+#[test]
+fn a_line_dropped_is_reduced_or_refused() {
+    property(file!(), "recipe: a line dropped", 24, 0usize..21, |k| {
         exercise(&with_line_dropped(VALID, k));
-    }
+        Ok(())
+    });
 }

@@ -1,5 +1,6 @@
-//! Shared by the fuzz tests of text inputs (tests/fuzz_aero_file.rs,
-//! tests/fuzz_aero_recipe.rs): a valid text with one number replaced or one line dropped.
+//! Shared by the fuzz tests (tests/fuzz_*.rs): a valid text with one number replaced or one
+//! line dropped, and [`property`], which runs a property for a count of cases or for a time.
+#![allow(dead_code)]
 
 /// The byte ranges of the numbers in `text` (a leading minus included), for replacing one.
 pub fn numbers(text: &str) -> Vec<(usize, usize)> {
@@ -40,4 +41,53 @@ pub fn with_line_dropped(text: &str, k: usize) -> String {
         .map(|(_, l)| *l)
         .collect::<Vec<_>>()
         .join("\n")
+}
+
+/// Runs `test` over values of `strategy` as a proptest property named `name` (its failures
+/// persisted beside `source`, the caller's `file!()`): `cases` cases, or PROPTEST_CASES. With
+/// FEM2BEAM_FUZZ_SECONDS=S it runs batch after batch of 64 cases, each batch from a fresh
+/// seed, until S seconds have passed, and prints the count of cases it ran (run with
+/// `--nocapture` to see it, `--test-threads=1` to give each property the time in turn). A
+/// failure panics with proptest's shrunk input, in either mode.
+pub fn property<S>(
+    source: &'static str,
+    name: &str,
+    cases: u32,
+    strategy: S,
+    test: impl Fn(S::Value) -> proptest::test_runner::TestCaseResult,
+) where
+    S: proptest::strategy::Strategy,
+    S::Value: std::fmt::Debug,
+{
+    use proptest::test_runner::{Config, TestRunner};
+    let config = |cases: u32| Config {
+        cases,
+        source_file: Some(source),
+        ..Config::default()
+    };
+    let seconds: Option<f64> = std::env::var("FEM2BEAM_FUZZ_SECONDS")
+        .ok()
+        .and_then(|s| s.parse().ok());
+    let Some(seconds) = seconds else {
+        let cases = std::env::var("PROPTEST_CASES")
+            .ok()
+            .and_then(|c| c.parse().ok())
+            .unwrap_or(cases);
+        if let Err(e) = TestRunner::new(config(cases)).run(&strategy, &test) {
+            panic!("{name}: {e}");
+        }
+        return;
+    };
+    let start = std::time::Instant::now();
+    let mut ran: u64 = 0;
+    while start.elapsed().as_secs_f64() < seconds {
+        if let Err(e) = TestRunner::new(config(64)).run(&strategy, &test) {
+            panic!("{name}: after {ran} passing cases: {e}");
+        }
+        ran += 64;
+    }
+    eprintln!(
+        "fuzz {name}: {ran} cases in {:.0} s, none failed",
+        start.elapsed().as_secs_f64()
+    );
 }
