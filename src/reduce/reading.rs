@@ -92,7 +92,7 @@ pub fn section_stations(deck: &Deck, axis: &ReferenceAxis, grids: &[bool]) -> Op
 }
 
 /// For each node of `axis`, the grids it reads with their weights, and which interpolation
-/// that is (`Sections`, `Slice` or `Rbe3`, never `Auto`). A member on the deck's RBE3 axis
+/// that is (`Sections`, `Slice`, `Planes` or `Rbe3`, never `Auto`). A member on the deck's RBE3 axis
 /// reads its RBE3s; else `Auto` takes the sections when the mesh has them, else each node's
 /// plane for nodes at the ribs, else the slices; `Sections` insists (an error names why not).
 pub fn node_grids(

@@ -59,10 +59,15 @@ pub fn property<S>(
     S: proptest::strategy::Strategy,
     S::Value: std::fmt::Debug,
 {
-    use proptest::test_runner::{Config, TestRunner};
+    use proptest::test_runner::{Config, FileFailurePersistence, TestRunner};
+    // Failures kept beside the test file (tests/<name>.proptest-regressions), where proptest!
+    // kept them; SourceParallel would look for a lib.rs above tests/ and warn each batch.
     let config = |cases: u32| Config {
         cases,
         source_file: Some(source),
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource(
+            "proptest-regressions",
+        ))),
         ..Config::default()
     };
     let seconds: Option<f64> = std::env::var("FEM2BEAM_FUZZ_SECONDS")
