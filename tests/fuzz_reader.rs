@@ -207,7 +207,17 @@ fn a_grid_reads_back_to_its_values() {
             for k in 0..3 {
                 let want = fem2beam::bdf::field::parse_real(&texts[k]).unwrap();
                 prop_assert_eq!(g.x[k], want);
-                let tol = if large { 1e-9 } else { 5e-5 };
+                // Eight columns hold five significant digits of these numbers, but only four of a
+                // negative one between -0.01 and -0.001 ("-.002536" or "-2.536-3"): a 20-minute
+                // run found -0.002536351679 written so after 9.4 million cases (kept in
+                // tests/fuzz_reader.proptest-regressions, replayed first).
+                let tol = if large {
+                    1e-9
+                } else if x[k] < 0.0 {
+                    5e-4
+                } else {
+                    5e-5
+                };
                 prop_assert!(
                     (g.x[k] - x[k]).abs() <= tol * x[k].abs().max(1e-3),
                     "{} -> {}",

@@ -132,6 +132,11 @@ fn the_swept_box_recipe_matches_the_built_up_box() {
         "{said}"
     );
     assert!(!said.contains("ribs lean"), "{said}");
+    let report = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
+    assert!(
+        report.contains("Sections and slices are cut by oblique planes (`cut`; docs/method.md, \"Oblique sections\"): box normal to (0, 1, 0)."),
+        "{report}"
+    );
     let red = common::read_json(dir.path().join("reduction.json"));
     assert_eq!(
         red["reductions"][0]["cut"],

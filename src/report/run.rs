@@ -164,7 +164,8 @@ fn file_name(p: &Path) -> String {
 }
 
 /// Which members carry the measured transverse shear (Timoshenko), which are shear-rigid,
-/// and which carry whole 6x6 sections (whose tip responses match by construction).
+/// which carry whole 6x6 sections (whose tip responses match by construction), and which
+/// are cut by oblique planes.
 fn shear_note(job: &Job, reductions: &[SetReduction]) -> String {
     let members = &job.prep.recipe.members;
     let rigid: Vec<&str> = members
@@ -211,6 +212,22 @@ fn shear_note(job: &Job, reductions: &[SetReduction]) -> String {
         note += &format!(
             " {} for whole 6x6 sections and kept the 4x4: the measured ones were not positive definite (see the reduction's warnings).",
             who(&kept, "asked", "asked")
+        );
+    }
+    let cut: Vec<String> = members
+        .iter()
+        .filter_map(|m| {
+            let c = m.cut?;
+            Some(format!(
+                "{} normal to ({}, {}, {})",
+                m.name, c[0], c[1], c[2]
+            ))
+        })
+        .collect();
+    if !cut.is_empty() {
+        note += &format!(
+            " Sections and slices are cut by oblique planes (`cut`; docs/method.md, \"Oblique sections\"): {}.",
+            cut.join("; ")
         );
     }
     note
