@@ -15,11 +15,10 @@ use fem2beam::aeroelastic::flutter::sweep;
 use fem2beam::aeroelastic::modal_system::modal_system;
 use fem2beam::aeroelastic::system::{AeroelasticSystem, Wake};
 use fem2beam::aeroelastic::trim::{trim, Flight, TrimSetup};
-use proptest::prelude::*;
 
 #[path = "common/fuzz.rs"]
 mod fuzz;
-use fuzz::{property, with_line_dropped, with_number_replaced};
+use fuzz::{property, replacement, with_line_dropped, with_number_replaced};
 
 const SAMPLE: &str = include_str!("../nastran_samples/swept_wing/aero.toml");
 
@@ -65,28 +64,13 @@ fn the_sample_is_valid_as_retargeted() {
     assert!(modal_system(&goland::goland(6), &aero, 4, 1.0, false).is_ok());
 }
 
-/// A replacement for one number: huge, zero, negative, tiny, a string, not a number, any.
-fn replacement() -> impl Strategy<Value = String> {
-    prop_oneof![
-        Just("1e308".to_string()),
-        Just("0".to_string()),
-        Just("-1".to_string()),
-        Just("-0.0".to_string()),
-        Just("1e-300".to_string()),
-        Just("\"x\"".to_string()),
-        Just("nan".to_string()),
-        Just("inf".to_string()),
-        any::<f64>().prop_map(|f| format!("{f:e}")),
-    ]
-}
-
 #[test]
 fn a_number_replaced_never_panics() {
     property(
         file!(),
         "aero file: a number replaced",
         256,
-        (0usize..64, replacement()),
+        (0usize..64, replacement("\"x\"", &[])),
         |(k, v)| {
             exercise(&with_number_replaced(&valid(), k, &v));
             Ok(())

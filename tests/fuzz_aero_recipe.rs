@@ -14,11 +14,10 @@ use std::path::Path;
 
 use fem2beam::aero::distribution::distribute;
 use fem2beam::aero::recipe;
-use proptest::prelude::*;
 
 #[path = "common/fuzz.rs"]
 mod fuzz;
-use fuzz::{property, with_line_dropped, with_number_replaced};
+use fuzz::{property, replacement, with_line_dropped, with_number_replaced};
 
 fn valid() -> String {
     let polar = Path::new(env!("CARGO_MANIFEST_DIR")).join("airfoils/xhale/naca0012_re150k.tsv");
@@ -92,29 +91,13 @@ fn the_recipe_is_valid() {
     assert_eq!(d.nodes.len(), 7);
 }
 
-/// A replacement for one number: huge, zero, negative, tiny, a string, not a number, many.
-fn replacement() -> impl Strategy<Value = String> {
-    prop_oneof![
-        Just("1e308".to_string()),
-        Just("0".to_string()),
-        Just("-1".to_string()),
-        Just("-0.0".to_string()),
-        Just("1e-300".to_string()),
-        Just("\"x\"".to_string()),
-        Just("nan".to_string()),
-        Just("inf".to_string()),
-        Just("100000".to_string()),
-        any::<f64>().prop_map(|f| format!("{f:e}")),
-    ]
-}
-
 #[test]
 fn a_number_replaced_never_panics() {
     property(
         file!(),
         "aero recipe: a number replaced",
         256,
-        (0usize..200, replacement()),
+        (0usize..200, replacement("\"x\"", &["100000"])),
         |(k, v)| {
             exercise(&with_number_replaced(&valid(), k, &v));
             Ok(())

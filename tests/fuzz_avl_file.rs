@@ -9,11 +9,10 @@
 
 use fem2beam::aero::avl_file::parse;
 use fem2beam::aero::vlm::{solve, Flight};
-use proptest::prelude::*;
 
 #[path = "common/fuzz.rs"]
 mod fuzz;
-use fuzz::{property, with_line_dropped, with_number_replaced};
+use fuzz::{property, replacement, with_line_dropped, with_number_replaced};
 
 const VALID: &str = "wing and tail\n0.0\n0 0 0.0\n12.0 1.2 10.0\n0.3 0.0 0.0\n\
 SURFACE\nWing\n4 1.0 6 -2.0\nYDUPLICATE\n0.0\nANGLE\n1.0\nSECTION\n0.0 0.0 0.0 1.5 2.0\nNACA\n2412\n\
@@ -60,29 +59,13 @@ fn the_file_is_valid_as_written() {
     assert_eq!(g.components, vec![0, 1]);
 }
 
-/// A replacement for one number: huge, zero, negative, tiny, a word, not a number, many.
-fn replacement() -> impl Strategy<Value = String> {
-    prop_oneof![
-        Just("1e308".to_string()),
-        Just("0".to_string()),
-        Just("-1".to_string()),
-        Just("-0.0".to_string()),
-        Just("1e-300".to_string()),
-        Just("x".to_string()),
-        Just("nan".to_string()),
-        Just("inf".to_string()),
-        Just("100000".to_string()),
-        any::<f64>().prop_map(|f| format!("{f:e}")),
-    ]
-}
-
 #[test]
 fn a_number_replaced_never_panics() {
     property(
         file!(),
         "AVL file: a number replaced",
         256,
-        (0usize..60, replacement()),
+        (0usize..60, replacement("x", &["100000"])),
         |(k, v)| {
             exercise(&with_number_replaced(VALID, k, &v));
             Ok(())

@@ -11,11 +11,9 @@
 
 mod common;
 
-use proptest::prelude::*;
-
 #[path = "common/fuzz.rs"]
 mod fuzz;
-use fuzz::{property, with_line_dropped, with_number_replaced};
+use fuzz::{property, replacement, with_line_dropped, with_number_replaced};
 
 const VALID: &str = r#"deck = "box_beam.bdf"
 units = "N, mm, t, s"
@@ -93,33 +91,16 @@ fn the_recipe_is_valid() {
     assert_eq!(model["members"][0]["nodes"].as_array().unwrap().len(), 7);
 }
 
-/// A replacement for one number: huge, zero, negative, tiny, a string, not a number, a
-/// node count at and beyond the limit, a plausible station, any.
-fn replacement() -> impl Strategy<Value = String> {
-    prop_oneof![
-        Just("1e308".to_string()),
-        Just("0".to_string()),
-        Just("-1".to_string()),
-        Just("-0.0".to_string()),
-        Just("1e-300".to_string()),
-        Just("\"x\"".to_string()),
-        Just("nan".to_string()),
-        Just("inf".to_string()),
-        Just("4999".to_string()),
-        Just("3".to_string()),
-        Just("2000.0".to_string()),
-        Just("99".to_string()),
-        any::<f64>().prop_map(|f| format!("{f:e}")),
-    ]
-}
-
 #[test]
 fn a_number_replaced_is_reduced_or_refused() {
     property(
         file!(),
         "recipe: a number replaced",
         24,
-        (0usize..64, replacement()),
+        (
+            0usize..64,
+            replacement("\"x\"", &["4999", "3", "2000.0", "99"]),
+        ),
         |(k, v)| {
             exercise(&with_number_replaced(VALID, k, &v));
             Ok(())

@@ -87,14 +87,7 @@ fn cut_along_its_ribs_the_swept_box_is_the_thin_walled_section() {
     let tips = solve_tip_cases(&d, &a, &axis, tip, (None, None)).unwrap();
     let fits = node_fits(&d, &axis, &grids).unwrap();
     let k = section_stiffness(&a, &axis, &fits, &tips).unwrap();
-    let (b, h, t1, t2, e) = (200.0f64, 100.0f64, 2.0f64, 3.0f64, 7.0e4f64);
-    let g = e / 2.6;
-    let theory = [
-        e * (2.0 * b * t1 + 2.0 * h * t2),
-        g * 4.0 * (b * h).powi(2) / (2.0 * b / t1 + 2.0 * h / t2),
-        e * (2.0 * b * t1 * (h / 2.0).powi(2) + 2.0 * t2 * h.powi(3) / 12.0),
-        e * (2.0 * t1 * b.powi(3) / 12.0 + 2.0 * h * t2 * (b / 2.0).powi(2)),
-    ];
+    let theory = common::thin_walled_box(200.0, 100.0, 2.0, 3.0, 7.0e4);
     let bound = [0.01, 0.03, 0.01, 0.01];
     let names = ["EA", "GJ", "EI out of plane", "EI in plane"];
     let mut checked = 0;

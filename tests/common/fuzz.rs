@@ -96,3 +96,21 @@ pub fn property<S>(
         start.elapsed().as_secs_f64()
     );
 }
+
+/// A replacement for one number of a valid text: huge, zero, negative, tiny, `word` (a
+/// string where a number should be), not a number, infinite, each of `extra` (values
+/// that matter to the kind: a node count at its limit, say), or any finite double, each
+/// choice as likely as another.
+pub fn replacement(
+    word: &'static str,
+    extra: &'static [&'static str],
+) -> impl proptest::strategy::Strategy<Value = String> {
+    use proptest::prelude::*;
+    let mut fixed = vec!["1e308", "0", "-1", "-0.0", "1e-300", word, "nan", "inf"];
+    fixed.extend_from_slice(extra);
+    let n = fixed.len() as u32;
+    prop_oneof![
+        n => proptest::sample::select(fixed).prop_map(String::from),
+        1 => any::<f64>().prop_map(|f| format!("{f:e}")),
+    ]
+}

@@ -211,3 +211,16 @@ pub fn same_tables(a: &[Vec<f64>], b: &[Vec<f64>], tol: f64) {
         }
     }
 }
+
+/// Thin-walled theory for a rectangular box of midline b x h, skins t1, webs t2, modulus e,
+/// G = E / 2.6 (nu = 0.3): [EA, GJ (Bredt-Batho), EI out of plane, EI in plane], as
+/// tests/reduce.rs states them for box_beam.
+pub fn thin_walled_box(b: f64, h: f64, t1: f64, t2: f64, e: f64) -> [f64; 4] {
+    let g = e / 2.6;
+    [
+        e * (2.0 * b * t1 + 2.0 * h * t2),
+        g * 4.0 * (b * h).powi(2) / (2.0 * b / t1 + 2.0 * h / t2),
+        e * (2.0 * b * t1 * (h / 2.0).powi(2) + 2.0 * t2 * h.powi(3) / 12.0),
+        e * (2.0 * t1 * b.powi(3) / 12.0 + 2.0 * h * t2 * (b / 2.0).powi(2)),
+    ]
+}
