@@ -7,7 +7,7 @@ mod common;
 
 use std::f64::consts::PI;
 
-use common::beams::{model, uniform_member, Uniform};
+use common::beams::{distributed, model, uniform_member, Uniform};
 use fem2beam::beam::modal::modes;
 use fem2beam::beam::statics::solve;
 use fem2beam_converters::beam_model::Constraint::Clamped;
@@ -413,4 +413,71 @@ fn bending_and_torsion_couple_through_the_cg_offset() {
             two_mode[k]
         );
     }
+}
+
+/// The coupled cantilever above on a coarse beam: 10 elements, its inertia lumped at the
+/// nodes or distributed over the elements (four slices each, moved with the element's
+/// interpolation: a consistent mass; docs/method.md, "Distributed inertia"). Against the
+/// exact coupled roots, the distributed inertia converges from above and much faster than
+/// the lumped, which falls below: measured, modes 1-3 lumped -0.44%, -0.25%, -1.19%;
+/// distributed +0.01%, +0.10%, +0.21%. Held to 0.3% distributed (the lumped's first and
+/// third are outside it, so the test tells the two apart).
+#[test]
+fn distributed_inertia_converges_on_a_coarse_coupled_cantilever() {
+    let (l, mu, c, icg) = (2.0, 2.0, 0.05, 0.01);
+    let (ei, gj) = (5.0e3, 4.0e2);
+    let s = Uniform {
+        k: [1.0e9, gj, ei, 1.0e7],
+        mass: mu,
+        polar: icg,
+        cg: [c, 0.0],
+    };
+    let exact: Vec<f64> = roots(
+        |w| coupled_determinant(w, l, ei, gj, mu, c, icg),
+        1.0,
+        2.0 * PI * 60.0,
+        4000,
+    )
+    .iter()
+    .map(|w| w / (2.0 * PI))
+    .collect();
+    assert!(exact.len() >= 3, "{exact:?}");
+    let coupled_modes = |b: &fem2beam_converters::BeamModel| -> Vec<f64> {
+        let (_, found) = modes(b, 1.0, 8).unwrap();
+        found
+            .iter()
+            .filter(|m| {
+                let (mut bend, mut other) = (0.0f64, 0.0f64);
+                for n in m.shape.chunks(6) {
+                    bend = bend.max(n[2].abs());
+                    other = other.max(n[0].abs().max(n[1].abs()));
+                }
+                other < 1e-6 * bend
+            })
+            .map(|m| m.frequency_hz)
+            .collect()
+    };
+    let lumped = uniform_member("beam", 1, [0.0; 3], [l, 0.0, 0.0], 10, s);
+    let spread = distributed(lumped.clone(), s, 4);
+    let (lumped, spread) = (
+        coupled_modes(&model(vec![lumped], vec![Clamped { node: 1 }])),
+        coupled_modes(&model(vec![spread], vec![Clamped { node: 1 }])),
+    );
+    let mut lumped_worst = 0.0f64;
+    for k in 0..3 {
+        let (el, ed) = (lumped[k] / exact[k] - 1.0, spread[k] / exact[k] - 1.0);
+        eprintln!(
+            "coupled mode {}: exact {:.6} Hz, lumped {:+.4}%, distributed {:+.4}%",
+            k + 1,
+            exact[k],
+            100.0 * el,
+            100.0 * ed
+        );
+        assert!(ed.abs() < 3e-3, "mode {}: distributed {ed}", k + 1);
+        lumped_worst = lumped_worst.max(el.abs());
+    }
+    assert!(
+        lumped_worst > 3e-3,
+        "the lumped beam is as close: {lumped_worst}"
+    );
 }

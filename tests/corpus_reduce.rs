@@ -242,6 +242,67 @@ fn coarse_mdo_wingbox_with_whole_sections() {
     }
 }
 
+/// The same deck with whole sections and its inertia distributed over the elements (`mass =
+/// "distributed"`: each element's span in four slices that move with its own deflected
+/// shape). The 10-node set's first torsion mode was +4.72% with the masses lumped at the
+/// nodes (the test above): a node set that coarse carries each slice's inertia at one point.
+/// With distributed inertia, measured at x = 6.0 against the built-up model:
+/// - 10 nodes: +0.14%, -0.14%, +0.08%, +2.33%;
+/// - 14 nodes: +0.09%, -0.32%, +0.01%, -0.45%;
+/// - 25 nodes: +0.08%, -0.24%, -0.01%, -0.06%; MAC above 0.999 everywhere.
+///
+/// Held to issue 16's 3% at the 10-node set and 1% at the others, paired one to one in
+/// order, and the beam's mass and CG to the built-up model's (the slices hold every mass
+/// once). An interpolation of the slices by the shear-rigid Hermite shape instead (the
+/// element's rotations taken for its slopes) gave this deck spurious beam modes at 19.6 and
+/// 22.8 Hz at 25 nodes, below its torsion mode: the Timoshenko element's rotations are not
+/// slopes.
+#[test]
+fn coarse_mdo_wingbox_with_distributed_inertia() {
+    let Some(corpus) = common::corpus("coarse_mdo_wingbox_with_distributed_inertia") else {
+        return;
+    };
+    let (v, model) = mdo_run(&corpus, 6.0, "section = \"6x6\"\nmass = \"distributed\"\n");
+    let member = &model["members"][0];
+    assert!(
+        member["inertia"].as_array().unwrap().is_empty(),
+        "{}",
+        member["inertia"]
+    );
+    let elements = member["elements"].as_array().unwrap();
+    assert!(elements
+        .iter()
+        .all(|e| !e["inertia"].as_array().unwrap().is_empty()));
+    for (val, n) in v["validations"].as_array().unwrap().iter().zip(MDO_SETS) {
+        let m = &val["mass"];
+        let (beam, deck) = (
+            m["beam_mass"].as_f64().unwrap(),
+            m["deck_mass"].as_f64().unwrap(),
+        );
+        assert!((beam - deck).abs() < 1e-9 * deck, "{n} nodes: {m}");
+        for c in 0..3 {
+            let (b, d) = (
+                m["beam_cg"][c].as_f64().unwrap(),
+                m["deck_cg"][c].as_f64().unwrap(),
+            );
+            assert!((b - d).abs() < 1e-9 * (1.0 + d.abs()), "{n} nodes: {m}");
+        }
+        let modes = val["modes"].as_array().unwrap();
+        for p in modes.iter().take(4) {
+            assert_eq!(p["mode"], p["beam_mode"], "{n} nodes: {p}");
+            assert!(p["mac"].as_f64().unwrap() > 0.999, "{n} nodes: {p}");
+            let bound = if n == 10 { 0.03 } else { 0.01 };
+            let e = p["error"].as_f64().unwrap();
+            assert!(e.abs() < bound, "{n} nodes: {p}");
+        }
+        assert!(
+            val["unpaired_beam_modes"].as_array().unwrap().is_empty(),
+            "{n} nodes: {}",
+            val["unpaired_beam_modes"]
+        );
+    }
+}
+
 const MDO_SETS: [usize; 3] = [10, 14, 25];
 
 /// `fem2beam run` on the coarse MDO wingbox along a straight axis along Z at `x`, with

@@ -9,7 +9,7 @@
 
 mod common;
 
-use common::beams::{model, uniform_member, Uniform};
+use common::beams::{distributed, model, uniform_member, Uniform};
 use fem2beam::beam::{modal, nonlinear, statics};
 use fem2beam_converters::beam_model::Constraint;
 use fem2beam_converters::BeamModel;
@@ -36,7 +36,13 @@ fn valid() -> String {
     k6[2][5] = 0.2 * (2e4f64 * 1e6).sqrt();
     k6[5][2] = k6[2][5];
     a.elements[2].stiffness_6x6 = Some(k6);
-    let b = uniform_member("b", 11, [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], 2, s);
+    // Member b's inertia distributed over its elements (format 0.6), so that the slices'
+    // numbers are mutated too.
+    let b = distributed(
+        uniform_member("b", 11, [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], 2, s),
+        s,
+        3,
+    );
     model(
         vec![a, b],
         vec![
@@ -143,6 +149,19 @@ fn the_unmutated_model_solves_and_bad_numbers_are_named() {
     let mut bad = m.clone();
     bad.members[1].nodes[0].frame[0][0] = 2.0;
     assert!(statics::solve(&bad, &[]).unwrap_err().contains("node 11"));
+    assert!(modal::modes(&m, 1.0, 3).is_ok());
+    // An element slice outside its element, or of negative mass, is named (format 0.6).
+    let mut bad = m.clone();
+    bad.members[1].elements[1].inertia[2].at = 0.6;
+    let e = modal::modes(&bad, 1.0, 2).unwrap_err();
+    assert!(
+        e.contains("member b") && e.contains("element 12-13") && e.contains("inertia slice 3"),
+        "{e}"
+    );
+    let mut bad = m.clone();
+    bad.members[1].elements[0].inertia[0].mass = -1.0;
+    let e = modal::modes(&bad, 1.0, 2).unwrap_err();
+    assert!(e.contains("element 11-12: inertia slice 1"), "{e}");
     let mut bad = m;
     bad.members[0].inertia[0].mass = f64::NAN;
     assert!(modal::modes(&bad, 1.0, 2).unwrap_err().contains("node 1"));

@@ -52,6 +52,25 @@ pub struct Element {
     /// centre from the twist a shear force makes.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stiffness_6x6: Option<[[f64; 6]; 6]>,
+    /// The element's own inertia, where the reduction distributed it (format 0.6): the span
+    /// between its nodes cut into slices, each lumped at its station and moved with the
+    /// element's interpolated motion (a consistent mass). Empty, the element is massless and
+    /// the member's mass is lumped at its nodes.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub inertia: Vec<ElementSlice>,
+}
+
+/// The inertia of one span slice of an element, lumped at a station along it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ElementSlice {
+    /// Distance from the element's first node along its axis, within [0, length].
+    pub at: f64,
+    pub mass: f64,
+    /// Centre of gravity relative to the axis point at `at`, in the element's local frame.
+    pub cg_offset: [f64; 3],
+    /// Inertia tensor about the CG, in the element's local frame.
+    pub inertia: [[f64; 3]; 3],
 }
 
 /// The inertia lumped at a node: the mass of its span slice.
@@ -154,11 +173,20 @@ impl BeamModel {
 
     /// The total mass of every member.
     pub fn total_mass(&self) -> f64 {
-        self.members
+        let lumped: f64 = self
+            .members
             .iter()
             .flat_map(|m| &m.inertia)
             .map(|i| i.mass)
-            .sum()
+            .sum();
+        let distributed: f64 = self
+            .members
+            .iter()
+            .flat_map(|m| &m.elements)
+            .flat_map(|e| &e.inertia)
+            .map(|i| i.mass)
+            .sum();
+        lumped + distributed
     }
 }
 
@@ -197,6 +225,12 @@ mod tests {
                     shear: Some([5.0, 6.0]),
                     shear_centre: Some([0.1, -0.2]),
                     stiffness_6x6: None,
+                    inertia: vec![ElementSlice {
+                        at: 0.25,
+                        mass: 0.5,
+                        cg_offset: [0.0, 0.2, 0.0],
+                        inertia: [[0.1, 0.0, 0.0], [0.0, 0.1, 0.0], [0.0, 0.0, 0.1]],
+                    }],
                 }],
                 inertia: vec![LumpedInertia {
                     node: 1,
@@ -213,7 +247,17 @@ mod tests {
         let text = m.to_json();
         assert!(text.contains("\"pinned_relative\""));
         assert_eq!(BeamModel::from_json(&text).unwrap(), m);
-        assert_eq!(m.total_mass(), 2.5);
+        // Lumped and element inertia alike.
+        assert_eq!(m.total_mass(), 3.0);
+        // A file of an older minor version (no element inertia) still reads.
+        let mut old: serde_json::Value = serde_json::from_str(&text).unwrap();
+        old["header"]["version"] = serde_json::json!([0, 5]);
+        old["members"][0]["elements"][0]
+            .as_object_mut()
+            .unwrap()
+            .remove("inertia");
+        let read = BeamModel::from_json(&old.to_string()).unwrap();
+        assert!(read.members[0].elements[0].inertia.is_empty());
         let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
         v["header"]["version"][0] = serde_json::json!(crate::FORMAT_VERSION.0 + 1);
         let newer = v.to_string();

@@ -36,6 +36,7 @@ use nalgebra::{DMatrix, DVector, Matrix3, Rotation3, Vector3};
 use crate::aero::aero_file::AeroFile;
 use crate::aero::strip::{steady_loads, StripSection};
 use crate::aero::strips::{node_strips, strip_flow, NodeStrip};
+use crate::beam::inertia::point_masses;
 use crate::beam::nonlinear::{self, NodalLoad, Options};
 use crate::beam::statics::Factored;
 use fem2beam_converters::beam_model::Constraint;
@@ -274,15 +275,13 @@ impl<'a> Plant<'a> {
             swc += ns.width * 2.0 * ns.section.semichord;
             strips.push((index(ns.node)?, ns, coeffs, cl_d, cm_d));
         }
+        // Lumped and element inertia alike: the weight is a static load (see
+        // crate::beam::inertia::point_masses).
         let mut masses = Vec::new();
         let mut weight = 0.0;
-        for m in &model.members {
-            for li in &m.inertia {
-                let k = index(li.node)?;
-                let e = frames[k] * Vector3::from(li.cg_offset);
-                masses.push((k, li.mass * flight.wtmass, e));
-                weight += li.mass * flight.wtmass * flight.gravity;
-            }
+        for pm in point_masses(model, &index, None)? {
+            masses.push((pm.node, pm.mass * flight.wtmass, pm.offset));
+            weight += pm.mass * flight.wtmass * flight.gravity;
         }
         let forward = Vector3::from(aero.body.forward).normalize();
         let up = Vector3::from(aero.body.up).normalize();

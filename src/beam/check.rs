@@ -11,8 +11,8 @@ fn finite(v: &[f64]) -> bool {
 /// Checks every number the solver uses: finite positions, orthonormal frames (rows e1, e2,
 /// e3, right-handed, to 1e-6), positive finite element lengths, finite stiffness with a
 /// positive diagonal, positive shear stiffness where given, finite non-negative masses at
-/// nodes of their own member, a node id once per member and, shared by two members, at
-/// one place.
+/// nodes of their own member and on elements within them, a node id once per member and,
+/// shared by two members, at one place.
 pub fn check_model(model: &BeamModel) -> Result<(), String> {
     // A node id names one node of the model: in two members it joins them there, so it
     // must stand at one place; in one member twice, it is a mistake.
@@ -82,6 +82,25 @@ pub fn check_model(model: &BeamModel) -> Result<(), String> {
             }
             if e.nodes[0] == e.nodes[1] {
                 return Err(at(format!("{name}: both ends are the same node")));
+            }
+            for (k, i) in e.inertia.iter().enumerate() {
+                let t: Vec<f64> = i.inertia.iter().flatten().copied().collect();
+                if !(i.mass.is_finite() && i.mass >= 0.0 && finite(&i.cg_offset) && finite(&t)) {
+                    return Err(at(format!(
+                        "{name}: inertia slice {}: the mass, CG offset or inertia is not a finite number (or the mass is negative)",
+                        k + 1
+                    )));
+                }
+                // A slice moves with the element's interpolation, which holds between its
+                // nodes only.
+                if !(i.at >= 0.0 && i.at <= e.length) {
+                    return Err(at(format!(
+                        "{name}: inertia slice {}: `at` {} is not within the element (0 to its length {})",
+                        k + 1,
+                        i.at,
+                        e.length
+                    )));
+                }
             }
             // The element's geometry against its nodes': the solver takes its length from
             // `length` and its frame from the first node, so a length or an order that is

@@ -3,6 +3,7 @@
 pub mod check;
 pub mod constraints;
 pub mod element;
+pub mod inertia;
 pub mod modal;
 pub mod nonlinear;
 pub mod statics;

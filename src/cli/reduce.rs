@@ -99,8 +99,11 @@ fn say_set(s: &SetReduction, units: &str) {
                 "; whole 6x6 sections, their 4x4 summary below"
             } else {
                 ""
-            }
+            },
         );
+        if member.inertia.is_empty() && member.elements.iter().any(|e| !e.inertia.is_empty()) {
+            say!("  inertia distributed over the elements, in slices that move with them");
+        }
         say!("  tip: {}", red.tip.describe());
         say!(
             "  {:>4} {:>10} {:>6} {:>21} {:>9}",

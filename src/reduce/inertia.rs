@@ -9,6 +9,7 @@ use super::ReferenceAxis;
 use crate::bdf::Deck;
 use crate::fem::mass::LumpedMass;
 use crate::numerics::skew;
+use fem2beam_converters::beam_model::ElementSlice;
 
 /// The lumped inertia of one slice.
 #[derive(Clone, Debug)]
@@ -52,4 +53,57 @@ pub fn inertia_of(
         inertia_basic: icg,
         inertia_local: axis.frame * icg * axis.frame.transpose(),
     }
+}
+
+/// How many span slices each element carries when the inertia is distributed: enough for
+/// the cubic interpolation to move the mass as the element bends (docs/method.md,
+/// "Distributed inertia").
+pub const SLICES_PER_ELEMENT: usize = 4;
+
+/// The member's inertia distributed over its elements: each element's span cut into
+/// [`SLICES_PER_ELEMENT`] equal slices, each slice's mass, CG and inertia (as
+/// [`inertia_of`]) at its middle, the CG relative to the element's axis there, local axes.
+/// The first and last slices also take the mass before the root and beyond the tip, at its
+/// own place. Empty slices are left out. `lengths` are the elements' (their nodes'
+/// distance), one fewer than the axis's nodes.
+pub fn element_slices(
+    deck: &Deck,
+    mass: &LumpedMass,
+    axis: &ReferenceAxis,
+    owned: &[bool],
+    lengths: &[f64],
+) -> Vec<Vec<ElementSlice>> {
+    let s = axis.stations();
+    let n = SLICES_PER_ELEMENT;
+    // Every slice boundary inside the member, with the tolerance grid_slices uses.
+    let mut planes = Vec::new();
+    for (k, w) in s.windows(2).enumerate() {
+        let width = (w[1] - w[0]) / n as f64;
+        for j in 1..=n {
+            if k + 1 < s.len() - 1 || j < n {
+                planes.push((w[0] + width * j as f64, 1e-6 * width));
+            }
+        }
+    }
+    let bins = super::slices::grids_between(deck, axis, owned, &planes);
+    let mut out = vec![Vec::new(); lengths.len()];
+    for (i, grids) in bins.iter().enumerate() {
+        let (k, j) = (i / n, i % n);
+        let si = inertia_of(deck, mass, grids, axis);
+        if si.mass <= 0.0 {
+            continue;
+        }
+        let fraction = (j as f64 + 0.5) / n as f64;
+        let at = fraction * lengths[k];
+        // The axis point the slice stands at, on the element as the beam solver runs it:
+        // from its first node along that node's e1 (the member's frame).
+        let point = axis.nodes[k] + axis.frame.row(0).transpose() * at;
+        out[k].push(ElementSlice {
+            at,
+            mass: si.mass,
+            cg_offset: (axis.frame * (si.cg - point)).into(),
+            inertia: std::array::from_fn(|r| std::array::from_fn(|c| si.inertia_local[(r, c)])),
+        });
+    }
+    out
 }

@@ -3,14 +3,14 @@
 
 use nalgebra::{Matrix6, Vector3};
 
-use super::inertia::inertia_of;
+use super::inertia::{element_slices, inertia_of};
 use super::interpolation::{NodeFit, ILL_CONDITIONED};
 use super::node_grid::NodeGrid;
 use super::reading::{
     closest_spacing, crowded, element_width, node_grids, planes_fell_back, NodeReading,
 };
 use super::recipe::RootChoice;
-use super::recipe::{Interpolation, MemberRecipe, SectionForm};
+use super::recipe::{Interpolation, MassForm, MemberRecipe, SectionForm};
 use super::ribs::{lean_advice, rib_lean};
 use super::root::{root_spring, RootSpring};
 use super::selection::interpolated_grids;
@@ -351,7 +351,7 @@ pub fn reduce_member(
     }
     let mut stiffness = section_stiffness(a, &axis, &fits, tips)
         .map_err(|e| with_crowding(format!("member {}: {e}", m.name)))?;
-    let elements = match whole_elements(&m.name, m.section, &mut stiffness, &mut warnings) {
+    let mut elements = match whole_elements(&m.name, m.section, &mut stiffness, &mut warnings) {
         Some(elements) => elements,
         None => {
             let read = (&axis, &reading, slices.as_slice());
@@ -395,25 +395,17 @@ pub fn reduce_member(
             .iter()
             .map(|w| format!("member {}: the tip cases: {w}", m.name)),
     );
-    let inertia = all
-        .iter()
-        .zip(&axis.nodes)
-        .enumerate()
-        .map(|(k, (s, x))| {
-            let si = inertia_of(deck, mass, s, &axis);
-            let off = if si.mass > 0.0 {
-                axis.frame * (si.cg - x)
-            } else {
-                Vector3::zeros()
-            };
-            LumpedInertia {
-                node: k as u32 + 1,
-                mass: si.mass,
-                cg_offset: off.into(),
-                inertia: std::array::from_fn(|i| std::array::from_fn(|j| si.inertia_local[(i, j)])),
-            }
-        })
-        .collect();
+    let inertia = match m.mass {
+        MassForm::Distributed => Vec::new(),
+        MassForm::Lumped => lumped_inertia(deck, mass, &axis, &all),
+    };
+    if m.mass == MassForm::Distributed {
+        let lengths: Vec<f64> = elements.iter().map(|e| e.length).collect();
+        let slices = element_slices(deck, mass, &axis, owned, &lengths);
+        for (e, s) in elements.iter_mut().zip(slices) {
+            e.inertia = s;
+        }
+    }
     Ok(ReducedMember {
         interpolation,
         member: Member {
@@ -427,6 +419,34 @@ pub fn reduce_member(
         root,
         warnings,
     })
+}
+
+/// Each node's span slice (see [`grid_slices`]) lumped at the node: its mass, CG offset and
+/// inertia about the CG in the member's frame (the dissertation's Section 2.4).
+fn lumped_inertia(
+    deck: &Deck,
+    mass: &LumpedMass,
+    axis: &ReferenceAxis,
+    all: &[Vec<(usize, f64)>],
+) -> Vec<LumpedInertia> {
+    all.iter()
+        .zip(&axis.nodes)
+        .enumerate()
+        .map(|(k, (s, x))| {
+            let si = inertia_of(deck, mass, s, axis);
+            let off = if si.mass > 0.0 {
+                axis.frame * (si.cg - x)
+            } else {
+                Vector3::zeros()
+            };
+            LumpedInertia {
+                node: k as u32 + 1,
+                mass: si.mass,
+                cg_offset: off.into(),
+                inertia: std::array::from_fn(|i| std::array::from_fn(|j| si.inertia_local[(i, j)])),
+            }
+        })
+        .collect()
 }
 
 /// The elements of the 4x4 route: each element's coupled 4x4, its shear stiffness (read
@@ -518,6 +538,7 @@ fn four_by_four_elements(
             shear,
             shear_centre: centres[k],
             stiffness_6x6: None,
+            inertia: Vec::new(),
         });
     }
     elements
@@ -588,6 +609,7 @@ fn whole_elements(
             stiffness_6x6: Some(std::array::from_fn(|i| {
                 std::array::from_fn(|j| 0.5 * (k6[(i, j)] + k6[(j, i)]))
             })),
+            inertia: Vec::new(),
         });
     }
     Some(elements)

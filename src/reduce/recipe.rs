@@ -18,6 +18,7 @@
 //! chord_fraction = 0.4       # optional: the axis at 40% chord, edges from the structure
 //! tip_force = 1.0            # optional: stiffness-case magnitudes (tip_moment likewise)
 //! shear = true               # optional: measure shear stiffness (Timoshenko; default)
+//! mass = "lumped"            # optional: or "distributed" over the elements (consistent)
 //! up = [0.0, 0.0, 1.0]       # optional: the member's e3 before it is made normal to the axis
 //! cut = [0.0, 1.0, 0.0]      # optional: the section planes' normal (default the axis)
 //! tip = "auto"               # optional: "auto", "rigid", "rbe3", "plane" or "region"
@@ -102,6 +103,11 @@ pub struct MemberRecipe {
     /// whole section the six cases measure together; see [`super::whole_section`]).
     #[serde(default)]
     pub section: SectionForm,
+    /// Where the member's inertia goes: "lumped" (default: each node's span slice at the
+    /// node, as the dissertation's beams carry it) or "distributed" (each element's own
+    /// slices, moved with its interpolated motion; see [`crate::beam::inertia`]).
+    #[serde(default)]
+    pub mass: MassForm,
     /// How the nodes read the structure: "auto" (default), "sections" or "slice".
     #[serde(default)]
     pub interpolation: Interpolation,
@@ -156,6 +162,7 @@ impl Default for MemberRecipe {
             tip_moment: None,
             shear: true,
             section: SectionForm::FourByFour,
+            mass: MassForm::Lumped,
             interpolation: Interpolation::Auto,
             up: None,
             cut: None,
@@ -266,6 +273,17 @@ pub enum SectionForm {
     /// The whole 6x6 the six tip cases measure (see [`super::whole_section`]).
     #[serde(rename = "6x6")]
     SixBySix,
+}
+
+/// Where a member's inertia goes in its beam model.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MassForm {
+    /// Each node's span slice lumped at the node (the dissertation's Section 2.4).
+    #[default]
+    Lumped,
+    /// Each element's span in slices that move with the element (a consistent mass).
+    Distributed,
 }
 
 /// How a member's nodes read the built-up motion (see [`super::reading`]).

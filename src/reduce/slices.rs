@@ -16,21 +16,33 @@ use crate::bdf::Deck;
 /// the grids `owned` by the member. The nodes may stand at any increasing stations.
 pub fn grid_slices(deck: &Deck, axis: &ReferenceAxis, owned: &[bool]) -> Vec<Vec<(usize, f64)>> {
     let s = axis.stations();
-    let n = s.len();
     // The planes half-way between neighbours; plane j lies between nodes j and j + 1.
-    let planes: Vec<f64> = s.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
-    let mut out = vec![Vec::new(); n];
+    let planes: Vec<(f64, f64)> = s
+        .windows(2)
+        .map(|w| (0.5 * (w[0] + w[1]), 1e-6 * (w[1] - w[0])))
+        .collect();
+    grids_between(deck, axis, owned, &planes)
+}
+
+/// The grids `owned` by the member between consecutive `planes` (station, and how near a
+/// grid must be to stand on it), with their weights (1, or 1/2 on a plane): one list more
+/// than planes, the first taking everything before the first plane and the last everything
+/// beyond the last.
+pub fn grids_between(
+    deck: &Deck,
+    axis: &ReferenceAxis,
+    owned: &[bool],
+    planes: &[(f64, f64)],
+) -> Vec<Vec<(usize, f64)>> {
+    let mut out = vec![Vec::new(); planes.len() + 1];
     for (g, x) in deck.frames.grid_basic.iter().enumerate() {
         if !owned[g] {
             continue;
         }
         let u = axis.station(x);
-        // The first plane at or beyond u: u lies in node k's slice, unless on a plane.
-        let k = planes.partition_point(|&p| p < u);
-        let near = |j: usize| {
-            let spacing = s[j + 1] - s[j];
-            (u - planes[j]).abs() < 1e-6 * spacing
-        };
+        // The first plane at or beyond u: u lies in slice k, unless on a plane.
+        let k = planes.partition_point(|&(p, _)| p < u);
+        let near = |j: usize| (u - planes[j].0).abs() < planes[j].1;
         if k < planes.len() && near(k) {
             out[k].push((g, 0.5));
             out[k + 1].push((g, 0.5));

@@ -116,16 +116,45 @@ fn summary(job: &Job, sets: &[SetReduction]) -> Vec<serde_json::Value> {
                 "readings": red.readings,
                 "stations": red.stiffness.iter().map(|e| e.station).collect::<Vec<_>>(),
                 "stiffness": member.elements.iter().map(|e| e.stiffness).collect::<Vec<_>>(),
-                "mass": member.inertia.iter().map(|i| i.mass).collect::<Vec<_>>() }));
+                "inertia": if member.inertia.is_empty() { "distributed" } else { "lumped" },
+                "mass": member_masses(member) }));
         }
     }
     v
 }
 
-/// Mass per unit length at each node: a slice runs half-way to each neighbour, so its
-/// width is half the two elements' lengths beside its node (one at the ends).
+/// The member's masses as its beam model carries them: one per node where they are lumped,
+/// one per element slice (root to tip) where they are distributed.
+fn member_masses(member: &Member) -> Vec<f64> {
+    if member.inertia.is_empty() {
+        member
+            .elements
+            .iter()
+            .flat_map(|e| e.inertia.iter().map(|i| i.mass))
+            .collect()
+    } else {
+        member.inertia.iter().map(|i| i.mass).collect()
+    }
+}
+
+/// Mass per unit length along the member: at each node, where the masses are lumped (a
+/// slice runs half-way to each neighbour, so its width is half the two elements' lengths
+/// beside its node, one at the ends); at each element's middle, where they are distributed
+/// (its slices' mass over its length: a slice narrower than the mesh's grid rows may hold
+/// none or one, so slice by slice the line would alias the mesh).
 fn mass_per_length(member: &Member) -> Vec<(f64, f64)> {
     let lengths: Vec<f64> = member.elements.iter().map(|e| e.length).collect();
+    if member.inertia.is_empty() {
+        return member
+            .elements
+            .iter()
+            .zip(&member.nodes)
+            .map(|(e, a)| {
+                let m: f64 = e.inertia.iter().map(|i| i.mass).sum();
+                (a.station + 0.5 * e.length, m / e.length)
+            })
+            .collect();
+    }
     member
         .nodes
         .iter()

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use super::reduction::put;
 use crate::fem::mass_properties::grid_point_weight;
 use crate::job::{FailedSet, Job, JobError, SetReduction, SetValidation};
-use crate::reduce::recipe::SectionForm;
+use crate::reduce::recipe::{MassForm, SectionForm};
 
 /// What the run did, for its report.
 pub struct RunRecord<'a> {
@@ -164,8 +164,8 @@ fn file_name(p: &Path) -> String {
 }
 
 /// Which members carry the measured transverse shear (Timoshenko), which are shear-rigid,
-/// which carry whole 6x6 sections (whose tip responses match by construction), and which
-/// are cut by oblique planes.
+/// which carry whole 6x6 sections (whose tip responses match by construction), which are
+/// cut by oblique planes, and which carry distributed inertia.
 fn shear_note(job: &Job, reductions: &[SetReduction]) -> String {
     let members = &job.prep.recipe.members;
     let rigid: Vec<&str> = members
@@ -228,6 +228,17 @@ fn shear_note(job: &Job, reductions: &[SetReduction]) -> String {
         note += &format!(
             " Sections and slices are cut by oblique planes (`cut`; docs/method.md, \"Oblique sections\"): {}.",
             cut.join("; ")
+        );
+    }
+    let distributed: Vec<&str> = members
+        .iter()
+        .filter(|m| m.mass == MassForm::Distributed)
+        .map(|m| m.name.as_str())
+        .collect();
+    if !distributed.is_empty() {
+        note += &format!(
+            " {} distributed inertia (`mass = \"distributed\"`; docs/method.md, \"Distributed inertia\"): each element carries its own span slices, moved with its interpolated motion, instead of masses lumped at the nodes.",
+            who(&distributed, "carries", "carry")
         );
     }
     note

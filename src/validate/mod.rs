@@ -11,6 +11,7 @@ pub mod span;
 use span::to_local;
 
 use crate::bdf::Deck;
+use crate::beam::inertia::point_masses;
 use crate::beam::statics::solve as beam_solve;
 use crate::fem::mass::LumpedMass;
 use crate::fem::mass_properties::grid_point_weight;
@@ -137,20 +138,22 @@ pub struct MassComparison {
 
 pub fn mass(deck: &Deck, lumped: &LumpedMass, model: &BeamModel) -> MassComparison {
     let gp = grid_point_weight(deck, lumped);
+    // Every node's position by its id (the beam solver refuses an inertia at a node of no
+    // member's), and every mass as a point mass there: lumped and element inertia alike.
+    let nodes: Vec<&fem2beam_converters::beam_model::Node> =
+        model.members.iter().flat_map(|m| &m.nodes).collect();
+    let index = |id: u32| {
+        nodes
+            .iter()
+            .position(|n| n.id == id)
+            .ok_or(format!("node {id} is not in the model"))
+    };
     let mut m = 0.0;
     let mut first = Vector3::zeros();
-    for mem in &model.members {
-        for i in &mem.inertia {
-            // By the node it names, not by its place in the list (the beam solver refuses an
-            // inertia at a node of no member's).
-            let Some(node) = mem.nodes.iter().find(|n| n.id == i.node) else {
-                continue;
-            };
-            let frame = nalgebra::Matrix3::from_fn(|r, c| node.frame[r][c]);
-            let cg = Vector3::from(node.position) + frame.transpose() * Vector3::from(i.cg_offset);
-            m += i.mass;
-            first += cg * i.mass;
-        }
+    for pm in point_masses(model, &index, None).unwrap_or_default() {
+        let cg = Vector3::from(nodes[pm.node].position) + pm.offset;
+        m += pm.mass;
+        first += cg * pm.mass;
     }
     let cg = if m > 0.0 { first / m } else { Vector3::zeros() };
     MassComparison {

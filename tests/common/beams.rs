@@ -2,7 +2,7 @@
 //! closed-form beam theory.
 
 use fem2beam_converters::beam_model::{
-    BeamModel, Constraint, Element, LumpedInertia, Member, Node,
+    BeamModel, Constraint, Element, ElementSlice, LumpedInertia, Member, Node,
 };
 use fem2beam_converters::{Header, Provenance};
 use nalgebra::Vector3;
@@ -77,6 +77,7 @@ pub fn uniform_member(
             shear: None,
             shear_centre: None,
             stiffness_6x6: None,
+            inertia: Vec::new(),
         })
         .collect();
     let inertia = if s.mass > 0.0 || s.polar > 0.0 {
@@ -100,6 +101,31 @@ pub fn uniform_member(
         elements: elements_out,
         inertia,
     }
+}
+
+/// The member with its inertia distributed over its elements instead of lumped at its nodes:
+/// `slices` equal slices per element of the uniform section `s`, each with the rotary
+/// inertia of its own length about e2 and e3 (a uniform rod's, m w^2 / 12).
+#[allow(dead_code)] // not every test binary distributes its masses
+pub fn distributed(mut member: Member, s: Uniform, slices: usize) -> Member {
+    member.inertia.clear();
+    for e in &mut member.elements {
+        let w = e.length / slices as f64;
+        let m = s.mass * w;
+        e.inertia = (0..slices)
+            .map(|k| ElementSlice {
+                at: (k as f64 + 0.5) * w,
+                mass: m,
+                cg_offset: [0.0, s.cg[0], s.cg[1]],
+                inertia: [
+                    [s.polar * w, 0.0, 0.0],
+                    [0.0, m * w * w / 12.0, 0.0],
+                    [0.0, 0.0, m * w * w / 12.0],
+                ],
+            })
+            .collect();
+    }
+    member
 }
 
 /// A beam model of the given members and constraints.
