@@ -262,6 +262,24 @@ fn coupled_determinant(omega: f64, l: f64, ei: f64, gj: f64, m: f64, c: f64, icg
     Matrix3::from_fn(|i, j| t[(rows[i], cols[j])]).determinant()
 }
 
+/// The frequencies of the beam's w-phi modes among its lowest `n`: those with no in-plane
+/// or axial motion.
+fn bending_torsion_modes(b: &fem2beam_converters::BeamModel, n: usize) -> Vec<f64> {
+    let (_, found) = modes(b, 1.0, n).unwrap();
+    found
+        .iter()
+        .filter(|m| {
+            let (mut bend, mut other) = (0.0f64, 0.0f64);
+            for n in m.shape.chunks(6) {
+                bend = bend.max(n[2].abs());
+                other = other.max(n[0].abs().max(n[1].abs()));
+            }
+            other < 1e-6 * bend
+        })
+        .map(|m| m.frequency_hz)
+        .collect()
+}
+
 /// The roots of `f` in (lo, hi), by a scan and bisection.
 fn roots(f: impl Fn(f64) -> f64, lo: f64, hi: f64, steps: usize) -> Vec<f64> {
     let mut out = Vec::new();
@@ -306,20 +324,7 @@ fn bending_and_torsion_couple_through_the_cg_offset() {
         vec![uniform_member("beam", 1, [0.0; 3], [l, 0.0, 0.0], 200, s)],
         vec![Clamped { node: 1 }],
     );
-    let (_, found) = modes(&b, 1.0, 6).unwrap();
-    // The beam's w-phi modes: those with no in-plane or axial motion.
-    let coupled: Vec<f64> = found
-        .iter()
-        .filter(|m| {
-            let (mut bend, mut other) = (0.0f64, 0.0f64);
-            for n in m.shape.chunks(6) {
-                bend = bend.max(n[2].abs());
-                other = other.max(n[0].abs().max(n[1].abs()));
-            }
-            other < 1e-6 * bend
-        })
-        .map(|m| m.frequency_hz)
-        .collect();
+    let coupled = bending_torsion_modes(&b, 6);
     let exact: Vec<f64> = roots(
         |w| coupled_determinant(w, l, ei, gj, mu, c, icg),
         1.0,
@@ -442,26 +447,11 @@ fn distributed_inertia_converges_on_a_coarse_coupled_cantilever() {
     .map(|w| w / (2.0 * PI))
     .collect();
     assert!(exact.len() >= 3, "{exact:?}");
-    let coupled_modes = |b: &fem2beam_converters::BeamModel| -> Vec<f64> {
-        let (_, found) = modes(b, 1.0, 8).unwrap();
-        found
-            .iter()
-            .filter(|m| {
-                let (mut bend, mut other) = (0.0f64, 0.0f64);
-                for n in m.shape.chunks(6) {
-                    bend = bend.max(n[2].abs());
-                    other = other.max(n[0].abs().max(n[1].abs()));
-                }
-                other < 1e-6 * bend
-            })
-            .map(|m| m.frequency_hz)
-            .collect()
-    };
     let lumped = uniform_member("beam", 1, [0.0; 3], [l, 0.0, 0.0], 10, s);
     let spread = distributed(lumped.clone(), s, 4);
     let (lumped, spread) = (
-        coupled_modes(&model(vec![lumped], vec![Clamped { node: 1 }])),
-        coupled_modes(&model(vec![spread], vec![Clamped { node: 1 }])),
+        bending_torsion_modes(&model(vec![lumped], vec![Clamped { node: 1 }]), 8),
+        bending_torsion_modes(&model(vec![spread], vec![Clamped { node: 1 }]), 8),
     );
     let mut lumped_worst = 0.0f64;
     for k in 0..3 {

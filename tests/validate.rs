@@ -78,7 +78,7 @@ fn box_beam_tip_response_and_mass_match_the_built_up_model() {
             );
         }
         // Table 2.2: the slices carry every mass of the deck, at its place.
-        let mc = mass(d, &m, &model);
+        let mc = mass(d, &m, &model).unwrap();
         assert!(
             (mc.beam_mass - mc.deck_mass).abs() < 1e-9 * mc.deck_mass,
             "{mc:?}"

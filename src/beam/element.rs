@@ -144,8 +144,15 @@ pub fn flexibility_stiffness(
 /// [`flexibility_stiffness`] in the element's own frame.
 pub fn local_flexibility_stiffness(section: &Section, l: f64) -> Option<SMatrix<f64, 12, 12>> {
     let kf = element_flexibility(&section.compliance()?, l).try_inverse()?;
-    // Deformations of b relative to a's rigid motion: u_b - u_a - theta_a x (L e1), and
-    // theta_b - theta_a; theta x e1 = (0, theta3, -theta2).
+    let g = relative_motion(l);
+    let ke = g.transpose() * kf * g;
+    Some((ke + ke.transpose()) * 0.5)
+}
+
+/// End b's motion relative to end a's rigid motion, from both ends' (u, theta) in the
+/// element's frame: u_b - u_a - theta_a x (L e1), and theta_b - theta_a;
+/// theta x e1 = (0, theta3, -theta2).
+pub fn relative_motion(l: f64) -> SMatrix<f64, 6, 12> {
     let mut g = SMatrix::<f64, 6, 12>::zeros();
     for i in 0..6 {
         g[(i, i)] = -1.0;
@@ -153,8 +160,7 @@ pub fn local_flexibility_stiffness(section: &Section, l: f64) -> Option<SMatrix<
     }
     g[(1, 5)] = -l;
     g[(2, 4)] = l;
-    let ke = g.transpose() * kf * g;
-    Some((ke + ke.transpose()) * 0.5)
+    g
 }
 
 /// The flexibility of a uniform element of length `l` and section compliance `s` (over N,
@@ -162,28 +168,40 @@ pub fn local_flexibility_stiffness(section: &Section, l: f64) -> Option<SMatrix<
 /// frame, under end loads (F1, F2, F3, M1, M2, M3) at b. F = integral of Phi^T S Phi dx
 /// (3-point Gauss, exact for the quadratic integrand).
 pub fn element_flexibility(s: &Matrix6<f64>, l: f64) -> Matrix6<f64> {
-    // Section forces at x from end loads (F1, F2, F3, M1, M2, M3) at b = L e1: the force
-    // itself and M = M_b + (L - x) e1 x F, e1 x F = (0, -F3, F2).
-    let phi = |x: f64| {
-        let mut p = SMatrix::<f64, 6, 6>::zeros();
-        p[(0, 0)] = 1.0; // N = F1
-        p[(1, 3)] = 1.0; // T = M1
-        p[(2, 4)] = 1.0; // M2 = M2_b - (L - x) F3
-        p[(2, 2)] = -(l - x);
-        p[(3, 5)] = 1.0; // M3 = M3_b + (L - x) F2
-        p[(3, 1)] = l - x;
-        p[(4, 1)] = 1.0; // V2 = F2
-        p[(5, 2)] = 1.0; // V3 = F3
-        p
-    };
+    flexibility_to(s, l, l)
+}
+
+/// The motion at `x` relative to end a's rigid motion under end loads at b (a held): the
+/// unit-load integral over [0, x] of Phi_x^T S Phi_l, Phi_y the section forces from end
+/// loads at y (3-point Gauss, exact for its quadratic integrand). At x = l it is the
+/// element's flexibility.
+pub fn flexibility_to(s: &Matrix6<f64>, l: f64, x: f64) -> Matrix6<f64> {
     let mut f = Matrix6::zeros();
     let r = (0.6f64).sqrt();
     for (xi, w) in [(-r, 5.0 / 9.0), (0.0, 8.0 / 9.0), (r, 5.0 / 9.0)] {
-        let x = 0.5 * l * (1.0 + xi);
-        let p = phi(x);
-        f += p.transpose() * s * p * (0.5 * l * w);
+        let at = 0.5 * x * (1.0 + xi);
+        f += forces_from_loads_at(x, at).transpose()
+            * s
+            * forces_from_loads_at(l, at)
+            * (0.5 * x * w);
     }
     f
+}
+
+/// Section forces (N, T, M2, M3, V2, V3) at `x` (not beyond `to`) from end loads
+/// (F1, F2, F3, M1, M2, M3) at `to` on the axis: the force itself and
+/// M = M_to + (to - x) e1 x F, e1 x F = (0, -F3, F2).
+fn forces_from_loads_at(to: f64, x: f64) -> SMatrix<f64, 6, 6> {
+    let mut p = SMatrix::<f64, 6, 6>::zeros();
+    p[(0, 0)] = 1.0; // N = F1
+    p[(1, 3)] = 1.0; // T = M1
+    p[(2, 4)] = 1.0; // M2 = M2_to - (to - x) F3
+    p[(2, 2)] = -(to - x);
+    p[(3, 5)] = 1.0; // M3 = M3_to + (to - x) F2
+    p[(3, 1)] = to - x;
+    p[(4, 1)] = 1.0; // V2 = F2
+    p[(5, 2)] = 1.0; // V3 = F3
+    p
 }
 
 /// A local 12x12 turned into basic components by the local axes `frame` (rows e1, e2, e3).

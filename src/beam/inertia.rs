@@ -11,45 +11,10 @@
 
 use nalgebra::{DMatrix, Matrix3, Matrix6, SMatrix, Vector3};
 
-use super::element::Section;
+use super::element::{element_flexibility, flexibility_to, relative_motion, Section};
 use super::statics::BeamAssembly;
 use crate::fem::mass::offset_mass;
-use fem2beam_converters::beam_model::{BeamModel, Element, ElementSlice};
-
-/// Section forces (N, T, M2, M3, V2, V3) at `x` from end loads (F1, F2, F3, M1, M2, M3)
-/// at `to` on the axis (zero beyond it): the force itself and M = M_to + (to - x) e1 x F.
-fn forces_from_loads_at(to: f64, x: f64) -> SMatrix<f64, 6, 6> {
-    let mut p = SMatrix::<f64, 6, 6>::zeros();
-    if x > to {
-        return p;
-    }
-    p[(0, 0)] = 1.0;
-    p[(1, 3)] = 1.0;
-    p[(2, 4)] = 1.0;
-    p[(2, 2)] = -(to - x);
-    p[(3, 5)] = 1.0;
-    p[(3, 1)] = to - x;
-    p[(4, 1)] = 1.0;
-    p[(5, 2)] = 1.0;
-    p
-}
-
-/// The motion at `x` relative to end a's rigid motion under end loads at b (a held), for
-/// section compliance `s` and length `l`: the unit-load integral over [0, x] of
-/// Phi_x^T S Phi_l (3-point Gauss, exact for its quadratic integrand). At x = l it is the
-/// element's flexibility.
-fn flexibility_to(s: &Matrix6<f64>, l: f64, x: f64) -> Matrix6<f64> {
-    let mut f = Matrix6::zeros();
-    let r = (0.6f64).sqrt();
-    for (xi, w) in [(-r, 5.0 / 9.0), (0.0, 8.0 / 9.0), (r, 5.0 / 9.0)] {
-        let at = 0.5 * x * (1.0 + xi);
-        f += forces_from_loads_at(x, at).transpose()
-            * s
-            * forces_from_loads_at(l, at)
-            * (0.5 * x * w);
-    }
-    f
-}
+use fem2beam_converters::beam_model::{BeamModel, Element, ElementSlice, Member, Node};
 
 /// The section motion (u1, u2, u3, phi1, phi2, phi3, local axes) at distance `at` from the
 /// first node of an element of length `l` and section compliance `s`, from its end motions
@@ -59,16 +24,8 @@ fn flexibility_to(s: &Matrix6<f64>, l: f64, x: f64) -> Matrix6<f64> {
 /// twist for a shear-rigid uncoupled section, the Timoshenko element's shape with shear, and
 /// the coupled shape of a coupled section. None when the element's flexibility is singular.
 pub fn section_motion(at: f64, l: f64, s: &Matrix6<f64>) -> Option<SMatrix<f64, 6, 12>> {
-    let f = flexibility_to(s, l, l).try_inverse()?;
-    // End b's motion over end a's rigid motion (as the element's stiffness takes it).
-    let mut g = SMatrix::<f64, 6, 12>::zeros();
-    for i in 0..6 {
-        g[(i, i)] = -1.0;
-        g[(i, 6 + i)] = 1.0;
-    }
-    g[(1, 5)] = -l;
-    g[(2, 4)] = l;
-    let mut n = flexibility_to(s, l, at) * f * g;
+    let f = element_flexibility(s, l).try_inverse()?;
+    let mut n = flexibility_to(s, l, at) * f * relative_motion(l);
     for i in 0..6 {
         n[(i, i)] += 1.0;
     }
@@ -135,31 +92,10 @@ pub fn point_masses(
     rotations: Option<&[Matrix3<f64>]>,
 ) -> Result<Vec<PointMass>, String> {
     let turn = |k: usize| rotations.map_or(Matrix3::identity(), |r| r[k]);
-    let mut out = Vec::new();
+    let mut out = lumped(model, index, rotations)?;
     for mem in &model.members {
-        let node = |id: u32| {
-            mem.nodes.iter().find(|x| x.id == id).ok_or(format!(
-                "member {}: an inertia names node {id}, which is not among its nodes",
-                mem.name
-            ))
-        };
-        for i in &mem.inertia {
-            let k = index(i.node)?;
-            let at = node(i.node)?;
-            let frame = Matrix3::from_fn(|r, c| at.frame[r][c]);
-            let to_basic = turn(k) * frame.transpose();
-            out.push(PointMass {
-                node: k,
-                mass: i.mass,
-                offset: to_basic * Vector3::from(i.cg_offset),
-                inertia: to_basic * Matrix3::from_fn(|r, c| i.inertia[r][c]) * to_basic.transpose(),
-            });
-        }
-        for e in &mem.elements {
-            if e.inertia.is_empty() {
-                continue;
-            }
-            let (a, b) = (node(e.nodes[0])?, node(e.nodes[1])?);
+        for e in mem.elements.iter().filter(|e| !e.inertia.is_empty()) {
+            let (a, b) = (node_of(mem, e.nodes[0])?, node_of(mem, e.nodes[1])?);
             let (ka, kb) = (index(a.id)?, index(b.id)?);
             let to_basic = turn(ka) * Matrix3::from_fn(|r, c| a.frame[r][c]).transpose();
             let e1 = to_basic.column(0).into_owned();
@@ -185,6 +121,38 @@ pub fn point_masses(
     Ok(out)
 }
 
+/// The node `id` of member `mem`, which an inertia names.
+fn node_of(mem: &Member, id: u32) -> Result<&Node, String> {
+    mem.nodes.iter().find(|x| x.id == id).ok_or(format!(
+        "member {}: an inertia names node {id}, which is not among its nodes",
+        mem.name
+    ))
+}
+
+/// The inertia lumped at the nodes, as point masses in basic (turned with their nodes).
+fn lumped(
+    model: &BeamModel,
+    index: &dyn Fn(u32) -> Result<usize, String>,
+    rotations: Option<&[Matrix3<f64>]>,
+) -> Result<Vec<PointMass>, String> {
+    let mut out = Vec::new();
+    for mem in &model.members {
+        for i in &mem.inertia {
+            let k = index(i.node)?;
+            let n = node_of(mem, i.node)?;
+            let frame = Matrix3::from_fn(|r, c| n.frame[r][c]);
+            let to_basic = rotations.map_or(Matrix3::identity(), |r| r[k]) * frame.transpose();
+            out.push(PointMass {
+                node: k,
+                mass: i.mass,
+                offset: to_basic * Vector3::from(i.cg_offset),
+                inertia: to_basic * Matrix3::from_fn(|r, c| i.inertia[r][c]) * to_basic.transpose(),
+            });
+        }
+    }
+    Ok(out)
+}
+
 /// The mass matrix over the assembly's degrees of freedom, masses times `wtmass`: each
 /// lumped inertia at its node (mass at its CG offset, inertia about the CG) and each
 /// element's consistent mass; `rotations` (per node, assembly order) turn them with the
@@ -197,29 +165,14 @@ pub fn mass_matrix(
 ) -> Result<DMatrix<f64>, String> {
     let size = asm.k.nrows();
     let mut m = DMatrix::zeros(size, size);
+    for p in lumped(model, &|id| asm.index(id), rotations)? {
+        let mut v = m.view_mut((6 * p.node, 6 * p.node), (6, 6));
+        v += offset_mass(p.mass * wtmass, &p.offset, &(p.inertia * wtmass));
+    }
     let turn = |k: usize| rotations.map_or(Matrix3::identity(), |r| r[k]);
     for mem in &model.members {
-        let node = |id: u32| {
-            mem.nodes.iter().find(|x| x.id == id).ok_or(format!(
-                "member {}: an inertia names node {id}, which is not among its nodes",
-                mem.name
-            ))
-        };
-        for i in &mem.inertia {
-            let k = asm.index(i.node)?;
-            let at = node(i.node)?;
-            let frame = Matrix3::from_fn(|r, c| at.frame[r][c]);
-            let to_basic = turn(k) * frame.transpose();
-            let e = to_basic * Vector3::from(i.cg_offset);
-            let j = to_basic * Matrix3::from_fn(|r, c| i.inertia[r][c]) * to_basic.transpose();
-            let mut v = m.view_mut((6 * k, 6 * k), (6, 6));
-            v += offset_mass(i.mass * wtmass, &e, &(j * wtmass));
-        }
-        for e in &mem.elements {
-            if e.inertia.is_empty() {
-                continue;
-            }
-            let a = node(e.nodes[0])?;
+        for e in mem.elements.iter().filter(|e| !e.inertia.is_empty()) {
+            let a = node_of(mem, e.nodes[0])?;
             let (ka, kb) = (asm.index(a.id)?, asm.index(e.nodes[1])?);
             let to_local = Matrix3::from_fn(|r, c| a.frame[r][c]) * turn(ka).transpose();
             let me = element_mass(e, &to_local, wtmass)

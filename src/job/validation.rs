@@ -122,7 +122,7 @@ impl Job {
         }
         let (p, o) = (&self.prep, &self.options);
         let (deck, asm) = (&p.reading.deck, &p.assembled);
-        let mass = mass(deck, &p.mass, model);
+        let mass = mass(deck, &p.mass, model)?;
         let modal = crate::validate::modes(deck, asm, model, fitted, fem_modes, o.match_mac)?;
         let missed = o.require.as_ref().map_or(Vec::new(), |r| {
             let tips: Vec<(&str, &[TipComparison])> = per_member

@@ -136,7 +136,11 @@ pub struct MassComparison {
     pub deck_cg: [f64; 3],
 }
 
-pub fn mass(deck: &Deck, lumped: &LumpedMass, model: &BeamModel) -> MassComparison {
+pub fn mass(
+    deck: &Deck,
+    lumped: &LumpedMass,
+    model: &BeamModel,
+) -> Result<MassComparison, FemError> {
     let gp = grid_point_weight(deck, lumped);
     // Every node's position by its id (the beam solver refuses an inertia at a node of no
     // member's), and every mass as a point mass there: lumped and element inertia alike.
@@ -150,18 +154,18 @@ pub fn mass(deck: &Deck, lumped: &LumpedMass, model: &BeamModel) -> MassComparis
     };
     let mut m = 0.0;
     let mut first = Vector3::zeros();
-    for pm in point_masses(model, &index, None).unwrap_or_default() {
+    for pm in point_masses(model, &index, None).map_err(FemError::Model)? {
         let cg = Vector3::from(nodes[pm.node].position) + pm.offset;
         m += pm.mass;
         first += cg * pm.mass;
     }
     let cg = if m > 0.0 { first / m } else { Vector3::zeros() };
-    MassComparison {
+    Ok(MassComparison {
         beam_mass: m,
         deck_mass: gp.total(),
         beam_cg: cg.into(),
         deck_cg: gp.cg,
-    }
+    })
 }
 
 /// One built-up mode and the beam mode assigned to it (Table 2.3).
