@@ -191,6 +191,15 @@ fn recipe_numbers_and_sizes_are_checked_before_any_work() {
     refused(
         &[
             "reduce",
+            &case("spread", "nodes = [11]\nmass = \"spread\"", ""),
+            "--out",
+            o,
+        ],
+        "unknown variant `spread`, expected `lumped` or `distributed`",
+    );
+    refused(
+        &[
+            "reduce",
             &case("zero", "nodes = [11]\ntip_force = 0.0", ""),
             "--out",
             o,

@@ -1,5 +1,6 @@
 //! Fuzzing the reduction recipe (issue 17: a property test per input kind): box_beam's
-//! recipe with a selection, a frame, a cut, a tip load and explicit stations, one number replaced
+//! recipe with a selection, a frame, a cut, a tip load, explicit stations and distributed
+//! inertia, one number replaced
 //! (huge, zero, negative, tiny, not a number) or one line dropped, reduced by the binary.
 //! Each run must exit 0 or 1, never panic or abort; an exit 0 must have written beam models
 //! whose every number is finite; no temporary file may be left behind.
@@ -30,6 +31,7 @@ up = [0.0, 0.0, 1.0]
 cut = [0.1, 0.0, 1.0e-3]
 tip_force = 10.0
 tip_moment = 5000.0
+mass = "distributed"
 "#;
 
 /// Reduces `recipe` beside a copy of the box beam: the exit code, what was said and the
