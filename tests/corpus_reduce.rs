@@ -27,15 +27,14 @@ fn recipe(dir: &Path, text: &str) -> String {
     p.to_str().unwrap().to_string()
 }
 
-/// wingbox_stitched (lbf, in): the skins hang on CBUSH springs and the root RBE2 holds only
-/// the spar webs, so the root section moves under the tip loads. The beam is held by the
-/// root spring measured from the tip cases, and the warning says the spring is uncertain (the
-/// root section's grids do not move as one body). This deck's sections are not a beam's: its
-/// shear, read with the twist held (as the shear centre's offsets ask), comes out negative on
-/// 15 of 16 elements along e3, and the reduction says the member is shear-rigid along it
-/// rather than fill from the one that read. Tip errors, measured: in-plane -16% (-0.57% before
-/// the shear centre was carried, -74% with the root clamped), vertical +55% (+22%), torsion
-/// +40%; issue 16 stays open on them. Held here to the root spring and the warnings.
+/// wingbox_stitched (lbf, in): an outer aerodynamic skin (property 2) hangs on 192 CBUSH
+/// springs off a box of skins and spar webs with no ribs, and the root RBE2 holds only the
+/// spar webs, so the root section moves under the tip loads. The nodes read the box and not
+/// the skin on its springs, and say so; the beam is held by the root spring measured from the
+/// tip cases, and the warning says the spring is uncertain (the root section's grids do not
+/// move as one body). Against the built-up model as fem2beam solves it, 17 nodes and the 4x4
+/// section, measured: vertical -1.81%, in-plane -10.26%, torsion +0.04% (read over every grid,
+/// the skin with the box: +55%, -16%, +40%). The whole section meets issue 16's 3% (below).
 #[test]
 fn wingbox_stitched_is_held_by_its_measured_root_spring() {
     let Some(corpus) = common::corpus("wingbox_stitched_is_held_by_its_measured_root_spring")
@@ -50,6 +49,10 @@ fn wingbox_stitched_is_held_by_its_measured_root_spring() {
     let (code, stdout) = fem2beam(&["run", &r, "--out", out.to_str().unwrap()]);
     assert_eq!(code, Some(0), "{stdout}");
     assert!(
+        stdout.contains("member wing: 1683 grids of 1632 elements (property 2) hang on springs (192 CBUSH) off the structure the root holds"),
+        "{stdout}"
+    );
+    assert!(
         stdout.contains("member wing: the built-up root is not rigid")
             && stdout.contains("so the spring is uncertain"),
         "{stdout}"
@@ -60,19 +63,22 @@ fn wingbox_stitched_is_held_by_its_measured_root_spring() {
         "{}",
         model["constraints"]
     );
-    assert!(
-        stdout.contains("elements measure a positive shear strain along e3, too few to fill the others from; the member is shear-rigid"),
-        "{stdout}"
-    );
     let v = common::read_json(out.join("validation.json"));
-    let tip = &v["validations"][0]["members"][0]["tip"];
-    assert_eq!(tip[1]["case"], "in-plane force");
-    let e = tip[1]["error"].as_f64().unwrap();
-    assert!(e.abs() < 0.2, "{e}");
+    let tip = v["validations"][0]["members"][0]["tip"].as_array().unwrap();
+    let bounds = [
+        ("vertical force", 0.03),
+        ("in-plane force", 0.12),
+        ("torsion moment", 0.03),
+    ];
+    for (t, (case, bound)) in tip.iter().zip(bounds) {
+        assert_eq!(t["case"], case);
+        assert!(t["error"].as_f64().unwrap().abs() < bound, "{t}");
+    }
     // Issue 24: the modes are paired one to one, and a pair below MAC 0.8 is reported as no
-    // match, without a frequency error. Measured: built-up mode 3 (14.96 Hz) is nearest beam
-    // mode 1 (MAC 0.80), which mode 1 holds at 0.95; its own assignment, beam mode 5, has
-    // MAC 0.65: no match, and the summary counts it.
+    // match, without a frequency error. Measured: built-up modes 1 and 3 have no beam mode
+    // above MAC 0.19; 2 and 4 pair with beam modes 1 and 2 (MAC 0.98) at +16.6% and +54.8%.
+    // The built-up modes are mostly twist of a box without ribs whose sections distort under
+    // the loads its skin brings in along the span; the tip loads do not see that (issue 16).
     let modes = v["validations"][0]["modes"].as_array().unwrap();
     let mut used: Vec<u64> = modes
         .iter()
@@ -111,14 +117,16 @@ fn stitched_recipe(deck: &Path, extra: &str) -> String {
     )
 }
 
-/// wingbox_stitched asked for whole 6x6 sections: the six tip cases' readings, over sections
-/// whose skins slide on their springs, are not an elastic beam's on 12 of 16 elements (the
-/// whole compliance is indefinite), so the reduction names them and keeps the 4x4 for the
-/// member rather than write a section that is not one.
+/// wingbox_stitched with whole 6x6 sections on its root spring: issue 16's tip errors within
+/// 3% (measured +0.08, +0.23, +0.04%), every element's section positive definite. The same
+/// asked to read the outer skin with the box (`pids = [2, 3, 4]`): the six tip cases'
+/// readings, over sections whose skin slides on its springs, are not an elastic beam's on 12
+/// of 16 elements (the whole compliance is indefinite), so the reduction names them and keeps
+/// the 4x4 for the member rather than write a section that is not one.
 #[test]
-fn whole_sections_that_are_not_elastic_are_named_and_not_written() {
+fn wingbox_stitched_whole_sections_meet_the_tips_and_refuse_the_skin() {
     let Some(corpus) =
-        common::corpus("whole_sections_that_are_not_elastic_are_named_and_not_written")
+        common::corpus("wingbox_stitched_whole_sections_meet_the_tips_and_refuse_the_skin")
     else {
         return;
     };
@@ -127,6 +135,26 @@ fn whole_sections_that_are_not_elastic_are_named_and_not_written() {
     let deck = corpus.join("wingbox_stitched/wingbox_stitched_together-000.bdf");
     let r = recipe(dir.path(), &stitched_recipe(&deck, "section = \"6x6\"\n"));
     let out = dir.path().join("out");
+    let (code, stdout) = fem2beam(&[
+        "validate",
+        &r,
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+        dir.path().join("v.json").to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{stdout}");
+    assert!(!stdout.contains("not positive definite"), "{stdout}");
+    let v = common::read_json(dir.path().join("v.json"));
+    for t in v["validations"][0]["members"][0]["tip"].as_array().unwrap() {
+        assert!(t["error"].as_f64().unwrap().abs() < 0.03, "{t}");
+    }
+
+    let r = recipe(
+        dir.path(),
+        &stitched_recipe(&deck, "section = \"6x6\"\npids = [2, 3, 4]\n"),
+    );
+    let out = dir.path().join("skin");
     let (code, stdout) = fem2beam(&["reduce", &r, "--out", out.to_str().unwrap()]);
     assert_eq!(code, Some(0), "{stdout}");
     assert!(
@@ -134,6 +162,7 @@ fn whole_sections_that_are_not_elastic_are_named_and_not_written() {
             && stdout.contains("the member is reduced with the 4x4 section instead"),
         "{stdout}"
     );
+    assert!(!stdout.contains("hang on springs"), "{stdout}");
     let model = common::read_json(out.join("beam_17.json"));
     let elements = model["members"][0]["elements"].as_array().unwrap();
     assert!(elements.iter().all(|e| e.get("stiffness_6x6").is_none()));
@@ -457,14 +486,19 @@ fn bwb_ribs_include_the_corpus_readme_stations() {
 /// ribs and its root streamwise (planes y = const), a tip fin on the deck's RBE3 1 and
 /// springs. Read as a new user first would, straight from the root box's middle to RBE3 1
 /// with 11 nodes, cut normal to the axis: the reduction warns that the ribs lean 18.9
-/// degrees from its planes and names the cut (the torsion mode was +10.2% so). Cut along the
-/// ribs, a node at each (read at its plane) and whole sections: every element's section is
-/// positive definite (read over slices, five of eight were not), the tips are the built-up
-/// model's (by construction), and the first four modes pair one to one, measured +0.18,
-/// +3.96, +2.05, +5.35% with MAC 0.96 or more. The beam carries the fin as the tip's lumped
-/// inertia while the built-up fin bends on its springs: made rigid (`as = "rigid"`), the
-/// same recipe gives +0.17, +3.28, +0.87, +1.50%. The first torsion mode's +3.3% to +4.0%
-/// stays open (issue 16).
+/// degrees from its planes and names the cut (the torsion mode is +11.6% so, the fin on its
+/// springs not read). Cut along the ribs, a node at each (read at its plane) and whole sections: every element's section is
+/// positive definite (read over slices, five of eight were not), and the first four modes
+/// pair one to one, measured +0.20, +4.39, +2.13, +5.38% with MAC 0.988 or more. The fin
+/// hangs on six CELAS1 springs (RBE3 3 to RBE3 1), so the nodes do not read it and the
+/// reduction names it (read with the wing, its grids at the tip rib took the last element's
+/// in-plane EI from 1.39e3 to 7.9e2 against 1.86e3 inboard, and the MACs were 0.96 to 0.999).
+/// The whole sections give the tip rib's plane reading back exactly; the built-up tip is read
+/// through RBE3 1's five grids, whose twist under the tip torque is 0.63% more than the
+/// plane's (the tip rib warps): the tips within 1%, measured -0.005, -0.019, -0.63%. The beam
+/// carries the fin as the tip's lumped inertia while the built-up fin bends on its springs:
+/// made rigid (`as = "rigid"`), +0.20, +3.71, +0.96, +1.53% with MAC 0.997 or more. The first
+/// torsion mode's +3.7% to +4.4% stays open (issue 16).
 #[test]
 fn wing_b1_cut_along_its_streamwise_ribs() {
     let Some(corpus) = common::corpus("wing_b1_cut_along_its_streamwise_ribs") else {
@@ -494,10 +528,10 @@ fn wing_b1_cut_along_its_streamwise_ribs() {
         "{stdout}"
     );
     for (fin, bounds) in [
-        ("", [0.005, 0.045, 0.025, 0.06]),
+        ("", [0.005, 0.05, 0.025, 0.06]),
         (
             "[[element_set]]\nname = \"fin\"\npids = [17, 18, 19, 20, 22]\nas = \"rigid\"\n",
-            [0.005, 0.035, 0.01, 0.02],
+            [0.005, 0.04, 0.015, 0.02],
         ),
     ] {
         let along = recipe(
@@ -513,14 +547,18 @@ fn wing_b1_cut_along_its_streamwise_ribs() {
         );
         assert!(!stdout.contains("not positive definite"), "{stdout}");
         assert!(!stdout.contains("ribs lean"), "{stdout}");
+        assert!(
+            stdout.contains("516 grids of 628 elements (property 17, 18, 19, 20, 22) hang on springs (6 CELAS1)"),
+            "{stdout}"
+        );
         let val = common::read_json(out.join("validation.json"));
         let v = &val["validations"][0];
         for t in v["members"][0]["tip"].as_array().unwrap() {
-            assert!(t["error"].as_f64().unwrap().abs() < 1e-3, "{t}");
+            assert!(t["error"].as_f64().unwrap().abs() < 0.01, "{t}");
         }
         for (p, bound) in v["modes"].as_array().unwrap().iter().zip(bounds) {
             let (e, mac) = (p["error"].as_f64().unwrap(), p["mac"].as_f64().unwrap());
-            assert!(e.abs() < bound && mac > 0.95, "{fin}: {p}");
+            assert!(e.abs() < bound && mac > 0.98, "{fin}: {p}");
             assert_eq!(p["mode"], p["beam_mode"], "paired one to one");
         }
         std::fs::remove_dir_all(&out).unwrap();

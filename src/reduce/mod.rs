@@ -4,7 +4,9 @@
 //! inertia of each slice.
 
 pub mod axis;
+pub mod bodies;
 pub mod deck_axis;
+pub mod elements;
 pub mod hold;
 pub mod inertia;
 pub mod interpolation;

@@ -316,6 +316,9 @@ pub fn reduce_member(
         }
     }
     if interpolation != Interpolation::Rbe3 {
+        if let Some(note) = super::selection::hung_note(deck, m, owned) {
+            warnings.push(format!("member {}: {note}", m.name));
+        }
         if let Some((lean, n)) = rib_lean(deck, &axis, owned) {
             warnings.push(format!(
                 "member {}: {}",

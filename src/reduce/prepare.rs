@@ -8,11 +8,11 @@ use std::path::Path;
 use nalgebra::Vector3;
 
 use super::deck_axis::from_rbe3;
+use super::elements::for_each_element;
 use super::hold::{deck_supports, hold_roots, RootHold};
 use super::ownership::owned_grids;
 use super::recipe::{MemberRecipe, Nodes, Recipe};
 use super::ribs::rib_stations;
-use super::selection::for_each_element;
 use super::treatment::{apply as apply_treatments, Treated};
 use super::{Layout, ReferenceAxis};
 use crate::bdf::reader::read_deck_with;

@@ -5,7 +5,7 @@
 //! axis (|n . e1| >= 0.9, the test that also keeps ribs from carrying tip load), three or
 //! more of them at one station within a tenth of the member's element width.
 
-use super::selection::for_each_element;
+use super::elements::for_each_element;
 use super::tip::local_width;
 use nalgebra::Vector3;
 

@@ -3,61 +3,11 @@
 //! about the axis (the main box alone, say: the choice moves in-plane stiffness by over 10%
 //! on real wings). Masses are never selected away: every mass belongs to its slice.
 
+use super::bodies::{describe_hung, Bodies};
+use super::elements::for_each_element;
 use super::recipe::MemberRecipe;
 use super::ReferenceAxis;
 use crate::bdf::Deck;
-
-/// Calls `f(eid, pid, grids)` for every element that carries structure: shells, shear
-/// panels, bars, beams, rods and bushes (a CBAR or CBEAM without PID takes its EID, as
-/// NASTRAN does; a CONROD has no property and reports 0; a grounded CBUSH reports its one
-/// grid).
-pub fn for_each_element(deck: &Deck, mut f: impl FnMut(u32, u32, &[u32])) {
-    for e in &deck.cquad4.items {
-        f(e.eid, e.pid, &e.nodes);
-    }
-    for e in &deck.ctria3.items {
-        f(e.eid, e.pid, &e.nodes);
-    }
-    for e in &deck.cshear.items {
-        f(e.eid, e.pid, &e.nodes);
-    }
-    for e in &deck.cbar.items {
-        f(e.eid, e.pid.unwrap_or(e.eid), &[e.ga, e.gb]);
-    }
-    for e in &deck.cbeam.items {
-        f(e.eid, e.pid.unwrap_or(e.eid), &[e.ga, e.gb]);
-    }
-    for e in &deck.crod.items {
-        f(e.eid, e.pid, &e.nodes);
-    }
-    for e in &deck.conrod.items {
-        f(e.eid, 0, &e.nodes);
-    }
-    for e in &deck.cbush.items {
-        match e.gb {
-            Some(gb) => f(e.eid, e.pid, &[e.ga, gb]),
-            None => f(e.eid, e.pid, &[e.ga]),
-        }
-    }
-}
-
-/// Every element's edges as pairs of grid indices, each once (a shell's sides, a line
-/// element's one edge), for pictures of the structure.
-pub fn element_edges(deck: &Deck) -> Vec<(usize, usize)> {
-    let mut edges = std::collections::BTreeSet::new();
-    for_each_element(deck, |_, _, nodes| {
-        let g: Vec<usize> = nodes.iter().filter_map(|&n| deck.grid_index(n)).collect();
-        let n = g.len();
-        let sides = if n > 2 { n } else { n.saturating_sub(1) };
-        for k in 0..sides {
-            let (a, b) = (g[k], g[(k + 1) % n]);
-            if a != b {
-                edges.insert((a.min(b), a.max(b)));
-            }
-        }
-    });
-    edges.into_iter().collect()
-}
 
 /// The grids that only springs (CBUSH, CELAS) touch: ground points, and masses hung on
 /// springs. They do not move with the section they stand in (a ground point beside a root
@@ -92,8 +42,9 @@ fn spring_only(deck: &Deck) -> Vec<bool> {
 }
 
 /// The grids that feed a member's interpolation: those it owns, narrowed to the grids of its
-/// selected properties and elements (their union, when either is given), and to its
-/// chordwise band (offset along the member's e2 from the axis, deck length units).
+/// selected properties and elements (their union, when either is given; else without the
+/// bodies that hang on springs, see [`hung_on_springs`]), and to its chordwise band (offset
+/// along the member's e2 from the axis, deck length units).
 pub fn interpolated_grids(
     deck: &Deck,
     m: &MemberRecipe,
@@ -103,6 +54,11 @@ pub fn interpolated_grids(
     let mut keep = owned.to_vec();
     for (k, s) in keep.iter_mut().zip(spring_only(deck)) {
         *k &= !s;
+    }
+    if let Some(hung) = hung_on_springs(deck, m, &keep) {
+        for (k, h) in keep.iter_mut().zip(hung) {
+            *k &= !h;
+        }
     }
     if m.pids.is_some() || m.eids.is_some() {
         let mut chosen = vec![false; deck.grids.len()];
@@ -129,4 +85,28 @@ pub fn interpolated_grids(
         }
     }
     keep
+}
+
+/// Of a member's `candidates`, the grids of bodies that hang on more springs than the
+/// structure its root holds (see [`super::bodies`]); none where the recipe chose the structure
+/// by `pids` or `eids`, or nothing hangs.
+fn hung_on_springs(deck: &Deck, m: &MemberRecipe, candidates: &[bool]) -> Option<Vec<bool>> {
+    if m.pids.is_some()
+        || m.eids.is_some()
+        || (deck.cbush.is_empty() && deck.celas1.is_empty() && deck.celas2.is_empty())
+    {
+        return None;
+    }
+    Bodies::of(deck).hung_on_springs(candidates)
+}
+
+/// What the member's reading leaves out because it hangs on springs, as a sentence for the
+/// reduction's warnings; none when nothing is left out.
+pub fn hung_note(deck: &Deck, m: &MemberRecipe, owned: &[bool]) -> Option<String> {
+    let mut candidates = owned.to_vec();
+    for (k, s) in candidates.iter_mut().zip(spring_only(deck)) {
+        *k &= !s;
+    }
+    let hung = hung_on_springs(deck, m, &candidates)?;
+    Some(describe_hung(deck, &hung, &Bodies::of(deck)))
 }

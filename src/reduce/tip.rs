@@ -24,9 +24,9 @@ use std::collections::BTreeMap;
 use nalgebra::{Vector3, Vector6};
 use serde::Serialize;
 
+use super::elements::for_each_element;
 use super::interpolation::{RigidFit, ILL_CONDITIONED};
 use super::recipe::TipChoice;
-use super::selection::for_each_element;
 use super::ReferenceAxis;
 use crate::bdf::Deck;
 use crate::fem::solve::Assembled;

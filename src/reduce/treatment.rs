@@ -10,8 +10,8 @@ use std::collections::HashSet;
 
 use nalgebra::Vector3;
 
+use super::elements::for_each_element;
 use super::recipe::{ElementSet, Treatment};
-use super::selection::for_each_element;
 use crate::bdf::cards::fields::Components;
 use crate::bdf::cards::load::Pload4Target;
 use crate::bdf::cards::rigid::Rbe2;

@@ -186,7 +186,7 @@ pub fn write_setup(
         });
     }
     let (p, x) = (&job.prep, &job.prep.reading.deck.frames.grid_basic);
-    let edges: Vec<_> = crate::reduce::selection::element_edges(&p.reading.deck)
+    let edges: Vec<_> = crate::reduce::elements::element_edges(&p.reading.deck)
         .into_iter()
         .map(|(i, j)| (x[i], x[j]))
         .collect();
