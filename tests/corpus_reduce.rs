@@ -79,7 +79,19 @@ fn wingbox_stitched_is_held_by_its_measured_root_spring() {
     // above MAC 0.19; 2 and 4 pair with beam modes 1 and 2 (MAC 0.98) at +16.6% and +54.8%.
     // The built-up modes are mostly twist of a box without ribs whose sections distort under
     // the loads its skin brings in along the span; the tip loads do not see that (issue 16).
+    // The validation says so: 30%, 32%, 51% and 31% of the first four modes' motion on the
+    // grids the nodes read is not their sections' rigid motion (the samples' beam modes:
+    // under 1%, tests/validate.rs).
     let modes = v["validations"][0]["modes"].as_array().unwrap();
+    for p in &modes[..4] {
+        let d = p["section_distortion"].as_f64().unwrap();
+        assert!(d > 0.25 && d < 0.6, "{p}");
+    }
+    assert!(
+        stdout.contains("node set 17: built-up mode(s) 1 (9.5")
+            && stdout.contains("no beam carries that"),
+        "{stdout}"
+    );
     let mut used: Vec<u64> = modes
         .iter()
         .map(|p| p["beam_mode"].as_u64().unwrap())

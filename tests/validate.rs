@@ -153,6 +153,12 @@ fn box_beam_modes_pair_with_the_built_up_modes() {
         assert!(p.mac > 0.99 && p.matched, "{p:?}");
         assert!(p.error.unwrap().abs() < 0.02, "{p:?}");
     }
+    // Their sections move as rigid bodies: under 1% of each mode's motion on the grids the
+    // nodes read is left by their rigid fits (docs/method.md, "Modes the sections do not
+    // carry"; wingbox_stitched's, a box without ribs, leave 30% to 51%).
+    for p in pairs {
+        assert!(p.section_distortion < 0.01, "{p:?}");
+    }
     // Every beam mode among the first four is matched, and the cross-MAC matrix is the
     // pairs' own.
     assert!(modal.unpaired_beam_modes.is_empty(), "{modal:?}");

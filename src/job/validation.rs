@@ -124,6 +124,9 @@ impl Job {
         let (deck, asm) = (&p.reading.deck, &p.assembled);
         let mass = mass(deck, &p.mass, model)?;
         let modal = crate::validate::modes(deck, asm, model, fitted, fem_modes, o.match_mac)?;
+        if let Some(w) = crate::validate::distorted_modes(&modal.modes) {
+            warnings.push(format!("node set {}: {w}", s.set));
+        }
         let missed = o.require.as_ref().map_or(Vec::new(), |r| {
             let tips: Vec<(&str, &[TipComparison])> = per_member
                 .iter()

@@ -127,6 +127,26 @@ impl RigidFit {
         self.a_inv * b
     }
 
+    /// How far the grids' translations `u` are from the rigid motion they fit: (sum w_i
+    /// |u_i - (u_r + theta_r x (x_i - x_r))|^2, sum w_i |u_i|^2). The fit is a weighted least
+    /// squares, so the rigid part and the rest are orthogonal and their squares add up to
+    /// the whole (docs/method.md, "Modes the sections do not carry").
+    pub fn residual(&self, u: &[Vector3<f64>]) -> (f64, f64) {
+        let m = self.motion(u);
+        let (ur, th) = (m.fixed_rows::<3>(0), m.fixed_rows::<3>(3));
+        self.x
+            .iter()
+            .zip(u)
+            .zip(&self.w)
+            .fold((0.0, 0.0), |(r, t), ((xi, ui), wi)| {
+                let rigid = ur + th.cross(&(xi - self.xr));
+                (
+                    r + wi * (ui - rigid).norm_squared(),
+                    t + wi * ui.norm_squared(),
+                )
+            })
+    }
+
     /// The forces on the grids that carry the load (F, M) at the node: f_i = w_i S_i A^-1 P,
     /// so that the work sum f_i . u_i equals P . (u_r, theta_r).
     pub fn spread(&self, load: &Vector6<f64>) -> Vec<Vector3<f64>> {
@@ -232,6 +252,26 @@ impl NodeFit {
         }
     }
 
+    /// How far the grids' translations are from their sections' rigid motions (see
+    /// [`RigidFit::residual`]); between two sections, the two added.
+    pub fn residual(&self, u: &[Vector3<f64>]) -> (f64, f64) {
+        match self {
+            NodeFit::One(f) => f.residual(u),
+            NodeFit::Between {
+                split,
+                below,
+                above,
+                ..
+            } => {
+                let (a, b) = (
+                    below.0.residual(&u[..*split]),
+                    above.0.residual(&u[*split..]),
+                );
+                (a.0 + b.0, a.1 + b.1)
+            }
+        }
+    }
+
     /// The size of the section it reads (see [`RigidFit::radius`]); between two sections, the
     /// larger.
     pub fn radius(&self) -> f64 {
@@ -306,5 +346,31 @@ mod tests {
         let strip = rect(100.0, 1.0, 1.0);
         assert!((strip / 7501.0 - 1.0).abs() < 1e-3, "{strip}");
         assert!(rect(200.0, 1.0, 1.0) > 1e4);
+    }
+
+    #[test]
+    fn a_squashed_section_is_told_from_its_rigid_motion() {
+        // Four corners (0, +-1, +-0.5) translated by u = (0.1, 0.2, 0.3) and squashed by
+        // 0.1 (0, y, -z), a field orthogonal to every rigid motion of these grids (its sums
+        // of y, z and y z vanish). By hand: the rigid part 4 |u|^2 = 0.56, the squash
+        // 0.01 * 4 * (1 + 0.25) = 0.05, so the fit reads u and leaves 0.05 of 0.61.
+        let x: Vec<Vector3<f64>> = [(-1.0, -0.5), (1.0, -0.5), (1.0, 0.5), (-1.0, 0.5)]
+            .iter()
+            .map(|&(y, z)| Vector3::new(0.0, y, z))
+            .collect();
+        let fit = RigidFit::new(Vector3::zeros(), x.clone()).unwrap();
+        let ur = Vector3::new(0.1, 0.2, 0.3);
+        let u: Vec<Vector3<f64>> = x
+            .iter()
+            .map(|xi| ur + Vector3::new(0.0, xi.y, -xi.z) * 0.1)
+            .collect();
+        assert!((fit.motion(&u).fixed_rows::<3>(0) - ur).norm() < 1e-12);
+        let (off, all) = fit.residual(&u);
+        assert!(
+            (off - 0.05).abs() < 1e-12 && (all - 0.61).abs() < 1e-12,
+            "{off} {all}"
+        );
+        let rigid: Vec<Vector3<f64>> = x.iter().map(|_| ur).collect();
+        assert!(fit.residual(&rigid).0 < 1e-24);
     }
 }

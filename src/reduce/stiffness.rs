@@ -91,16 +91,32 @@ pub fn fitted_motion(
     fit_grids
         .iter()
         .zip(fits)
-        .map(|(gs, fit)| {
-            let u: Vec<Vector3<f64>> = gs
-                .iter()
-                .map(|&(g, _)| {
-                    a.frames.axes(g) * Vector3::new(u_g[6 * g], u_g[6 * g + 1], u_g[6 * g + 2])
-                })
-                .collect();
-            fit.motion(&u)
-        })
+        .map(|(gs, fit)| fit.motion(&translations(a, gs, u_g)))
         .collect()
+}
+
+/// The translations in basic of a node's grids in `u_g` (six CD components per grid).
+fn translations(a: &Assembled, gs: &NodeGrid, u_g: &[f64]) -> Vec<Vector3<f64>> {
+    gs.iter()
+        .map(|&(g, _)| a.frames.axes(g) * Vector3::new(u_g[6 * g], u_g[6 * g + 1], u_g[6 * g + 2]))
+        .collect()
+}
+
+/// How much of the grids' motion in `u_g` their sections' rigid motions do not carry, over
+/// every node's grids (see [`NodeFit::residual`]): (what they do not carry, the whole), as
+/// sums of squares, so that members add up. Their ratio is 0 when each section moves as a
+/// rigid body, near 1 when the grids move on their own.
+pub fn distortion(
+    a: &Assembled,
+    fit_grids: &[NodeGrid],
+    fits: &[NodeFit],
+    u_g: &[f64],
+) -> (f64, f64) {
+    fit_grids
+        .iter()
+        .zip(fits)
+        .map(|(gs, fit)| fit.residual(&translations(a, gs, u_g)))
+        .fold((0.0, 0.0), |(r, t), (dr, dt)| (r + dr, t + dt))
 }
 
 /// The tip cases of a member solved on the built-up model: what every node count's

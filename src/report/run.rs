@@ -72,9 +72,14 @@ pub fn summary(sets: &[SetValidation]) -> String {
             (m.beam_mass - m.deck_mass) / m.deck_mass,
             cg,
             freq.map_or("-".into(), |p| format!(
-                "{:+.2}% (mode {})",
+                "{:+.2}% (mode {}{})",
                 100.0 * p.error.unwrap_or(0.0),
-                p.mode
+                p.mode,
+                if p.section_distortion > crate::validate::DISTORTED {
+                    format!(", its sections distort {:.0}%", 100.0 * p.section_distortion)
+                } else {
+                    String::new()
+                }
             )),
             unmatched,
             s.modal.modes.len(),

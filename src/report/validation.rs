@@ -114,7 +114,7 @@ fn tables(sets: &[SetValidation]) -> String {
 fn modes_table(sets: &[SetValidation]) -> String {
     let mut md = String::new();
     let threshold = sets.first().map_or(0.8, |s| s.modal.match_mac);
-    let _ = writeln!(md, "\n## Modes (Table 2.3)\n\nEach built-up mode is paired with a different beam mode, the pairing of greatest total MAC over the nodes' six components; a pair of MAC below {threshold} is not the same mode and has no frequency error.\n\n| set | built-up mode | Hz | beam mode | Hz | error | MAC |\n|---|---|---|---|---|---|---|");
+    let _ = writeln!(md, "\n## Modes (Table 2.3)\n\nEach built-up mode is paired with a different beam mode, the pairing of greatest total MAC over the nodes' six components; a pair of MAC below {threshold} is not the same mode and has no frequency error. A built-up mode's section distortion is the share of its motion, on the grids the nodes read, that their sections' rigid motions do not carry: what no beam can carry.\n\n| set | built-up mode | Hz | beam mode | Hz | error | MAC | section distortion |\n|---|---|---|---|---|---|---|---|");
     for s in sets {
         for p in &s.modal.modes {
             let beam = p.beam_mode.map_or("-".into(), |j| j.to_string());
@@ -132,9 +132,18 @@ fn modes_table(sets: &[SetValidation]) -> String {
             };
             let _ = writeln!(
                 md,
-                "| {} | {} | {:.4} | {beam} | {hz} | {error} | {:.4} |",
-                s.set, p.mode, p.built_up_hz, p.mac
+                "| {} | {} | {:.4} | {beam} | {hz} | {error} | {:.4} | {:.1}% |",
+                s.set,
+                p.mode,
+                p.built_up_hz,
+                p.mac,
+                100.0 * p.section_distortion
             );
+        }
+    }
+    for s in sets {
+        if let Some(w) = crate::validate::distorted_modes(&s.modal.modes) {
+            let _ = writeln!(md, "\nSet {}: {w}.", s.set);
         }
     }
     for s in sets

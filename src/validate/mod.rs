@@ -191,6 +191,39 @@ pub struct ModePair {
     /// beam's sign matched to the built-up's (empty without a beam mode).
     pub built_up_shape: Vec<Vec<[f64; 6]>>,
     pub beam_shape: Vec<Vec<[f64; 6]>>,
+    /// The share of the built-up mode's motion, on the grids the nodes read, that their
+    /// sections' rigid motions do not carry (sums of squares over every member): what no
+    /// beam can carry. Above [`DISTORTED`], the mode is not a beam's.
+    pub section_distortion: f64,
+}
+
+/// The section distortion (see [`ModePair::section_distortion`]) above which a built-up mode
+/// is not a beam's: its sections change shape as it moves. The samples' and the corpus'
+/// beam modes read under 0.03; box_beam's sixth mode 0.63 to 0.98 (a section mode),
+/// wingbox_stitched's first four 0.30 to 0.51 (a box without ribs).
+pub const DISTORTED: f64 = 0.1;
+
+/// The built-up modes whose sections distort (see [`DISTORTED`]), said as a sentence; none
+/// when every mode moves its sections as rigid bodies.
+pub fn distorted_modes(pairs: &[ModePair]) -> Option<String> {
+    let listed: Vec<String> = pairs
+        .iter()
+        .filter(|p| p.section_distortion > DISTORTED)
+        .map(|p| {
+            format!(
+                "{} ({:.4} Hz, {:.0}%)",
+                p.mode,
+                p.built_up_hz,
+                100.0 * p.section_distortion
+            )
+        })
+        .collect();
+    (!listed.is_empty()).then(|| {
+        format!(
+            "built-up mode(s) {}: that share of their motion on the grids the nodes read is not their sections' rigid motion, so their sections change shape as they move (a box without ribs, a skin on springs, a panel or a local mode); no beam carries that, and the beam's frequency against them measures the model's limit rather than the reduction",
+            listed.join(", ")
+        )
+    })
 }
 
 /// A beam mode near a built-up one.
@@ -309,6 +342,7 @@ pub fn pair_modes(
                     .collect(),
                 built_up_shape: Vec::new(),
                 beam_shape: Vec::new(),
+                section_distortion: 0.0,
             }
         })
         .collect();
@@ -390,7 +424,18 @@ pub fn modes(
     let built_hz: Vec<f64> = fem.modes.iter().map(|m| m.frequency_hz).collect();
     let beam_hz: Vec<f64> = beam.iter().map(|b| b.frequency_hz).collect();
     let (mut pairs, unpaired_beam_modes) = pair_modes(&cross, &built_hz, &beam_hz, match_mac);
+    // [member][mode]: (what the sections' rigid motions miss, the whole).
+    let distortion: Vec<Vec<(f64, f64)>> = model
+        .members
+        .iter()
+        .zip(readings)
+        .map(|(m, r)| span::distortion_at_nodes(deck, a, m, r, &vectors))
+        .collect::<Result<_, _>>()?;
     for (i, p) in pairs.iter_mut().enumerate() {
+        let (off, all) = distortion
+            .iter()
+            .fold((0.0, 0.0), |(o, t), m| (o + m[i].0, t + m[i].1));
+        p.section_distortion = if all > 0.0 { off / all } else { 0.0 };
         let fem_i: Vec<Vec<[f64; 6]>> = built.iter().map(|m| m[i].clone()).collect();
         p.built_up_shape = local_shapes(model, &fem_i, 1.0);
         if let Some(j) = p.beam_mode.map(|j| j - 1) {

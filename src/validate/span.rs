@@ -9,8 +9,10 @@ use crate::bdf::Deck;
 use crate::beam::statics::solve as beam_solve;
 use crate::fem::solve::Assembled;
 use crate::fem::FemError;
+use crate::reduce::interpolation::NodeFit;
+use crate::reduce::node_grid::NodeGrids;
 use crate::reduce::reading::{node_grids, NodeReading};
-use crate::reduce::stiffness::{fitted_motion, node_fits};
+use crate::reduce::stiffness::{distortion, fitted_motion, node_fits};
 use crate::reduce::{Layout, ReferenceAxis};
 use fem2beam_converters::beam_model::{BeamModel, Member};
 
@@ -23,15 +25,7 @@ pub fn at_nodes(
     reading: &NodeReading,
     vectors: &[&[f64]],
 ) -> Result<Vec<Vec<[f64; 6]>>, FemError> {
-    let (Some(first), Some(last)) = (m.nodes.first(), m.nodes.last()) else {
-        return Err(FemError::Model("the member has no nodes".into()));
-    };
-    // The reduction's axis, nodes at the model's own stations (evenly spaced or not).
-    let stations = Layout::Stations(m.nodes.iter().map(|n| n.station).collect());
-    let axis = ReferenceAxis::new(first.position.into(), last.position.into(), &stations)
-        .map_err(FemError::Model)?;
-    let (slices, _) = node_grids(deck, &axis, reading).map_err(FemError::Model)?;
-    let (grids, fits) = node_fits(deck, &axis, &slices)?;
+    let (grids, fits) = member_fits(deck, m, reading)?;
     Ok(vectors
         .iter()
         .map(|phi| {
@@ -41,6 +35,39 @@ pub fn at_nodes(
                 .collect()
         })
         .collect())
+}
+
+/// Per vector, how much of its motion on the grids the member's nodes read their sections'
+/// rigid motions do not carry, and the whole (see [`crate::reduce::stiffness::distortion`]).
+pub fn distortion_at_nodes(
+    deck: &Deck,
+    a: &Assembled,
+    m: &Member,
+    reading: &NodeReading,
+    vectors: &[&[f64]],
+) -> Result<Vec<(f64, f64)>, FemError> {
+    let (grids, fits) = member_fits(deck, m, reading)?;
+    Ok(vectors
+        .iter()
+        .map(|phi| distortion(a, &grids, &fits, phi))
+        .collect())
+}
+
+/// The reduction's fits at the member's nodes: its axis, the nodes at the model's own
+/// stations (evenly spaced or not), each reading what `reading` gives it.
+fn member_fits(
+    deck: &Deck,
+    m: &Member,
+    reading: &NodeReading,
+) -> Result<(NodeGrids, Vec<NodeFit>), FemError> {
+    let (Some(first), Some(last)) = (m.nodes.first(), m.nodes.last()) else {
+        return Err(FemError::Model("the member has no nodes".into()));
+    };
+    let stations = Layout::Stations(m.nodes.iter().map(|n| n.station).collect());
+    let axis = ReferenceAxis::new(first.position.into(), last.position.into(), &stations)
+        .map_err(FemError::Model)?;
+    let (slices, _) = node_grids(deck, &axis, reading).map_err(FemError::Model)?;
+    node_fits(deck, &axis, &slices)
 }
 
 /// (u, theta) in basic to the local frame `frame` (rows e1, e2, e3).
