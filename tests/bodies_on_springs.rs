@@ -48,7 +48,11 @@ fn faired_deck(k_along: f64) -> String {
 }
 
 fn reduce(dir: &std::path::Path, extra: &str) -> (String, serde_json::Value) {
-    std::fs::write(dir.join("faired.bdf"), faired_deck(1.0)).unwrap();
+    reduce_deck(dir, &faired_deck(1.0), extra)
+}
+
+fn reduce_deck(dir: &std::path::Path, deck: &str, extra: &str) -> (String, serde_json::Value) {
+    std::fs::write(dir.join("faired.bdf"), deck).unwrap();
     std::fs::write(
         dir.join("fem2beam.toml"),
         format!(
@@ -123,4 +127,26 @@ fn a_fairing_the_recipe_chooses_is_read_without_the_warning() {
     let worst = worst_against_theory(&model);
     eprintln!("read with the fairing: worst departure from theory {worst}");
     assert!(worst > 0.5, "read with the fairing: {worst}");
+}
+
+#[test]
+fn a_fairing_on_a_free_box_is_left_out_too() {
+    // The same deck with nothing grounded (its SPCs removed), held by the recipe's clamp:
+    // the box, the largest body, is taken for the structure, the fairing still hangs, and
+    // the clamp holds the box's 45 root grids, not the fairing's 9 (clamped with the box,
+    // the fairing carried bending in its plane: 8.6% off theory).
+    let free: String = faired_deck(1.0)
+        .lines()
+        .filter(|l| !l.starts_with("SPC1,") && !l.starts_with("SPC ="))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let dir = tempfile::tempdir().unwrap();
+    let (stdout, model) = reduce_deck(dir.path(), &free, "root = \"clamp\"\n");
+    assert!(
+        stdout.contains("369 grids of 320 elements (property 9) hang on springs (369 CBUSH)")
+            && stdout.contains("root clamped (root = \"clamp\"): 45 grids of the root plane"),
+        "{stdout}"
+    );
+    let worst = worst_against_theory(&model);
+    assert!(worst < 0.02, "worst departure from theory {worst}");
 }

@@ -7,7 +7,7 @@
 
 use super::elements::for_each_element;
 use crate::bdf::Deck;
-use std::collections::{BTreeSet, VecDeque};
+use std::collections::{BTreeSet, HashMap, VecDeque};
 
 /// Grids in bodies, and how many springs part each body from the ground.
 pub struct Bodies {
@@ -20,6 +20,23 @@ pub struct Bodies {
     hops: Vec<Option<usize>>,
     /// The two-ended springs: their grids' indices and their card.
     springs: Vec<(usize, usize, &'static str)>,
+    /// Per body root: the bodies one spring away.
+    next: HashMap<usize, Vec<usize>>,
+}
+
+/// Breadth first over the springs from the bodies in `queue` (in order of their hops): each
+/// spring counts 1, and a body is scanned again whenever a shorter way reaches it.
+fn spread(hops: &mut [Option<usize>], queue: VecDeque<usize>, next: &HashMap<usize, Vec<usize>>) {
+    let mut queue = queue;
+    while let Some(b) = queue.pop_front() {
+        let h = hops[b].unwrap_or(0) + 1;
+        for &to in next.get(&b).map_or(&[][..], Vec::as_slice) {
+            if hops[to].is_none_or(|t| t > h) {
+                hops[to] = Some(h);
+                queue.push_back(to);
+            }
+        }
+    }
 }
 
 fn find(parent: &mut [usize], mut g: usize) -> usize {
@@ -140,38 +157,53 @@ impl Bodies {
         for &b in &grounded_by_spring {
             ground(b, 1, &mut hops);
         }
-        let mut next: std::collections::HashMap<usize, Vec<usize>> = Default::default();
+        let mut next: HashMap<usize, Vec<usize>> = HashMap::new();
         for &(x, y, _) in &springs {
             next.entry(body[x]).or_default().push(body[y]);
             next.entry(body[y]).or_default().push(body[x]);
         }
-        // Every spring counts 1; the queue starts in order of hops (0, then 1), so a body is
-        // settled when first reached by the scan below or improved later and scanned again.
         let mut order: Vec<usize> = queue.drain(..).collect();
         order.sort_by_key(|&b| hops[b]);
-        let mut queue: VecDeque<usize> = order.into();
-        while let Some(b) = queue.pop_front() {
-            let h = hops[b].unwrap_or(0) + 1;
-            for &to in next.get(&b).map_or(&[][..], Vec::as_slice) {
-                if hops[to].is_none_or(|t| t > h) {
-                    hops[to] = Some(h);
-                    queue.push_back(to);
-                }
-            }
-        }
+        spread(&mut hops, order.into(), &next);
         Bodies {
             body,
             structural,
             hops,
             springs,
+            next,
         }
     }
 
+    /// The springs between each body and the ground; where nothing among `candidates` is
+    /// grounded (a free model, held only by the recipe's clamp), between each body and the
+    /// candidates' largest body, which is then taken for the structure.
+    fn hops_for(&self, candidates: &[bool]) -> Vec<Option<usize>> {
+        let structural = |g: usize| candidates[g] && self.structural[g];
+        if (0..candidates.len()).any(|g| structural(g) && self.hops[self.body[g]].is_some()) {
+            return self.hops.clone();
+        }
+        let mut size: HashMap<usize, usize> = HashMap::new();
+        for g in (0..candidates.len()).filter(|&g| structural(g)) {
+            *size.entry(self.body[g]).or_default() += 1;
+        }
+        let mut hops = vec![None; self.hops.len()];
+        // The largest, the lowest body root among equals: the same answer every run.
+        if let Some((&largest, _)) = size
+            .iter()
+            .max_by_key(|&(&b, &n)| (n, std::cmp::Reverse(b)))
+        {
+            hops[largest] = Some(0);
+            spread(&mut hops, VecDeque::from([largest]), &self.next);
+        }
+        hops
+    }
+
     /// Of the structural grids in `candidates`, those whose body hangs on more springs than
-    /// the nearest-grounded body among them; none when every candidate body is as near the
-    /// ground, or none is grounded at all.
+    /// the nearest-grounded body among them (in a free model, than their largest body; see
+    /// [`Bodies::hops_for`]); none when every candidate body is as near.
     pub fn hung_on_springs(&self, candidates: &[bool]) -> Option<Vec<bool>> {
-        let hops_of = |g: usize| self.hops[self.body[g]];
+        let hops = self.hops_for(candidates);
+        let hops_of = |g: usize| hops[self.body[g]];
         let structural = |g: usize| candidates[g] && self.structural[g];
         let nearest = (0..candidates.len())
             .filter(|&g| structural(g))

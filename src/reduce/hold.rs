@@ -162,8 +162,9 @@ pub fn hold_roots(
                     .iter()
                     .map(|e| e.dependent)
                     .collect();
+                let structure = super::selection::held_structure(deck, m, &owners[k]);
                 let (station, grids, inboard) =
-                    root_plane(deck, &axes[k], &owners[k]).map_err(named)?;
+                    root_plane(deck, &axes[k], &structure).map_err(named)?;
                 let mut left_out = Vec::new();
                 for &g in &grids {
                     let free: Vec<usize> = (1..=6)

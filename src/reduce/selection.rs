@@ -51,10 +51,7 @@ pub fn interpolated_grids(
     axis: &ReferenceAxis,
     owned: &[bool],
 ) -> Vec<bool> {
-    let mut keep = owned.to_vec();
-    for (k, s) in keep.iter_mut().zip(spring_only(deck)) {
-        *k &= !s;
-    }
+    let mut keep = interpolation_candidates(deck, owned);
     if let Some(hung) = hung_on_springs(deck, m, &keep) {
         for (k, h) in keep.iter_mut().zip(hung) {
             *k &= !h;
@@ -100,13 +97,33 @@ fn hung_on_springs(deck: &Deck, m: &MemberRecipe, candidates: &[bool]) -> Option
     Bodies::of(deck).hung_on_springs(candidates)
 }
 
-/// What the member's reading leaves out because it hangs on springs, as a sentence for the
-/// reduction's warnings; none when nothing is left out.
-pub fn hung_note(deck: &Deck, m: &MemberRecipe, owned: &[bool]) -> Option<String> {
+/// The grids of the structure a member's root holds: those it owns but the bodies that hang
+/// on springs off it (see [`hung_on_springs`]) and the grids only springs touch. What the
+/// recipe's clamp holds: a fairing on its bushes clamped at the root would carry the box's
+/// bending in its own plane.
+pub fn held_structure(deck: &Deck, m: &MemberRecipe, owned: &[bool]) -> Vec<bool> {
+    let mut keep = owned.to_vec();
+    if let Some(hung) = hung_on_springs(deck, m, &interpolation_candidates(deck, owned)) {
+        for (k, h) in keep.iter_mut().zip(hung) {
+            *k &= !h;
+        }
+    }
+    keep
+}
+
+/// A member's grids that an interpolation may read: those it owns but the grids only springs
+/// touch.
+fn interpolation_candidates(deck: &Deck, owned: &[bool]) -> Vec<bool> {
     let mut candidates = owned.to_vec();
     for (k, s) in candidates.iter_mut().zip(spring_only(deck)) {
         *k &= !s;
     }
-    let hung = hung_on_springs(deck, m, &candidates)?;
+    candidates
+}
+
+/// What the member's reading leaves out because it hangs on springs, as a sentence for the
+/// reduction's warnings; none when nothing is left out.
+pub fn hung_note(deck: &Deck, m: &MemberRecipe, owned: &[bool]) -> Option<String> {
+    let hung = hung_on_springs(deck, m, &interpolation_candidates(deck, owned))?;
     Some(describe_hung(deck, &hung, &Bodies::of(deck)))
 }

@@ -76,7 +76,10 @@ pub fn summary(sets: &[SetValidation]) -> String {
                 100.0 * p.error.unwrap_or(0.0),
                 p.mode,
                 if p.section_distortion > crate::validate::DISTORTED {
-                    format!(", its sections distort {:.0}%", 100.0 * p.section_distortion)
+                    format!(
+                        ", its sections distort {:.0}%",
+                        100.0 * p.section_distortion
+                    )
                 } else {
                     String::new()
                 }
