@@ -265,3 +265,103 @@ pub fn describe_hung(deck: &Deck, hung: &[bool], bodies: &Bodies) -> String {
         }
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bdf::{read_deck_text, ReadOptions};
+
+    /// Two strips of two CQUAD4 each, side by side along x (grids 1-6 at z = 0, 11-16 at
+    /// z = 1), with the cards `extra` adds (what grounds and joins them).
+    fn deck(extra: &str) -> Deck {
+        let mut text =
+            String::from("BEGIN BULK\nMAT1,1,7.0+4,,.3,2.7-9\nPSHELL,1,1,1.0\nPSHELL,2,1,1.0\n");
+        for (base, z) in [(0, 0.0), (10, 1.0)] {
+            for (k, (x, y)) in [
+                (0.0, 0.0),
+                (1.0, 0.0),
+                (2.0, 0.0),
+                (0.0, 1.0),
+                (1.0, 1.0),
+                (2.0, 1.0),
+            ]
+            .iter()
+            .enumerate()
+            {
+                text += &format!("GRID,{},,{x:.1},{y:.1},{z:.1}\n", base + k + 1);
+            }
+            let pid = 1 + base / 10;
+            text += &format!(
+                "CQUAD4,{},{pid},{},{},{},{}\n",
+                base + 1,
+                base + 1,
+                base + 2,
+                base + 5,
+                base + 4
+            );
+            text += &format!(
+                "CQUAD4,{},{pid},{},{},{},{}\n",
+                base + 2,
+                base + 2,
+                base + 3,
+                base + 6,
+                base + 5
+            );
+        }
+        text += extra;
+        text += "ENDDATA\n";
+        let r = read_deck_text(
+            &text,
+            "bodies.bdf",
+            std::path::Path::new("."),
+            &ReadOptions::default(),
+        );
+        assert!(r.is_usable(), "{:?}", r.diagnostics);
+        r.deck
+    }
+
+    fn hung_ids(d: &Deck) -> Vec<u32> {
+        let all = vec![true; d.grids.len()];
+        let Some(hung) = Bodies::of(d).hung_on_springs(&all) else {
+            return Vec::new();
+        };
+        (0..hung.len())
+            .filter(|&g| hung[g])
+            .map(|g| d.grids.items[g].id)
+            .collect()
+    }
+
+    #[test]
+    fn a_strip_on_scalar_springs_off_a_clamped_one_hangs() {
+        let d = deck("SPC1,1,123456,1,4\nCELAS2,101,1.0+3,1,3,11,3\nCELAS2,102,1.0+3,6,3,16,3\n");
+        assert_eq!(hung_ids(&d), vec![11, 12, 13, 14, 15, 16]);
+        let b = Bodies::of(&d);
+        let hung: Vec<bool> = (0..d.grids.len())
+            .map(|g| d.grids.items[g].id > 10)
+            .collect();
+        assert_eq!(b.springs_from(&hung), vec![("CELAS2", 2)]);
+    }
+
+    #[test]
+    fn a_strip_grounded_on_a_spring_still_holds_the_one_hung_off_it() {
+        // The first strip on a one-ended CBUSH (1 spring from the ground), the second on a
+        // CBUSH off the first (2): the second hangs.
+        let d = deck(
+            "PBUSH,9,K,1.+6,1.+6,1.+6,1.+6,1.+6,1.+6\nCBUSH,201,9,1,,,,,0\nCBUSH,202,9,3,13,,,,0\n",
+        );
+        assert_eq!(hung_ids(&d), vec![11, 12, 13, 14, 15, 16]);
+    }
+
+    #[test]
+    fn strips_tied_by_a_rigid_element_are_one_body() {
+        let d = deck("SPC1,1,123456,1,4\nRBE2,301,3,123456,13\nCELAS2,101,1.0+3,6,3,16,3\n");
+        assert!(hung_ids(&d).is_empty());
+    }
+
+    #[test]
+    fn in_a_free_model_the_largest_body_is_the_structure() {
+        // No ground: the second strip, widened to three elements, is the larger body.
+        let d = deck("GRID,17,,3.0,0.0,1.0\nGRID,18,,3.0,1.0,1.0\nCQUAD4,13,2,13,17,18,16\nCELAS2,101,1.0+3,1,3,11,3\n");
+        assert_eq!(hung_ids(&d), vec![1, 2, 3, 4, 5, 6]);
+    }
+}
