@@ -74,6 +74,14 @@ fn wingbox_stitched_is_held_by_its_measured_root_spring() {
         assert_eq!(t["case"], case);
         assert!(t["error"].as_f64().unwrap().abs() < bound, "{t}");
     }
+    // Past 3%, the validation points to the whole section (which meets it, below).
+    assert!(
+        stdout.contains("node set 17: member wing: the beam's tip response is -10.")
+            && stdout
+                .contains("off the built-up model's under the in-plane force with the 4x4 section")
+            && stdout.contains("`section = \"6x6\"` carries the whole section"),
+        "{stdout}"
+    );
     // Issue 24: the modes are paired one to one, and a pair below MAC 0.8 is reported as no
     // match, without a frequency error. Measured: built-up modes 1 and 3 have no beam mode
     // above MAC 0.19; 2 and 4 pair with beam modes 1 and 2 (MAC 0.98) at +16.6% and +54.8%.
@@ -157,6 +165,7 @@ fn wingbox_stitched_whole_sections_meet_the_tips_and_refuse_the_skin() {
     ]);
     assert_eq!(code, Some(0), "{stdout}");
     assert!(!stdout.contains("not positive definite"), "{stdout}");
+    assert!(!stdout.contains("the beam's tip response is"), "{stdout}");
     let v = common::read_json(dir.path().join("v.json"));
     for t in v["validations"][0]["members"][0]["tip"].as_array().unwrap() {
         assert!(t["error"].as_f64().unwrap().abs() < 0.03, "{t}");

@@ -6,6 +6,7 @@
 use crate::fem::solve::ModalSolution;
 use crate::reduce::model::member_reading;
 use crate::reduce::reading::NodeReading;
+use crate::reduce::recipe::SectionForm;
 use crate::validate::flutter::FlutterComparison;
 use crate::validate::span::{span_response, SpanCurve};
 use crate::validate::{
@@ -113,10 +114,21 @@ impl Job {
             }
             let b = built[mi].as_ref().expect("solved above");
             let p = &self.prep;
+            let tip = tip_response(model, mi, b)?;
+            // A member that asked for the whole section and fell back to the 4x4 was told
+            // why by the reduction: no hint to ask for it again.
+            let whole = self.prep.recipe.members[mi].section == SectionForm::SixBySix
+                || model.members[mi]
+                    .elements
+                    .iter()
+                    .any(|e| e.stiffness_6x6.is_some());
+            if let Some(w) = crate::validate::section_hint(&reduced.name, &tip, whole) {
+                warnings.push(format!("node set {}: {w}", s.set));
+            }
             per_member.push(MemberValidation {
                 member: reduced.name.clone(),
                 nodes: reduced.nodes,
-                tip: tip_response(model, mi, b)?,
+                tip,
                 span: span_response(&p.reading.deck, &p.assembled, model, mi, &fitted[mi], b)?,
             });
         }

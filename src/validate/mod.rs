@@ -32,6 +32,28 @@ pub struct TipComparison {
     pub error: f64,
 }
 
+/// The tip error (relative) beyond which a member reduced with the 4x4 section is pointed
+/// to the whole one: issue 16's bound on the corpus decks.
+pub const TIP_HINT: f64 = 0.03;
+
+/// Where a member reduced with the 4x4 section (`whole` false) misses its built-up tip
+/// response by more than [`TIP_HINT`], what to try: the whole 6x6 section, which gives each
+/// tip case's reading back by construction.
+pub fn section_hint(member: &str, tips: &[TipComparison], whole: bool) -> Option<String> {
+    if whole {
+        return None;
+    }
+    let worst = tips
+        .iter()
+        .filter(|t| t.error.abs() > TIP_HINT)
+        .max_by(|a, b| a.error.abs().total_cmp(&b.error.abs()))?;
+    Some(format!(
+        "member {member}: the beam's tip response is {:+.2}% off the built-up model's under the {} with the 4x4 section, whose parts are measured apart (the shear with the twist held, outliers set aside, couplings beyond it left out): `section = \"6x6\"` carries the whole section the six tip cases measure and gives their readings back (docs/method.md, \"The whole section\")",
+        100.0 * worst.error,
+        worst.case
+    ))
+}
+
 /// The three tip loads of Table 2.1 in a member's local frame: a vertical force (e3), an
 /// in-plane force (e2) and a torsion moment (e1); magnitudes 1 and the member's length.
 pub fn tip_cases(member: &Member) -> [(&'static str, Vector6<f64>, usize); 3] {
