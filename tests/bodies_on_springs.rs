@@ -110,6 +110,13 @@ fn a_fairing_on_springs_is_left_out_of_the_reading_and_named() {
     // The box read alone: within 2% of thin-walled theory, the bound tests/reduce.rs holds
     // the bare box_beam to (measured 1.8%; the bare box, 1.3%: the bushes' 1 N/mm along the
     // skin still carry a little).
+    // The set-up picture draws the fairing's grids apart, in both views.
+    let svg = std::fs::read_to_string(dir.path().join("reduced/setup.svg")).unwrap();
+    assert!(svg.contains("grids on springs, not read"));
+    assert_eq!(
+        svg.matches("fill=\"#ff7f0e\" fill-opacity").count(),
+        2 * 369
+    );
     let worst = worst_against_theory(&model);
     eprintln!("worst departure from theory {worst}");
     assert!(worst < 0.02, "worst departure from theory {worst}");

@@ -17,7 +17,13 @@ pub struct SetupMember {
     pub read: Vec<Vector3<f64>>,
     /// The grids that carry its tip loads (none when the tip could not be found).
     pub tip: Vec<Vector3<f64>>,
+    /// The grids of bodies that hang on springs off its structure, which its nodes do not
+    /// read (docs/method.md, "Bodies on springs").
+    pub hung: Vec<Vector3<f64>>,
 }
+
+/// The colour of grids on springs that no node reads.
+const HUNG: &str = "#ff7f0e";
 
 const COLOURS: [&str; 6] = [
     "#1f77b4", "#2ca02c", "#9467bd", "#8c564b", "#17becf", "#bcbd22",
@@ -77,6 +83,12 @@ pub fn setup_svg(
             svg,
             "<path d=\"{path}\" stroke=\"#bbb\" stroke-width=\"0.5\" fill=\"none\"/>"
         );
+        for m in members {
+            for p in &m.hung {
+                let (x, y) = at(p);
+                let _ = writeln!(svg, "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"1.2\" fill=\"{HUNG}\" fill-opacity=\"0.6\"/>");
+            }
+        }
         for (mi, m) in members.iter().enumerate() {
             let colour = COLOURS[mi % COLOURS.len()];
             for p in &m.read {
@@ -121,7 +133,12 @@ pub fn setup_svg(
         // About 7 px a character at this size.
         x += 30.0 + 7.0 * text.chars().count() as f64;
     }
-    let _ = writeln!(svg, "<rect x=\"{x}\" y=\"{}\" width=\"5\" height=\"5\" fill=\"#d62728\"/><text x=\"{}\" y=\"{y}\">grids that carry the tip loads</text>\n</svg>", y - 7.0, x + 10.0);
+    let _ = writeln!(svg, "<rect x=\"{x}\" y=\"{}\" width=\"5\" height=\"5\" fill=\"#d62728\"/><text x=\"{}\" y=\"{y}\">grids that carry the tip loads</text>", y - 7.0, x + 10.0);
+    if members.iter().any(|m| !m.hung.is_empty()) {
+        let x = x + 240.0;
+        let _ = writeln!(svg, "<circle cx=\"{x}\" cy=\"{}\" r=\"3\" fill=\"{HUNG}\"/><text x=\"{}\" y=\"{y}\">grids on springs, not read</text>", y - 4.0, x + 10.0);
+    }
+    svg.push_str("</svg>\n");
     svg
 }
 
@@ -178,11 +195,17 @@ pub fn write_setup(
                 g.dedup();
                 g.into_iter().map(|g| x[g]).collect()
             });
+        let owned = &p.owners[mi];
+        let held = crate::reduce::selection::held_structure(deck, m, owned);
         members.push(SetupMember {
             name: m.name.clone(),
             nodes: axis.map_or(Vec::new(), |ax| ax.nodes),
             read,
             tip: tip.into_iter().map(|g| x[g]).collect(),
+            hung: (0..owned.len())
+                .filter(|&g| owned[g] && !held[g])
+                .map(|g| x[g])
+                .collect(),
         });
     }
     let (p, x) = (&job.prep, &job.prep.reading.deck.frames.grid_basic);
