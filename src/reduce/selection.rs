@@ -88,13 +88,24 @@ pub fn interpolated_grids(
 /// structure its root holds (see [`super::bodies`]); none where the recipe chose the structure
 /// by `pids` or `eids`, or nothing hangs.
 fn hung_on_springs(deck: &Deck, m: &MemberRecipe, candidates: &[bool]) -> Option<Vec<bool>> {
+    hung_with_bodies(deck, m, candidates).map(|(hung, _)| hung)
+}
+
+/// [`hung_on_springs`] with the bodies it found them in.
+fn hung_with_bodies(
+    deck: &Deck,
+    m: &MemberRecipe,
+    candidates: &[bool],
+) -> Option<(Vec<bool>, Bodies)> {
     if m.pids.is_some()
         || m.eids.is_some()
         || (deck.cbush.is_empty() && deck.celas1.is_empty() && deck.celas2.is_empty())
     {
         return None;
     }
-    Bodies::of(deck).hung_on_springs(candidates)
+    let bodies = Bodies::of(deck);
+    let hung = bodies.hung_on_springs(candidates)?;
+    Some((hung, bodies))
 }
 
 /// The grids of the structure a member's root holds: those it owns but the bodies that hang
@@ -124,6 +135,6 @@ fn interpolation_candidates(deck: &Deck, owned: &[bool]) -> Vec<bool> {
 /// What the member's reading leaves out because it hangs on springs, as a sentence for the
 /// reduction's warnings; none when nothing is left out.
 pub fn hung_note(deck: &Deck, m: &MemberRecipe, owned: &[bool]) -> Option<String> {
-    let hung = hung_on_springs(deck, m, &interpolation_candidates(deck, owned))?;
-    Some(describe_hung(deck, &hung, &Bodies::of(deck)))
+    let (hung, bodies) = hung_with_bodies(deck, m, &interpolation_candidates(deck, owned))?;
+    Some(describe_hung(deck, &hung, &bodies))
 }

@@ -397,13 +397,15 @@ pub fn modes(
     match_mac: f64,
 ) -> Result<ModeComparison, FemError> {
     let vectors: Vec<&[f64]> = fem.shapes_g.iter().map(|v| v.as_slice()).collect();
-    // [member][mode][node]: (u, theta) in basic.
-    let built: Vec<Vec<Vec<[f64; 6]>>> = model
+    let fits: Vec<_> = model
         .members
         .iter()
         .zip(readings)
-        .map(|(m, r)| span::at_nodes(deck, a, m, r, &vectors))
+        .map(|(m, r)| span::member_fits(deck, m, r))
         .collect::<Result<_, _>>()?;
+    // [member][mode][node]: (u, theta) in basic.
+    let built: Vec<Vec<Vec<[f64; 6]>>> =
+        fits.iter().map(|f| span::read_at(a, f, &vectors)).collect();
     let (ids, beam) = crate::beam::modal::modes(model, deck.wtmass(), fem.modes.len() + 4)
         .map_err(FemError::Model)?;
     let slot: std::collections::HashMap<u32, usize> =
@@ -447,12 +449,10 @@ pub fn modes(
     let beam_hz: Vec<f64> = beam.iter().map(|b| b.frequency_hz).collect();
     let (mut pairs, unpaired_beam_modes) = pair_modes(&cross, &built_hz, &beam_hz, match_mac);
     // [member][mode]: (what the sections' rigid motions miss, the whole).
-    let distortion: Vec<Vec<(f64, f64)>> = model
-        .members
+    let distortion: Vec<Vec<(f64, f64)>> = fits
         .iter()
-        .zip(readings)
-        .map(|(m, r)| span::distortion_at_nodes(deck, a, m, r, &vectors))
-        .collect::<Result<_, _>>()?;
+        .map(|f| span::distortions(a, f, &vectors))
+        .collect();
     for (i, p) in pairs.iter_mut().enumerate() {
         let (off, all) = distortion
             .iter()

@@ -9,10 +9,8 @@ use crate::bdf::Deck;
 use crate::beam::statics::solve as beam_solve;
 use crate::fem::solve::Assembled;
 use crate::fem::FemError;
-use crate::reduce::interpolation::NodeFit;
-use crate::reduce::node_grid::NodeGrids;
 use crate::reduce::reading::{node_grids, NodeReading};
-use crate::reduce::stiffness::{distortion, fitted_motion, node_fits};
+use crate::reduce::stiffness::{distortion, fitted_motion, node_fits, NodeFits};
 use crate::reduce::{Layout, ReferenceAxis};
 use fem2beam_converters::beam_model::{BeamModel, Member};
 
@@ -25,41 +23,37 @@ pub fn at_nodes(
     reading: &NodeReading,
     vectors: &[&[f64]],
 ) -> Result<Vec<Vec<[f64; 6]>>, FemError> {
-    let (grids, fits) = member_fits(deck, m, reading)?;
-    Ok(vectors
+    Ok(read_at(a, &member_fits(deck, m, reading)?, vectors))
+}
+
+/// Built-up vectors read through a member's `fits` (see [`member_fits`]): per vector, per
+/// node, (u, theta) in basic.
+pub fn read_at(a: &Assembled, fits: &NodeFits, vectors: &[&[f64]]) -> Vec<Vec<[f64; 6]>> {
+    let (grids, fits) = fits;
+    vectors
         .iter()
         .map(|phi| {
-            fitted_motion(a, &grids, &fits, phi)
+            fitted_motion(a, grids, fits, phi)
                 .iter()
                 .map(|m| std::array::from_fn(|k| m[k]))
                 .collect()
         })
-        .collect())
+        .collect()
 }
 
-/// Per vector, how much of its motion on the grids the member's nodes read their sections'
+/// Per vector, how much of its motion on the grids a member's `fits` read their sections'
 /// rigid motions do not carry, and the whole (see [`crate::reduce::stiffness::distortion`]).
-pub fn distortion_at_nodes(
-    deck: &Deck,
-    a: &Assembled,
-    m: &Member,
-    reading: &NodeReading,
-    vectors: &[&[f64]],
-) -> Result<Vec<(f64, f64)>, FemError> {
-    let (grids, fits) = member_fits(deck, m, reading)?;
-    Ok(vectors
+pub fn distortions(a: &Assembled, fits: &NodeFits, vectors: &[&[f64]]) -> Vec<(f64, f64)> {
+    let (grids, fits) = fits;
+    vectors
         .iter()
-        .map(|phi| distortion(a, &grids, &fits, phi))
-        .collect())
+        .map(|phi| distortion(a, grids, fits, phi))
+        .collect()
 }
 
 /// The reduction's fits at the member's nodes: its axis, the nodes at the model's own
 /// stations (evenly spaced or not), each reading what `reading` gives it.
-fn member_fits(
-    deck: &Deck,
-    m: &Member,
-    reading: &NodeReading,
-) -> Result<(NodeGrids, Vec<NodeFit>), FemError> {
+pub fn member_fits(deck: &Deck, m: &Member, reading: &NodeReading) -> Result<NodeFits, FemError> {
     let (Some(first), Some(last)) = (m.nodes.first(), m.nodes.last()) else {
         return Err(FemError::Model("the member has no nodes".into()));
     };
