@@ -199,8 +199,8 @@ impl Bodies {
     }
 
     /// Of the structural grids in `candidates`, those whose body hangs on more springs than
-    /// the nearest-grounded body among them (in a free model, than their largest body; see
-    /// [`Bodies::hops_for`]); none when every candidate body is as near.
+    /// the nearest-grounded body among them (in a free model, than their largest body);
+    /// none when every candidate body is as near.
     pub fn hung_on_springs(&self, candidates: &[bool]) -> Option<Vec<bool>> {
         let hops = self.hops_for(candidates);
         let hops_of = |g: usize| hops[self.body[g]];

@@ -43,8 +43,8 @@ fn spring_only(deck: &Deck) -> Vec<bool> {
 
 /// The grids that feed a member's interpolation: those it owns, narrowed to the grids of its
 /// selected properties and elements (their union, when either is given; else without the
-/// bodies that hang on springs, see [`hung_on_springs`]), and to its chordwise band (offset
-/// along the member's e2 from the axis, deck length units).
+/// bodies that hang on springs, see [`Bodies::hung_on_springs`]), and to its chordwise band
+/// (offset along the member's e2 from the axis, deck length units).
 pub fn interpolated_grids(
     deck: &Deck,
     m: &MemberRecipe,
@@ -109,9 +109,8 @@ fn hung_with_bodies(
 }
 
 /// The grids of the structure a member's root holds: those it owns but the bodies that hang
-/// on springs off it (see [`hung_on_springs`]) and the grids only springs touch. What the
-/// recipe's clamp holds: a fairing on its bushes clamped at the root would carry the box's
-/// bending in its own plane.
+/// on springs off it (see [`Bodies::hung_on_springs`]). What the recipe's clamp holds: a
+/// fairing on its bushes clamped at the root would carry the box's bending in its own plane.
 pub fn held_structure(deck: &Deck, m: &MemberRecipe, owned: &[bool]) -> Vec<bool> {
     let mut keep = owned.to_vec();
     if let Some(hung) = hung_on_springs(deck, m, &interpolation_candidates(deck, owned)) {
