@@ -141,8 +141,10 @@ fn stitched_recipe(deck: &Path, extra: &str) -> String {
 /// 3% (measured +0.08, +0.23, +0.04%), every element's section positive definite. The same
 /// asked to read the outer skin with the box (`pids = [2, 3, 4]`): the six tip cases'
 /// readings, over sections whose skin slides on its springs, are not an elastic beam's on 12
-/// of 16 elements (the whole compliance is indefinite), so the reduction names them and keeps
-/// the 4x4 for the member rather than write a section that is not one.
+/// of 16 elements (the whole compliance is indefinite). Taking their unresolved shear as
+/// rigid would mend four of them (moving their own responses by 7 to 22%), but would move
+/// the other eight's by 33 to 485%: so the reduction names those and keeps the 4x4 for the
+/// member rather than write a section that is not one.
 #[test]
 fn wingbox_stitched_whole_sections_meet_the_tips_and_refuse_the_skin() {
     let Some(corpus) =
@@ -179,7 +181,8 @@ fn wingbox_stitched_whole_sections_meet_the_tips_and_refuse_the_skin() {
     let (code, stdout) = fem2beam(&["reduce", &r, "--out", out.to_str().unwrap()]);
     assert_eq!(code, Some(0), "{stdout}");
     assert!(
-        stdout.contains("member wing: element(s) 1, 2, 3, 8, 9, 10, 11, 12, 13, 14, 15, 16: the whole section the six tip cases measure is not positive definite")
+        stdout.contains("member wing: element(s) 1, 2, 3, 11, 12, 13, 14, 15: the whole section the six tip cases measure is not positive definite")
+            && stdout.contains("would move an element's own response to an end load by more than 25% on 1 (e3, measured -53%; moved 355.5%), 2 (e3, measured -83%; moved 484.5%)")
             && stdout.contains("the member is reduced with the 4x4 section instead"),
         "{stdout}"
     );
@@ -441,6 +444,14 @@ fn bwb_centre_body_is_named_not_passed() {
         stdout.contains("node set 5-7: error: the reduced beam model is not one the beam solver takes: member body: element 1-2: the stiffness has a number that is not finite or a diagonal term that is not positive"),
         "{stdout}"
     );
+    // The body is 270 long and its sections about 844 across: the reduction says so and
+    // names the one-element reading that works (bwb_centre_body_as_one_element).
+    assert!(
+        stdout.contains("member body: 2.7000e2 long with sections 8.4412e2 across (twice their radius about the axis): shorter than it is wide"),
+        "{stdout}"
+    );
+    assert!(stdout
+        .contains("give it one element, `stations = [[0.0, 270.0000]]` with `section = \"6x6\"`"));
     // `reduce` refuses the set before its model is written.
     assert!(!out.join("beam_5-7.json").exists());
     // The wing's root stands on the body's tip: no root spring is said for it.
@@ -449,6 +460,83 @@ fn bwb_centre_body_is_named_not_passed() {
         "{stdout}"
     );
     assert!(out.join("setup.svg").exists());
+}
+
+/// bwb as the advice above says: the centre body (270 long, its sections about 844 across) as
+/// one element of whole 6x6 sections, its flexibility between the clamped symmetry plane and
+/// the side of body measured whole; the wing along its own swept box line (from x = 1250 at
+/// the joint to x = 1390 at the tip, rising 32 for the dihedral), cut along its streamwise
+/// ribs, nodes at the joint and the ribs the corpus README lists (the blend up to the rib at
+/// 285 one element), read without the control surfaces (properties 1101-2901) and the fins
+/// (70xxxx-90xxxx), whole sections. Five of the wing's six elements measure a shear
+/// compliance past their twist coupling that is not positive (-1 to -52% of the coupled one:
+/// the axis runs far from the shear centre); they are taken as shear-rigid with a warning,
+/// which moves their own responses to end loads by 0.5 to 22.5% (the blend's element and the
+/// tip's the most), and every element is then positive definite (before: every element's
+/// whole section was refused, and the 4x4 sections were not positive definite; with the 4x4
+/// on this recipe the modes are -7.5, -32, no match, -19%). Measured against the built-up
+/// model: modes 1-4 -0.90, -4.81, -0.41, +26.3% (MAC 1.00, 1.00, 0.92, 0.87); tips: the wing
+/// +2.44, +6.91, +2.56%, the body -13.8, -8.7, -16.6% (its tip read through the side-of-body
+/// rib's 71 grids, its node through the 194 of its slice: a rib 1600 long that does not
+/// turn as one body). Issue 16 asks 2% and 3%: the second mode (the wing's in-plane
+/// bending) and the fourth are open, and so is the body's tip. Held here within a third of a
+/// point to a point of what was measured, so that a change is seen.
+#[test]
+fn bwb_centre_body_as_one_element() {
+    let Some(corpus) = common::corpus("bwb_centre_body_as_one_element") else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let main = corpus.canonicalize().unwrap().join("bwb/bwb_freq.bdf");
+    let structure = "1, 2, 3, 4, 10103, 10203, 10301, 10401, 10501, 10601, 10701, 10801, 10901, 20103, 20203, 20301, 20401, 20501, 20601, 20701, 20801, 20901, 30103, 30105, 30106, 30113, 30302, 30303, 30304, 30602, 30603, 30802, 30803, 40105, 40203, 40301, 40402, 40403, 40502, 40602, 40702, 40802, 40902, 41001";
+    let rp = recipe(
+        dir.path(),
+        &format!(
+            "deck = {:?}\nunits = \"lbf, in, lbf s^2/in, s\"\n[[member]]\nname = \"body\"\nstart = [1250.0, 0.0, 50.0]\nend = [1250.0, 270.0, 50.0]\nstations = [[0.0, 270.0]]\nroot = \"clamp\"\nsection = \"6x6\"\n[[member]]\nname = \"wing\"\nstart = [1250.0, 270.0, 50.0]\nend = [1390.0, 1262.0, 82.0]\ncut = [0.0, 1.0, 0.0]\nstations = [[0.0, 285.1418, 455.2974, 625.0487, 794.8, 1002.3413]]\nsection = \"6x6\"\npids = [{structure}]\n",
+            main.to_str().unwrap()
+        ),
+    );
+    let out = dir.path().join("out");
+    let (code, stdout) = fem2beam(&["run", &rp, "--out", out.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{stdout}");
+    assert!(!stdout.contains("not positive definite"), "{stdout}");
+    assert!(
+        stdout.contains("member wing: element(s) 1 (e3, measured -35%; moved 22.5%), 2 (e3, measured -1%; moved 0.5%), 3 (e3, measured -3%; moved 2.5%), 4 (e3, measured -16%; moved 4.1%), 5 (e3, measured -52%; moved 20.9%): the shear compliance left after the couplings with twist and bending measured not positive"),
+        "{stdout}"
+    );
+    let model = common::read_json(out.join("beam_2-6.json"));
+    for m in model["members"].as_array().unwrap() {
+        for e in m["elements"].as_array().unwrap() {
+            assert!(e["stiffness_6x6"].is_array(), "{}: {e}", m["name"]);
+        }
+    }
+    let val = common::read_json(out.join("validation.json"));
+    let v = &val["validations"][0];
+    let measured = [
+        (-0.0090, 0.003),
+        (-0.0481, 0.01),
+        (-0.0041, 0.003),
+        (0.263, 0.03),
+    ];
+    for (p, (want, within)) in v["modes"].as_array().unwrap().iter().zip(measured) {
+        let e = p["error"].as_f64().unwrap();
+        assert!((e - want).abs() < within, "{p}");
+        assert_eq!(p["mode"], p["beam_mode"], "paired one to one");
+    }
+    let tips = |m: usize| -> Vec<f64> {
+        v["members"][m]["tip"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|t| t["error"].as_f64().unwrap())
+            .collect()
+    };
+    for (got, want) in tips(0).iter().zip([-0.1376, -0.0874, -0.1656]) {
+        assert!((got - want).abs() < 0.01, "body tips {:?}", tips(0));
+    }
+    for (got, want) in tips(1).iter().zip([0.0244, 0.0691, 0.0256]) {
+        assert!((got - want).abs() < 0.005, "wing tips {:?}", tips(1));
+    }
 }
 
 /// bwb's ribs found by `nodes = "ribs"` include every rib station the corpus README lists for

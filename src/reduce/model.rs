@@ -19,7 +19,7 @@ use super::stiffness::{
     node_fits, readings_agree, section_stiffness, solve_tip_cases, ElementStiffness, TipCases,
 };
 use super::tip::{find_tip, Tip, TipRequest};
-use super::whole_section::{Summary, WholeSection};
+use super::whole_section::{RigidShear, Summary, WholeSection, RIGID_SHEAR};
 use super::{Layout, ReferenceAxis};
 use crate::bdf::Deck;
 use crate::fem::mass::LumpedMass;
@@ -373,7 +373,11 @@ pub fn reduce_member(
         })
         .collect();
     let whole = elements.iter().any(|e| e.stiffness_6x6.is_some());
-    warnings.extend(health(&m.name, &stiffness, &fits.1, whole));
+    let unhealthy = health(&m.name, &stiffness, &fits.1, whole);
+    if !unhealthy.is_empty() {
+        warnings.extend(short_member_advice(&m.name, &stiffness));
+    }
+    warnings.extend(unhealthy);
     let root = root_spring(deck, a, &axis, &fits, tips);
     let readings = fits
         .0
@@ -561,23 +565,33 @@ fn whole_elements(
     if form != SectionForm::SixBySix {
         return None;
     }
-    let sections: Vec<Option<(WholeSection, Summary, Matrix6<f64>)>> = stiffness
-        .iter()
-        .map(|e| {
-            let w = e.whole.filter(WholeSection::positive_definite)?;
-            Some((w, w.summary()?, w.compliance.try_inverse()?))
-        })
-        .collect();
+    let (sections, rigid, too_far) = whole_sections(stiffness);
     let bad: Vec<String> = (0..stiffness.len())
         .filter(|&k| sections[k].is_none())
         .map(|k| (k + 1).to_string())
         .collect();
     if !bad.is_empty() {
+        let far = if too_far.is_empty() {
+            String::new()
+        } else {
+            format!(
+                "; taking the shear the tip cases do not resolve as rigid would make it so, but would move an element's own response to an end load by more than {:.0}% on {} (docs/method.md, \"Shear below resolution\")",
+                100.0 * REPAIR_LIMIT,
+                too_far.join(", ")
+            )
+        };
         warnings.push(format!(
-            "member {member}: element(s) {}: the whole section the six tip cases measure is not positive definite (the nodes' readings are not an elastic beam's there: sections that are not rigid in their plane, skins on springs); the member is reduced with the 4x4 section instead",
+            "member {member}: element(s) {}: the whole section the six tip cases measure is not positive definite (the nodes' readings are not an elastic beam's there: sections that are not rigid in their plane, skins on springs){far}; the member is reduced with the 4x4 section instead",
             bad.join(", ")
         ));
         return None;
+    }
+    if !rigid.is_empty() {
+        warnings.push(format!(
+            "member {member}: element(s) {}: the shear compliance left after the couplings with twist and bending measured not positive, below what the tip cases resolve (a shear force at an axis off the shear centre twists the section, and that coupling carries nearly all of the shear compliance); there the section is taken as rigid in shear ({:.0e} of the coupled compliance), its bending, torsion and shear centre as measured, which moves the element's own responses to end loads by the share given (docs/method.md, \"Shear below resolution\")",
+            rigid.join(", "),
+            RIGID_SHEAR
+        ));
     }
     let skew: Vec<String> = stiffness
         .iter()
@@ -616,6 +630,65 @@ fn whole_elements(
         });
     }
     Some(elements)
+}
+
+/// The most a repair of unresolved shear may move an element's own response to an end load
+/// (its flexibility's diagonal) and still be taken: beyond it the repaired section is not
+/// the one the tip cases measured but another.
+const REPAIR_LIMIT: f64 = 0.25;
+
+/// One element's whole section with its summary and stiffness.
+type Whole = (WholeSection, Summary, Matrix6<f64>);
+
+/// Each element's whole section as the beam would carry it: as measured where positive
+/// definite, else with its unresolved shear taken as rigid where that moves its own responses
+/// by at most [`REPAIR_LIMIT`] (listed for a warning), else none (listed when a repair was
+/// possible but moved them further).
+fn whole_sections(
+    stiffness: &[ElementStiffness],
+) -> (Vec<Option<Whole>>, Vec<String>, Vec<String>) {
+    let (mut rigid, mut too_far) = (Vec::new(), Vec::new());
+    let mut sections = Vec::new();
+    for (k, e) in stiffness.iter().enumerate() {
+        let whole = e.whole.and_then(|w| {
+            if w.positive_definite() {
+                return Some(w);
+            }
+            let (resolved, set, moved) = w.shear_resolved(e.length)?;
+            let said = format!(
+                "{} ({}; moved {:.1}%)",
+                k + 1,
+                describe_rigid_shear(&set),
+                100.0 * moved
+            );
+            if moved > REPAIR_LIMIT {
+                too_far.push(said);
+                return None;
+            }
+            rigid.push(said);
+            Some(resolved)
+        });
+        sections.push(whole.and_then(|w| Some((w, w.summary()?, w.compliance.try_inverse()?))));
+    }
+    (sections, rigid, too_far)
+}
+
+/// The shear directions taken as rigid, for a warning: "e3, measured -16%".
+fn describe_rigid_shear(set: &[RigidShear]) -> String {
+    set.iter()
+        .map(|r| {
+            let [c2, c3] = r.direction;
+            let along = if c2.abs() > 0.95 {
+                "e2".to_string()
+            } else if c3.abs() > 0.95 {
+                "e3".to_string()
+            } else {
+                format!("({c2:.2} e2 {:+.2} e3)", c3 * c2.signum())
+            };
+            format!("{along}, measured {:+.0}%", 100.0 * r.measured)
+        })
+        .collect::<Vec<_>>()
+        .join("; ")
 }
 
 /// Each element's shear-centre offsets as the beam model carries them: its reading where its
@@ -733,6 +806,21 @@ fn health(
         }
     }
     out
+}
+
+/// Where a member of two or more elements is shorter than its sections are wide (twice their
+/// largest radius about the axis), the whole member lies within reach of its root's and
+/// tip's load introduction (Saint-Venant: a section's own loads spread over about its
+/// width), so no section between them is a beam's: the advice to read it as one element,
+/// whose flexibility between root and tip the tip cases measure whole.
+fn short_member_advice(member: &str, stiffness: &[ElementStiffness]) -> Option<String> {
+    let length: f64 = stiffness.iter().map(|e| e.length).sum();
+    let across = 2.0 * stiffness.iter().map(|e| e.section_size).fold(0.0, f64::max);
+    (stiffness.len() > 1 && length < across).then(|| {
+        format!(
+            "member {member}: {length:.4e} long with sections {across:.4e} across (twice their radius about the axis): shorter than it is wide, it lies within reach of its root's and tip's load introduction, and no section between them is a beam's; give it one element, `stations = [[0.0, {length:.4}]]` with `section = \"6x6\"`, whose whole flexibility the tip cases measure (docs/method.md, \"Members shorter than they are wide\")"
+        )
+    })
 }
 
 /// Joins reduced members into one beam model (see [`join_members`]); a member clamped at its

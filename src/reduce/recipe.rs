@@ -592,13 +592,16 @@ impl Recipe {
                     m.name
                 ));
             }
+            // Two stations make one element: the whole member's flexibility between its
+            // root and its tip, for a member shorter than its section is wide (a blended
+            // wing's centre body), where no section between can be read as a beam's.
             for s in &m.stations {
-                if s.len() < 3
+                if s.len() < 2
                     || s.windows(2)
                         .any(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater))
                 {
                     return Err(format!(
-                        "{}: member {}: stations {s:?}: a list needs 3 or more increasing stations, the root (0) and the tip included",
+                        "{}: member {}: stations {s:?}: a list needs 2 or more increasing stations, the root (0) and the tip included",
                         path.display(),
                         m.name
                     ));

@@ -6,8 +6,9 @@
 //! carries the measured flexibility of every element: the tip loads' response is the
 //! built-up model's by construction, and it does not depend on where the axis is put.
 
-use nalgebra::{Matrix3, Matrix4, Matrix6, Vector3, Vector6};
+use nalgebra::{Matrix2, Matrix3, Matrix4, Matrix6, Vector3, Vector6};
 
+use crate::beam::element::element_flexibility;
 use crate::numerics::positive_definite_scaled;
 
 /// A section measured whole.
@@ -18,6 +19,20 @@ pub struct WholeSection {
     /// |C - C^T| / |C| of the element flexibility as measured, before it was symmetrised
     /// (forces and moments scaled by the element's length to one unit).
     pub asymmetry: f64,
+}
+
+/// The shear compliance a direction the tip cases do not resolve is given, over the one its
+/// couplings with twist and bending give it: rigid in effect, and finite so that the section
+/// has a stiffness.
+pub const RIGID_SHEAR: f64 = 1e-4;
+
+/// A shear direction taken as rigid (see [`WholeSection::shear_resolved`]).
+#[derive(Clone, Copy, Debug)]
+pub struct RigidShear {
+    /// Unit vector over (e2, e3).
+    pub direction: [f64; 2],
+    /// The measured shear compliance past the couplings there, over the coupled one.
+    pub measured: f64,
 }
 
 /// What the 4x4 route's fields would hold for a whole section: the 4x4 with the shear forces
@@ -73,6 +88,69 @@ impl WholeSection {
     /// the matrix scaled to a unit diagonal.
     pub fn positive_definite(&self) -> bool {
         positive_definite_scaled(&self.compliance)
+    }
+
+    /// The section with the shear the tip cases do not resolve taken as rigid (docs/method.md,
+    /// "Shear below resolution"). Where the shear-free block A (N, T, M2, M3) is positive
+    /// definite but the shear compliance left after its couplings, the Schur complement
+    /// D - B^T A^-1 B, is not, that shear is a small difference of large numbers: a shear
+    /// force at an axis off the shear centre twists the section, and the coupling carries
+    /// nearly all of D. Each direction of the complement that is not positive is set to
+    /// [`RIGID_SHEAR`] of the compliance the couplings give along it, which keeps A and B
+    /// (bending, torsion and the shear centre) as measured. None where A is not positive
+    /// definite or no direction needed it; else the section and, per direction set, its unit
+    /// vector over (e2, e3) and what was measured there over the coupled compliance.
+    pub fn shear_resolved(&self, l: f64) -> Option<(WholeSection, Vec<RigidShear>, f64)> {
+        let s = &self.compliance;
+        let a = s.fixed_view::<4, 4>(0, 0).into_owned();
+        let scale = Matrix4::from_diagonal(&a.diagonal().map(|v| 1.0 / v.abs().sqrt()));
+        if a.diagonal().iter().any(|v| v.is_nan() || *v <= 0.0)
+            || (scale * a * scale).cholesky().is_none()
+        {
+            return None;
+        }
+        let b = s.fixed_view::<4, 2>(0, 4).into_owned();
+        let coupled = b.transpose() * a.try_inverse()? * b;
+        let schur = s.fixed_view::<2, 2>(4, 4).into_owned() - coupled;
+        let eigen =
+            Matrix2::from_fn(|i, j| 0.5 * (schur[(i, j)] + schur[(j, i)])).symmetric_eigen();
+        let mut fixed = Matrix2::zeros();
+        let mut set = Vec::new();
+        for k in 0..2 {
+            let v = eigen.eigenvectors.column(k).into_owned();
+            let along = |m: &Matrix2<f64>| (v.transpose() * m * v)[(0, 0)];
+            let reference = along(&coupled).max(along(&(schur + coupled)));
+            let mut lambda = eigen.eigenvalues[k];
+            if lambda.is_nan() || lambda <= RIGID_SHEAR * reference {
+                set.push(RigidShear {
+                    direction: [v[0], v[1]],
+                    measured: lambda / reference,
+                });
+                lambda = RIGID_SHEAR * reference;
+            }
+            fixed += v * v.transpose() * lambda;
+        }
+        if set.is_empty() || set.iter().any(|r| !r.measured.is_finite()) {
+            return None;
+        }
+        let mut compliance = *s;
+        compliance
+            .fixed_view_mut::<2, 2>(4, 4)
+            .copy_from(&(coupled + fixed));
+        let section = WholeSection {
+            compliance,
+            asymmetry: self.asymmetry,
+        };
+        // How far the element's own response to each end load moves (the diagonal of its
+        // flexibility): what the tip cases' own readings lose to the repair.
+        let (before, after) = (
+            element_flexibility(&self.compliance, l),
+            element_flexibility(&section.compliance, l),
+        );
+        let moved = (0..6)
+            .map(|i| ((after[(i, i)] - before[(i, i)]) / before[(i, i)]).abs())
+            .fold(0.0, f64::max);
+        (section.positive_definite() && moved.is_finite()).then_some((section, set, moved))
     }
 
     /// The 4x4 route's fields for this section (see [`Summary`]). None where the 4x4 block
@@ -137,7 +215,7 @@ fn stack(a: Vector3<f64>, b: Vector3<f64>) -> Vector6<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::beam::element::{element_flexibility, Section};
+    use crate::beam::element::Section;
     use nalgebra::Rotation3;
 
     /// A coupled section: bending-torsion and extension-bending couplings, shear, and a shear
@@ -200,6 +278,59 @@ mod tests {
         for (got, want) in sum.shear_centre.iter().zip(sec.shear_centre) {
             assert!((got - want).abs() < 1e-9, "{:?}", sum.shear_centre);
         }
+    }
+
+    /// A section whose shear compliance past its twist coupling is read slightly negative (a
+    /// shear centre far off the axis): the resolved section keeps the 4x4 block and the
+    /// couplings exactly, is positive definite, and is rigid in that shear to RIGID_SHEAR of
+    /// the coupled compliance; a section that needs nothing, or whose 4x4 block is not
+    /// positive definite, is not resolved.
+    #[test]
+    fn shear_below_resolution_is_taken_as_rigid() {
+        let mut sec = section();
+        sec.shear_centre = [2.5, -0.03];
+        let exact = sec.compliance().unwrap();
+        let fine = WholeSection {
+            compliance: exact,
+            asymmetry: 0.0,
+        };
+        assert!(fine.positive_definite() && fine.shear_resolved(0.8).is_none());
+        let a = exact.fixed_view::<4, 4>(0, 0).into_owned();
+        let b = exact.fixed_view::<4, 2>(0, 4).into_owned();
+        let coupled = b.transpose() * a.try_inverse().unwrap() * b;
+        let mut noisy = exact;
+        noisy[(4, 4)] = coupled[(0, 0)] * 0.97; // 3% under what the twist coupling alone gives
+        let bad = WholeSection {
+            compliance: noisy,
+            asymmetry: 0.0,
+        };
+        assert!(!bad.positive_definite());
+        let (fixed, set, _) = bad.shear_resolved(0.8).unwrap();
+        assert!(fixed.positive_definite());
+        assert_eq!(set.len(), 1);
+        assert!(set[0].direction[0].abs() > 0.99, "{:?}", set[0]);
+        assert!(
+            set[0].measured < 0.0 && set[0].measured > -0.05,
+            "{:?}",
+            set[0]
+        );
+        let c = fixed.compliance;
+        assert!(close(
+            &Matrix6::from_fn(|i, j| if i < 4 || j < 4 { c[(i, j)] } else { 0.0 }),
+            &Matrix6::from_fn(|i, j| if i < 4 || j < 4 { noisy[(i, j)] } else { 0.0 }),
+            1e-12
+        ));
+        let schur = c.fixed_view::<2, 2>(4, 4).into_owned() - coupled;
+        let v = nalgebra::Vector2::new(set[0].direction[0], set[0].direction[1]);
+        let left = (v.transpose() * schur * v)[(0, 0)] / (v.transpose() * coupled * v)[(0, 0)];
+        assert!((left - RIGID_SHEAR).abs() < 1e-6, "{left}");
+        let mut broken = exact;
+        broken[(1, 1)] = -broken[(1, 1)];
+        let broken = WholeSection {
+            compliance: broken,
+            asymmetry: 0.0,
+        };
+        assert!(broken.shear_resolved(0.8).is_none());
     }
 
     /// Node motions made by a uniform element under six tip loads, on a frame turned off the

@@ -172,7 +172,7 @@ fn file_name(p: &Path) -> String {
 }
 
 /// Which members carry the measured transverse shear (Timoshenko), which are shear-rigid,
-/// which carry whole 6x6 sections (whose tip responses match by construction), which are
+/// which carry whole 6x6 sections (whose tip responses match as their tip nodes read them), which are
 /// cut by oblique planes, and which carry distributed inertia.
 fn shear_note(job: &Job, reductions: &[SetReduction]) -> String {
     let members = &job.prep.recipe.members;
@@ -212,7 +212,7 @@ fn shear_note(job: &Job, reductions: &[SetReduction]) -> String {
     };
     if !whole.is_empty() {
         note += &format!(
-            " {} whole 6x6 sections (`section = \"6x6\"`): each element has the flexibility its six tip cases measure, so the tip responses are the built-up model's by construction and the modes are the check.",
+            " {} whole 6x6 sections (`section = \"6x6\"`): each element has the flexibility its six tip cases measure, so the tip responses are the built-up model's as the tip node reads them and the modes are the check (the validation reads the built-up tip through the grids that carry the tip loads: where those turn apart from the node's, as a long rib's or a warping tip's do, the two differ).",
             who(&whole, "carries", "carry")
         );
     }
