@@ -479,7 +479,8 @@ fn bwb_centre_body_is_named_not_passed() {
 /// +2.44, +6.91, +2.56%, the body -13.8, -8.7, -16.6% (its tip read through the side-of-body
 /// rib's 71 grids, its node through the 194 of its slice: a rib 1600 long that does not
 /// turn as one body). Issue 16 asks 2% and 3%: the second mode (the wing's in-plane
-/// bending) and the fourth are open, and so is the body's tip. Held here within a third of a
+/// bending) and the fourth are open, and so is the body's tip; modes 3 and 4 move the fins,
+/// which the beam holds rigid. Held here within a third of a
 /// point to a point of what was measured, so that a change is seen.
 #[test]
 fn bwb_centre_body_as_one_element() {
@@ -523,6 +524,26 @@ fn bwb_centre_body_as_one_element() {
         assert!((e - want).abs() < within, "{p}");
         assert_eq!(p["mode"], p["beam_mode"], "paired one to one");
     }
+    // Modes 3 and 4 (23.0 and 23.5 Hz) move the fins, which no node reads: 71% and 26% of
+    // their kinetic energy, most of it in the two fins' skins (properties 701512, 801812).
+    // The beam holds the fins rigid as lumped mass, and the validation says so: its mode 3
+    // matches at the nodes (MAC 0.92) without carrying the fins' motion.
+    let unread: Vec<f64> = v["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["unread_motion"].as_f64().unwrap())
+        .collect();
+    assert!(unread[0] < 0.01 && unread[1] < 0.01, "{unread:?}");
+    assert!(
+        (unread[2] - 0.708).abs() < 0.02 && (unread[3] - 0.261).abs() < 0.02,
+        "{unread:?}"
+    );
+    assert_eq!(v["modes"][2]["unread_properties"][0][0], 701512);
+    assert!(
+        stdout.contains("built-up mode(s) 3 (23.0218 Hz, 71%: property 701512 40%, property 801812 35%, property 901612 7%), 4 (23.4968 Hz, 26%"),
+        "{stdout}"
+    );
     let tips = |m: usize| -> Vec<f64> {
         v["members"][m]["tip"]
             .as_array()

@@ -116,7 +116,44 @@ fn swept_wing_beam_models_match_the_built_up_model() {
                 _ => 0.03,
             };
             assert!(p["error"].as_f64().unwrap().abs() < bound, "set {set}: {p}");
+            // The aileron is read by no node: the share of each mode's kinetic energy in its
+            // motion relative to the wing's sections (validate::unread). Measured: under 0.2%
+            // for the first three, 3.6 to 3.8% for the fourth, all of it the aileron's plates
+            // (property 4); with the aileron removed (the next test) the fourth's error falls
+            // from 1.6-2.0% to 0.7%. Under the 5% that names a mode.
+            let unread = p["unread_motion"].as_f64().unwrap();
+            if k < 3 {
+                assert!(unread < 0.002, "set {set}: {p}");
+            } else {
+                assert!((0.03..0.045).contains(&unread), "set {set}: {p}");
+                assert_eq!(p["unread_properties"][0][0], 4, "set {set}: {p}");
+            }
         }
+    }
+}
+
+/// Built-up mode 5 (75.5 Hz), which no beam mode matches, is the aileron's own: 94% of its
+/// kinetic energy moves the aileron relative to the wing's sections, and the validation
+/// names the mode and the aileron's property at every node set.
+#[test]
+fn swept_wing_aileron_mode_is_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_fem2beam"))
+        .args([
+            "validate",
+            common::sample("swept_wing/fem2beam.toml").to_str().unwrap(),
+        ])
+        .args(["--modes", "5", "--out"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stdout}");
+    for set in ["10-4", "20-5", "30-6", "40-7"] {
+        assert!(
+            stdout.contains(&format!("node set {set}: built-up mode(s) 5 (75.5132 Hz, 94%: property 4 94%): that share of their kinetic energy is in grids no node reads")),
+            "{stdout}"
+        );
     }
 }
 
@@ -175,6 +212,9 @@ fn swept_wing_without_its_aileron_matches_in_every_mode() {
         let set = s["set"].as_str().unwrap();
         for (k, p) in s["modes"].as_array().unwrap().iter().enumerate() {
             assert_eq!(p["beam_mode"].as_u64().unwrap(), k as u64 + 1, "{set}: {p}");
+            // Without the aileron, what no node reads (the payload's pylon grid on its RBE3,
+            // grids of no element) moves with the wing: measured at most 0.21%.
+            assert!(p["unread_motion"].as_f64().unwrap() < 0.005, "{set}: {p}");
             let bound = if set == "10-4" { 0.03 } else { 0.01 };
             assert!(p["error"].as_f64().unwrap().abs() < bound, "{set}: {p}");
         }

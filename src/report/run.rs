@@ -80,6 +80,11 @@ pub fn summary(sets: &[SetValidation]) -> String {
                         ", its sections distort {:.0}%",
                         100.0 * p.section_distortion
                     )
+                } else if p.unread_motion > crate::validate::UNREAD {
+                    format!(
+                        ", {:.0}% of it moves parts no node reads",
+                        100.0 * p.unread_motion
+                    )
                 } else {
                     String::new()
                 }

@@ -114,7 +114,7 @@ fn tables(sets: &[SetValidation]) -> String {
 fn modes_table(sets: &[SetValidation]) -> String {
     let mut md = String::new();
     let threshold = sets.first().map_or(0.8, |s| s.modal.match_mac);
-    let _ = writeln!(md, "\n## Modes (Table 2.3)\n\nEach built-up mode is paired with a different beam mode, the pairing of greatest total MAC over the nodes' six components; a pair of MAC below {threshold} is not the same mode and has no frequency error. A built-up mode's section distortion is the share of its motion, on the grids the nodes read, that their sections' rigid motions do not carry: what no beam can carry.\n\n| set | built-up mode | Hz | beam mode | Hz | error | MAC | section distortion |\n|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(md, "\n## Modes (Table 2.3)\n\nEach built-up mode is paired with a different beam mode, the pairing of greatest total MAC over the nodes' six components among the pairs that match; a pair of MAC below {threshold} is not the same mode and has no frequency error. A built-up mode's section distortion is the share of its motion, on the grids the nodes read, that their sections' rigid motions do not carry: what no beam can carry. Its unread motion is the share of its kinetic energy in grids no node reads (parts left out of the reading, which the beam holds rigid as lumped mass) moving relative to the section beside them: what this beam does not carry.\n\n| set | built-up mode | Hz | beam mode | Hz | error | MAC | section distortion | unread motion |\n|---|---|---|---|---|---|---|---|---|");
     for s in sets {
         for p in &s.modal.modes {
             let beam = p.beam_mode.map_or("-".into(), |j| j.to_string());
@@ -132,17 +132,21 @@ fn modes_table(sets: &[SetValidation]) -> String {
             };
             let _ = writeln!(
                 md,
-                "| {} | {} | {:.4} | {beam} | {hz} | {error} | {:.4} | {:.1}% |",
+                "| {} | {} | {:.4} | {beam} | {hz} | {error} | {:.4} | {:.1}% | {:.1}% |",
                 s.set,
                 p.mode,
                 p.built_up_hz,
                 p.mac,
-                100.0 * p.section_distortion
+                100.0 * p.section_distortion,
+                100.0 * p.unread_motion
             );
         }
     }
     for s in sets {
         if let Some(w) = crate::validate::distorted_modes(&s.modal.modes) {
+            let _ = writeln!(md, "\nSet {}: {w}.", s.set);
+        }
+        if let Some(w) = crate::validate::unread_modes(&s.modal.modes) {
             let _ = writeln!(md, "\nSet {}: {w}.", s.set);
         }
     }

@@ -7,6 +7,7 @@ pub mod flutter;
 pub mod gates;
 pub mod pairing;
 pub mod span;
+pub mod unread;
 
 use span::to_local;
 
@@ -217,6 +218,13 @@ pub struct ModePair {
     /// sections' rigid motions do not carry (sums of squares over every member): what no
     /// beam can carry. Above [`DISTORTED`], the mode is not a beam's.
     pub section_distortion: f64,
+    /// The share of the built-up mode's kinetic energy in grids no node reads moving
+    /// relative to the beam's section nearest them (see [`unread`]): motion the beam holds
+    /// rigid as lumped mass. Above [`UNREAD`], the beam cannot carry the mode.
+    pub unread_motion: f64,
+    /// The properties whose grids carry most of it (up to three, each over 1% of the mode's
+    /// energy), with their shares; none names the grids of no element.
+    pub unread_properties: Vec<(Option<u32>, f64)>,
 }
 
 /// The section distortion (see [`ModePair::section_distortion`]) above which a built-up mode
@@ -224,6 +232,43 @@ pub struct ModePair {
 /// beam modes read under 0.03; box_beam's sixth mode 0.63 to 0.98 (a section mode),
 /// wingbox_stitched's first four 0.30 to 0.51 (a box without ribs).
 pub const DISTORTED: f64 = 0.1;
+
+/// The unread motion (see [`ModePair::unread_motion`]) above which the beam cannot carry a
+/// built-up mode: parts it holds rigid as lumped mass move on their own there.
+pub const UNREAD: f64 = 0.05;
+
+/// The built-up modes that move parts no node reads (see [`UNREAD`]), said as a sentence;
+/// none when every mode carries them rigidly.
+pub fn unread_modes(pairs: &[ModePair]) -> Option<String> {
+    let listed: Vec<String> = pairs
+        .iter()
+        .filter(|p| p.unread_motion > UNREAD)
+        .map(|p| {
+            let by: Vec<String> = p
+                .unread_properties
+                .iter()
+                .map(|(pid, e)| match pid {
+                    Some(pid) => format!("property {pid} {:.0}%", 100.0 * e),
+                    None => format!("grids of no element {:.0}%", 100.0 * e),
+                })
+                .collect();
+            format!(
+                "{} ({:.4} Hz, {:.0}%{}{})",
+                p.mode,
+                p.built_up_hz,
+                100.0 * p.unread_motion,
+                if by.is_empty() { "" } else { ": " },
+                by.join(", ")
+            )
+        })
+        .collect();
+    (!listed.is_empty()).then(|| {
+        format!(
+            "built-up mode(s) {}: that share of their kinetic energy is in grids no node reads, moving relative to the section beside them (a control surface on its hinges, a fin, a part on springs or left out by `pids`, `eids` or `band`); the beam holds those as rigid lumped mass, so it cannot carry these modes: give such a part a member of its own, or read it with the structure",
+            listed.join(", ")
+        )
+    })
+}
 
 /// The built-up modes whose sections distort (see [`DISTORTED`]), said as a sentence; none
 /// when every mode moves its sections as rigid bodies.
@@ -337,7 +382,7 @@ pub fn pair_modes(
     beam_hz: &[f64],
     match_mac: f64,
 ) -> (Vec<ModePair>, Vec<UnpairedBeamMode>) {
-    let assigned = pairing::assign(cross);
+    let assigned = pairing::assign(&pairing::matched_scores(cross, match_mac));
     let pairs: Vec<ModePair> = assigned
         .iter()
         .enumerate()
@@ -365,6 +410,8 @@ pub fn pair_modes(
                 built_up_shape: Vec::new(),
                 beam_shape: Vec::new(),
                 section_distortion: 0.0,
+                unread_motion: 0.0,
+                unread_properties: Vec::new(),
             }
         })
         .collect();
@@ -453,7 +500,16 @@ pub fn modes(
         .iter()
         .map(|f| span::distortions(a, f, &vectors))
         .collect();
+    let unread = unread::Unread::of(deck, model, readings).shares(a, &built, &vectors);
     for (i, p) in pairs.iter_mut().enumerate() {
+        p.unread_motion = unread[i].share;
+        p.unread_properties = unread[i]
+            .properties
+            .iter()
+            .filter(|(_, e)| *e > 0.01)
+            .take(3)
+            .copied()
+            .collect();
         let (off, all) = distortion
             .iter()
             .fold((0.0, 0.0), |(o, t), m| (o + m[i].0, t + m[i].1));

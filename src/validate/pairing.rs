@@ -1,7 +1,7 @@
 //! One-to-one pairing of built-up modes with beam modes (docs/method.md, "Mode pairing"):
-//! the assignment that maximises the total MAC, so that no beam mode stands for two
-//! built-up modes, and a threshold below which a pair is "no match" rather than a
-//! frequency error.
+//! the assignment that maximises the total MAC of the pairs that match, so that no beam mode
+//! stands for two built-up modes, and a threshold below which a pair is "no match" rather
+//! than a frequency error.
 
 /// The MAC below which a pair is not taken as the same mode.
 pub const MATCH_MAC: f64 = 0.8;
@@ -100,6 +100,22 @@ pub fn assign(score: &[Vec<f64>]) -> Vec<Option<usize>> {
     rows
 }
 
+/// The scores the pairing maximises: a MAC of at least `match_mac` as it is, one below it a
+/// millionth of itself. A pair below the threshold is not the same mode, so it must not
+/// weigh in which beam mode a built-up mode gets: with the MACs themselves, bwb's built-up
+/// mode 2 gave its beam mode 2 (MAC 1.00) to mode 4 (0.75, then no match) and took beam
+/// mode 9 (0.96, +243%) for the larger total. The millionth only orders the pairs left
+/// over, which are reported as no match.
+pub fn matched_scores(mac: &[Vec<f64>], match_mac: f64) -> Vec<Vec<f64>> {
+    mac.iter()
+        .map(|row| {
+            row.iter()
+                .map(|&m| if m >= match_mac { m } else { 1e-6 * m })
+                .collect()
+        })
+        .collect()
+}
+
 /// The `k` columns of highest score in a row, best first: the candidates a "no match"
 /// names.
 pub fn best_candidates(row: &[f64], k: usize) -> Vec<usize> {
@@ -144,6 +160,24 @@ mod tests {
         // Both rows are best in column 0; the total is best with row 1 in column 1.
         let s = vec![vec![0.95, 0.30, 0.01], vec![0.85, 0.83, 0.02]];
         assert_eq!(assign(&s), vec![Some(0), Some(1)]);
+    }
+
+    /// The total of the MACs would give column 0 to row 1 (0.75, no match) and column 1 to
+    /// row 0 (0.96): 1.71 against 1.00. Scored as matches only, row 0 keeps its MAC 1.00.
+    #[test]
+    fn a_pair_below_the_match_does_not_take_a_beam_mode_from_a_match() {
+        let mac = vec![vec![1.0, 0.96], vec![0.75, 0.02]];
+        assert_eq!(assign(&mac), vec![Some(1), Some(0)]);
+        assert_eq!(
+            assign(&matched_scores(&mac, MATCH_MAC)),
+            vec![Some(0), Some(1)]
+        );
+        // Among pairs that are all matches, the total decides as before.
+        let s = vec![vec![0.95, 0.94], vec![0.94, 0.10]];
+        assert_eq!(
+            assign(&matched_scores(&s, MATCH_MAC)),
+            vec![Some(1), Some(0)]
+        );
     }
 
     #[test]
