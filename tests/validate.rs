@@ -2,6 +2,8 @@
 //! to 2.3): box_beam reduced at 20 and 30 nodes; a vertical tip force, an in-plane tip force
 //! and a tip torque on both, tip deflection and twist compared; total mass and CG; modes.
 
+mod common;
+
 use fem2beam::bdf::{read_deck, ReadOptions};
 use fem2beam::fem::mass::lumped_mass;
 use fem2beam::fem::solve::assemble;
@@ -208,4 +210,47 @@ fn two_built_up_modes_nearest_one_beam_mode_are_paired_one_to_one() {
     assert_eq!(pairs[1].candidates[1].beam_mode, 2);
     assert_eq!(unpaired.len(), 1);
     assert_eq!(unpaired[0].beam_mode, 2);
+}
+
+/// box_beam read as one element (`stations = [[0.0, 2000.0]]`): one moving node, six numbers
+/// for four modes, and the validation says that its MACs cannot tell modes apart (measured
+/// here: every MAC 1.00 while the third mode is 35% off). The sample's own 11 nodes (60 free
+/// components) are not warned about.
+#[test]
+fn too_few_nodes_for_the_modes_is_said() {
+    let dir = tempfile::tempdir().unwrap();
+    let sample = common::sample("box_beam");
+    let recipe = std::fs::read_to_string(sample.join("fem2beam.toml"))
+        .unwrap()
+        .replace(
+            "deck = \"box_beam.bdf\"",
+            &format!("deck = {:?}", sample.join("box_beam.bdf").to_str().unwrap()),
+        );
+    assert!(recipe.contains("nodes = [11, 21, 41]"), "{recipe}");
+    let run = |text: &str, name: &str| -> String {
+        let path = dir.path().join(format!("{name}.toml"));
+        std::fs::write(&path, text).unwrap();
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_fem2beam"))
+            .args(["validate", path.to_str().unwrap(), "--out"])
+            .arg(dir.path().join(name))
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(0));
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    };
+    let one = run(
+        &recipe.replace("nodes = [11, 21, 41]", "stations = [[0.0, 2000.0]]"),
+        "one",
+    );
+    assert!(
+        one.contains(
+            "node set 2: the beam's nodes have 6 free components for the 4 modes compared"
+        ),
+        "{one}"
+    );
+    let eleven = run(
+        &recipe.replace("nodes = [11, 21, 41]", "nodes = [11]"),
+        "eleven",
+    );
+    assert!(!eleven.contains("free components"), "{eleven}");
 }

@@ -139,6 +139,9 @@ impl Job {
         if let Some(w) = crate::validate::distorted_modes(&modal.modes) {
             warnings.push(format!("node set {}: {w}", s.set));
         }
+        if let Some(w) = crate::validate::few_components(model, modal.modes.len()) {
+            warnings.push(format!("node set {}: {w}", s.set));
+        }
         if let Some(w) = crate::validate::unread_modes(&modal.modes) {
             warnings.push(format!("node set {}: {w}", s.set));
         }

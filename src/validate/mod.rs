@@ -233,6 +233,28 @@ pub struct ModePair {
 /// wingbox_stitched's first four 0.30 to 0.51 (a box without ribs).
 pub const DISTORTED: f64 = 0.1;
 
+/// The fewest free components of the beam's nodes per mode compared: below it, different
+/// modes look alike at the nodes and the MAC cannot tell them apart.
+pub const FEW_COMPONENTS: usize = 2;
+
+/// Said when the beam's nodes have fewer free components (six per node, less what the
+/// constraints hold or tie) than [`FEW_COMPONENTS`] per mode compared: a member of one
+/// element has one moving node, whose six numbers give any mode a MAC near 1 with another.
+pub fn few_components(model: &BeamModel, modes: usize) -> Option<String> {
+    let ids: std::collections::BTreeSet<u32> = model
+        .members
+        .iter()
+        .flat_map(|m| m.nodes.iter().map(|n| n.id))
+        .collect();
+    let held: usize = model.constraints.iter().map(|c| c.parts().2).sum();
+    let free = (6 * ids.len()).saturating_sub(held);
+    (free < FEW_COMPONENTS * modes).then(|| {
+        format!(
+            "the beam's nodes have {free} free components for the {modes} modes compared: at so few, different modes look alike there, so the MACs and the pairing cannot tell them apart and a frequency error may compare different modes (give the members more nodes, or compare fewer modes with --modes)"
+        )
+    })
+}
+
 /// The unread motion (see [`ModePair::unread_motion`]) above which the beam cannot carry a
 /// built-up mode: parts it holds rigid as lumped mass move on their own there.
 pub const UNREAD: f64 = 0.05;
