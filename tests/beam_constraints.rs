@@ -236,6 +236,84 @@ fn figure_3_5_two_beams_clamped_together_at_their_tips() {
     close(u[4], q[2], "corner joint, theta_y");
 }
 
+/// A fin on a rigid link: beam b stands along Z from 0.3 above beam a's midpoint (node 5),
+/// its root tied to node 5 by a lever of 0.3. A side force F (along Y) at b's tip reaches a as
+/// F and a torque -1.3 F about X at the midpoint; closed form at b's tip, by superposition:
+/// a's in-plane cantilever deflection F a^3 / 3 EI_in at a = 0.5, its twist there carried up
+/// the lever and the fin (1.3 x 1.3 F a / GJ), and b's own cantilever bending along its e3
+/// (basic Y for a member along Z), F / 3 EI_out.
+#[test]
+fn a_fin_off_the_axis_on_a_rigid_link() {
+    let a = uniform_member("a", 1, [0.0; 3], [1.0, 0.0, 0.0], 8, Uniform::stiffness(K));
+    let b = uniform_member(
+        "fin",
+        101,
+        [0.5, 0.0, 0.3],
+        [0.5, 0.0, 1.3],
+        4,
+        Uniform::stiffness(K),
+    );
+    let m = model(
+        vec![a, b],
+        vec![Clamped { node: 1 }, Rigid { node: 101, to: 5 }],
+    );
+    let loads = vec![(105, [0.0, F, 0.0, 0.0, 0.0, 0.0])];
+    let s = solve(&m, &loads).unwrap();
+    let half: f64 = 0.5;
+    let want = F * half.powi(3) / (3.0 * K[3]) + 1.3 * 1.3 * F * half / K[1] + F / (3.0 * EI);
+    close(s.at(105).unwrap()[1], want, "fin tip, side deflection");
+    // The link's root moves as node 5's lever: u_101 = u_5 + theta_5 x (0, 0, 0.3).
+    let (u5, u101) = (s.at(5).unwrap(), s.at(101).unwrap());
+    close(u101[1], u5[1] - 0.3 * u5[3], "fin root, side");
+    close(u101[3], u5[3], "fin root, twist");
+    // The same fin on a spring to node 5 (translations k_t, rotations k_r) instead: the
+    // spring carries the fin's root load, (0, F, 0) and (0, 0, 1) x (0, F, 0) = (-F, 0, 0),
+    // so the root gives way F / k_t sideways and -F / k_r about X, which the fin's 1.0 of
+    // length turns into F / k_r more at the tip.
+    let (kt, kr) = (2.0e6, 5.0e3);
+    let mut diagonal = [[0.0; 6]; 6];
+    for (i, row) in diagonal.iter_mut().enumerate() {
+        row[i] = if i < 3 { kt } else { kr };
+    }
+    let sprung = model(
+        m.members.clone(),
+        vec![
+            Clamped { node: 1 },
+            Spring {
+                node: 101,
+                to: Some(5),
+                stiffness: Box::new(diagonal),
+            },
+        ],
+    );
+    let s = solve(&sprung, &loads).unwrap();
+    close(
+        s.at(105).unwrap()[1],
+        want + F / kt + F / kr,
+        "fin tip on a spring, side deflection",
+    );
+    // A clamped relative constraint ties collocated nodes only: between these it is refused.
+    let e = solve(
+        &model(
+            vec![
+                uniform_member("a", 1, [0.0; 3], [1.0, 0.0, 0.0], 8, Uniform::stiffness(K)),
+                uniform_member(
+                    "fin",
+                    101,
+                    [0.5, 0.0, 0.3],
+                    [0.5, 0.0, 1.3],
+                    4,
+                    Uniform::stiffness(K),
+                ),
+            ],
+            vec![Clamped { node: 1 }, ClampedRelative { node: 101, to: 5 }],
+        ),
+        &loads,
+    )
+    .unwrap_err();
+    assert!(e.contains("apart") && e.contains("rigid"), "{e}");
+}
+
 /// Translational flexibility of a cantilever along X from the origin: the displacement at
 /// x under a unit force at a, for force directions X, Y, Z.
 fn cantilever_flexibility(x: f64, a: f64, k: [f64; 4]) -> Matrix3<f64> {

@@ -560,6 +560,81 @@ fn bwb_centre_body_as_one_element() {
     }
 }
 
+/// bwb's fin as a member of its own (`attach = "wing"`): it stands beside the wing's axis
+/// (its root 165 in aft of the wing's first node), hung on 31 RBE2s off the wing's skin, and
+/// without it the beam holds it rigid as lumped mass (built-up modes 3 and 4, 71% and 26% of
+/// their kinetic energy in the fin; mode 4 +26.3%: `bwb_centre_body_as_one_element`). Its root
+/// is tied to the wing's nearest node by the spring measured from its tip cases, the root's
+/// motion relative to that node (21 to 23% of the tip's: the wing's skin and ribs between them
+/// give way). Against the built-up model as fem2beam solves it: the first four modes -0.90,
+/// -4.82, -2.89, +2.20%, MAC 0.96 or more, every mode's unread motion under 1%. The fin's own
+/// tips are the weak part: +0.92% vertical (along its e3, across the fin), -12.8% in plane and
+/// -23.6% in torsion, with its sections 11 to 31% asymmetric and the attachment's flexibility
+/// 54% (a thin surface on a line of RBE2s does not twist as a beam's section). Its tip is the
+/// region (`tip = "region"`): its end plane is one chordwise line of 12 grids, which the tip
+/// node cannot read, and loaded there the tip twists three times the slice below it.
+#[test]
+fn bwb_fin_as_a_member_on_its_attachment() {
+    let Some(corpus) = common::corpus("bwb_fin_as_a_member_on_its_attachment") else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let main = corpus.canonicalize().unwrap().join("bwb/bwb_freq.bdf");
+    let structure = "1, 2, 3, 4, 10103, 10203, 10301, 10401, 10501, 10601, 10701, 10801, 10901, 20103, 20203, 20301, 20401, 20501, 20601, 20701, 20801, 20901, 30103, 30105, 30106, 30113, 30302, 30303, 30304, 30602, 30603, 30802, 30803, 40105, 40203, 40301, 40402, 40403, 40502, 40602, 40702, 40802, 40902, 41001";
+    // The fin's ribs stand at z = 125 and 200 and its tip at 282: stations along its axis
+    // from z = 80, cut by horizontal planes.
+    let rp = recipe(
+        dir.path(),
+        &format!(
+            "deck = {:?}\nunits = \"lbf, in, lbf s^2/in, s\"\n[[member]]\nname = \"body\"\nstart = [1250.0, 0.0, 50.0]\nend = [1250.0, 270.0, 50.0]\nstations = [[0.0, 270.0]]\nroot = \"clamp\"\nsection = \"6x6\"\n[[member]]\nname = \"wing\"\nstart = [1250.0, 270.0, 50.0]\nend = [1390.0, 1262.0, 82.0]\ncut = [0.0, 1.0, 0.0]\nstations = [[0.0, 285.1418, 455.2974, 625.0487, 794.8, 1002.3413]]\nsection = \"6x6\"\npids = [{structure}]\n[[member]]\nname = \"fin\"\nstart = [1410.0, 311.0, 80.0]\nend = [1562.0, 353.5, 282.0]\ncut = [0.0, 0.0, 1.0]\nup = [0.0, -1.0, 0.0]\nstations = [[0.0, 57.1072, 152.2859, 256.3479]]\nsection = \"6x6\"\npids = [701512, 801812, 901512, 901612, 901711, 901911, 902011]\nattach = \"wing\"\ntip = \"region\"\n",
+            main.to_str().unwrap()
+        ),
+    );
+    let out = dir.path().join("out");
+    let (code, stdout) = fem2beam(&["run", &rp, "--out", out.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{stdout}");
+    assert!(
+        stdout.contains("member fin: its attachment to node 3 is not rigid: under the tip loads the root's motion relative to that node makes 23.30% of the tip's"),
+        "{stdout}"
+    );
+    let model = common::read_json(out.join("beam_2-6-4.json"));
+    let link = model["constraints"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["spring"]["to"] == 3)
+        .unwrap_or_else(|| panic!("{}", model["constraints"]));
+    assert_eq!(link["spring"]["node"], 9, "the fin's root node");
+    // The set-up picture draws the tie, dashed, in both views.
+    let setup = std::fs::read_to_string(out.join("setup.svg")).unwrap();
+    assert_eq!(setup.matches("stroke-dasharray").count(), 2, "{setup}");
+    assert!(setup.contains("fin: axis, nodes, grids read, its tie to its host (dashed)"));
+    let val = common::read_json(out.join("validation.json"));
+    let v = &val["validations"][0];
+    let measured = [
+        (-0.0090, 0.003),
+        (-0.0482, 0.01),
+        (-0.0289, 0.005),
+        (0.0220, 0.005),
+    ];
+    for (p, (want, within)) in v["modes"].as_array().unwrap().iter().zip(measured) {
+        let e = p["error"].as_f64().unwrap();
+        assert!((e - want).abs() < within, "{p}");
+        assert_eq!(p["mode"], p["beam_mode"], "paired one to one");
+        assert!(p["mac"].as_f64().unwrap() > 0.96, "{p}");
+        assert!(p["unread_motion"].as_f64().unwrap() < 0.01, "{p}");
+    }
+    let fin: Vec<f64> = v["members"][2]["tip"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| t["error"].as_f64().unwrap())
+        .collect();
+    for (got, want) in fin.iter().zip([0.0092, -0.1281, -0.2357]) {
+        assert!((got - want).abs() < 0.01, "fin tips {fin:?}");
+    }
+}
+
 /// bwb's ribs found by `nodes = "ribs"` include every rib station the corpus README lists for
 /// a stick along y at x = 1250 (centre body 0, 65.5, 184, 221.5, 270; wing 0, 100, 282.2,
 /// 450.6, 618.6, 786.6, 992 from the joint), within 0.5 in (the README rounds; the

@@ -322,7 +322,7 @@ fn two_members_split_the_structure_and_its_mass() {
         .iter()
         .map(|r| ReferenceAxis::straight(Vector3::from(r.start), Vector3::from(r.end), 2).unwrap())
         .collect();
-    let owners = owned_grids(&d, &axes);
+    let owners = owned_grids(&d, &axes, &[]);
     assert_eq!(
         owners[0]
             .iter()
@@ -371,7 +371,7 @@ fn two_members_split_the_structure_and_its_mass() {
             units: "N, mm, t, s".into(),
         })
     };
-    let joined = fem2beam::reduce::model::join_members(header(), members);
+    let joined = fem2beam::reduce::model::join_members(header(), members, &[]);
     use fem2beam_converters::beam_model::Constraint;
     assert_eq!(
         joined.constraints,
@@ -392,7 +392,7 @@ fn two_members_split_the_structure_and_its_mass() {
     let all = vec![true; d.grids.len()];
     let tips = member_tip_cases(&d, &a, &whole, &all).unwrap();
     let one = reduce_member(&d, &a, &m, &whole, &all, &tips, 21).unwrap();
-    let one = fem2beam::reduce::model::join_members(header(), vec![one.member]);
+    let one = fem2beam::reduce::model::join_members(header(), vec![one.member], &[]);
     let load = [0.0, 0.0, 1000.0, 0.0, 0.0, 0.0];
     let w_joined = fem2beam::beam::statics::solve(&joined, &[(22, load)])
         .unwrap()
@@ -588,6 +588,28 @@ fn recipe_stations_are_checked() {
     assert!(e.contains("must list every vertex"), "{e}");
     let e = read_poly("nodes = [4]").unwrap_err();
     assert!(e.contains("two elements"), "{e}");
+    // An attached member names a member listed above it (a polyline's name stands for its
+    // segments) and takes no root of its own.
+    let fin = |rest: &str| {
+        read_poly(&format!(
+            "nodes = [16]\n[[member]]\nname = \"fin\"\nstart = [500.0, 0.0, 50.0]\nend = [600.0, 0.0, 450.0]\nnodes = [5]\n{rest}"
+        ))
+    };
+    let r = fin("attach = \"wing\"").unwrap();
+    assert_eq!(r.members[2].attach.as_deref(), Some("wing"));
+    assert!(r.members[2].is_part_of("fin") && r.members[0].is_part_of("wing"));
+    assert!(!r.members[0].is_part_of("win") && !r.members[0].is_part_of("wing.1.1"));
+    let e = fin("attach = \"tail\"").unwrap_err();
+    assert!(
+        e.contains(
+            "member fin: attach = \"tail\": no member of that name is listed before this one"
+        ),
+        "{e}"
+    );
+    let e = fin("attach = \"fin\"").unwrap_err();
+    assert!(e.contains("no member of that name is listed before"), "{e}");
+    let e = fin("attach = \"wing\"\nroot = \"clamp\"").unwrap_err();
+    assert!(e.contains("give no `root` with `attach`"), "{e}");
     // The ends must be the axis's own (within 1e-3 of the length).
     let axis = |s: Vec<f64>| {
         ReferenceAxis::new(
@@ -764,7 +786,7 @@ fn a_polyline_member_reduces_as_its_segments() {
         fem2beam_version: "test".into(),
         units: "N, mm, t, s".into(),
     });
-    let model = join_members(header, poly.into_iter().map(|r| r.member).collect());
+    let model = join_members(header, poly.into_iter().map(|r| r.member).collect(), &[]);
     assert_eq!(
         model.constraints.len(),
         2,

@@ -97,7 +97,8 @@ pub struct Member {
 
 /// How a node is held (the dissertation's Section 3.1). Absolute constraints hold a node to
 /// the ground; relative ones tie two collocated nodes, usually of different members, so that
-/// they move as one point (joined or braced wings, a suspension). Any number and mix.
+/// they move as one point (joined or braced wings, a suspension), and a rigid link ties two
+/// nodes apart. Any number and mix.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Constraint {
@@ -109,11 +110,21 @@ pub enum Constraint {
     ClampedRelative { node: u32, to: u32 },
     /// `node` and `to` share their translations and rotate freely of each other.
     PinnedRelative { node: u32, to: u32 },
+    /// `node` moves rigidly with `to`, wherever they stand: u_node = u_to + theta_to x
+    /// (x_node - x_to), theta_node = theta_to (NASTRAN's RBE2 on all six components, to
+    /// first order in the rotations). A fin, a tail or a pylon whose root stands off its
+    /// host's axis (format 0.7).
+    Rigid { node: u32, to: u32 },
     /// `node` held by a grounded spring: force and moment = -stiffness (u, theta), basic
     /// components, translations then rotations (a built-up root that is not rigid; format
-    /// 0.3).
+    /// 0.3). With `to`, the spring ties `node` to that node instead of the ground, through a
+    /// rigid lever: (u, theta) is then `node`'s motion less `to`'s carried to it, u - u_to -
+    /// theta_to x (x_node - x_to), theta - theta_to (an attachment that is not rigid, format
+    /// 0.7).
     Spring {
         node: u32,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        to: Option<u32>,
         stiffness: Box<[[f64; 6]; 6]>,
     },
 }
@@ -124,11 +135,12 @@ impl Constraint {
     /// which ties nothing and stiffens its node).
     pub fn parts(&self) -> (u32, Option<u32>, usize) {
         match *self {
-            Constraint::Spring { node, .. } => (node, None, 0),
+            Constraint::Spring { node, to, .. } => (node, to, 0),
             Constraint::Clamped { node } => (node, None, 6),
             Constraint::Pinned { node } => (node, None, 3),
             Constraint::ClampedRelative { node, to } => (node, Some(to), 6),
             Constraint::PinnedRelative { node, to } => (node, Some(to), 3),
+            Constraint::Rigid { node, to } => (node, Some(to), 6),
         }
     }
 }
@@ -160,7 +172,10 @@ impl BeamModel {
             .ok_or_else(|| FormatError::NotABeamModel("(no header)".into()))?;
         let h = Header::from_json(&header.to_string())?;
         serde_json::from_str(text).map_err(|e| {
-            if h.version.1 > crate::FORMAT_VERSION.1 && e.to_string().contains("unknown field") {
+            let unknown = ["unknown field", "unknown variant"];
+            if h.version.1 > crate::FORMAT_VERSION.1
+                && unknown.iter().any(|u| e.to_string().contains(u))
+            {
                 FormatError::TooNew {
                     found: h.version,
                     supported: crate::FORMAT_VERSION,
@@ -242,10 +257,12 @@ mod tests {
             constraints: vec![
                 Constraint::Clamped { node: 1 },
                 Constraint::PinnedRelative { node: 1, to: 2 },
+                Constraint::Rigid { node: 3, to: 1 },
             ],
         };
         let text = m.to_json();
         assert!(text.contains("\"pinned_relative\""));
+        assert!(text.contains("\"rigid\""));
         assert_eq!(BeamModel::from_json(&text).unwrap(), m);
         // Lumped and element inertia alike.
         assert_eq!(m.total_mass(), 3.0);
@@ -258,6 +275,14 @@ mod tests {
             .remove("inertia");
         let read = BeamModel::from_json(&old.to_string()).unwrap();
         assert!(read.members[0].elements[0].inertia.is_empty());
+        // A newer minor version's constraint kind is named as too new, not as a typo.
+        let mut minor: serde_json::Value = serde_json::from_str(&text).unwrap();
+        minor["header"]["version"][1] = serde_json::json!(crate::FORMAT_VERSION.1 + 1);
+        minor["constraints"][0] = serde_json::json!({"gimbal": {"node": 1}});
+        assert!(matches!(
+            BeamModel::from_json(&minor.to_string()),
+            Err(FormatError::TooNew { .. })
+        ));
         let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
         v["header"]["version"][0] = serde_json::json!(crate::FORMAT_VERSION.0 + 1);
         let newer = v.to_string();

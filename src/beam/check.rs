@@ -150,7 +150,10 @@ pub fn check_model(model: &BeamModel) -> Result<(), String> {
         }
     }
     for c in &model.constraints {
-        if let fem2beam_converters::beam_model::Constraint::Spring { node, stiffness } = c {
+        if let fem2beam_converters::beam_model::Constraint::Spring {
+            node, stiffness, ..
+        } = c
+        {
             let k = nalgebra::Matrix6::from_fn(|r, c| stiffness[r][c]);
             let scale = k.amax();
             if !finite(&stiffness.concat())

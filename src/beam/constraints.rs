@@ -1,9 +1,11 @@
 //! Nodal constraints as the rows of a constraint matrix C, C u = 0 (the dissertation's eqs. 3.3
 //! and 3.14, linearised). The beam solver's degrees of freedom are basic components, so the
 //! direction cosines D^bw of eq. 3.13 are already applied: a relative constraint is
-//! u_node - u_to = 0 component by component. Statics border K with C (eq. 3.4); modes work in
-//! the null space of C, which is the same Lagrange-multiplier problem with the multipliers
-//! eliminated.
+//! u_node - u_to = 0 component by component, and a rigid link between nodes apart is
+//! u_node - u_to - theta_to x r = 0, theta_node - theta_to = 0 with r = x_node - x_to (the
+//! small-rotation form of a rigid lever; docs/method.md, "Members off the axis"). Statics
+//! border K with C (eq. 3.4); modes work in the null space of C, which is the same
+//! Lagrange-multiplier problem with the multipliers eliminated.
 
 use nalgebra::DMatrix;
 
@@ -25,17 +27,21 @@ pub struct ConstraintRows {
 pub fn describe(c: &Constraint) -> String {
     match c.parts() {
         (n, None, 0) => format!("spring at node {n}"),
+        (n, Some(t), 0) => format!("spring from node {t} to node {n}"),
         (n, None, 6) => format!("clamped node {n}"),
         (n, None, _) => format!("pinned node {n}"),
+        (n, Some(t), 6) if matches!(c, Constraint::Rigid { .. }) => {
+            format!("rigid link from node {t} to node {n}")
+        }
         (n, Some(t), 6) => format!("clamped node {n} to node {t}"),
         (n, Some(t), _) => format!("pinned node {n} to node {t}"),
     }
 }
 
-/// Builds C. Refuses unknown nodes, a node tied to itself, relative constraints between
-/// nodes that are not collocated (tolerance 1e-6 of the model's extent), and rows that repeat
-/// what earlier rows already hold (a redundant constraint makes the bordered system singular,
-/// so it is named instead).
+/// Builds C. Refuses unknown nodes, a node tied to itself, relative constraints other than a
+/// rigid link between nodes that are not collocated (tolerance 1e-6 of the model's extent),
+/// and rows that repeat what earlier rows already hold (a redundant constraint makes the
+/// bordered system singular, so it is named instead).
 pub fn constraint_rows(
     model: &BeamModel,
     index: &dyn Fn(u32) -> Result<usize, String>,
@@ -66,6 +72,11 @@ pub fn constraint_rows(
     for (ci, c) in model.constraints.iter().enumerate() {
         let (node, to, count) = c.parts();
         let name = describe(c);
+        let rigid = matches!(c, Constraint::Rigid { .. });
+        // A spring between two nodes acts through a lever too (see [`lever_map`]).
+        let apart_ok = rigid || matches!(c, Constraint::Spring { .. });
+        // The lever r = x_node - x_to of a rigid link; zero for collocated ties.
+        let mut lever = [0.0; 3];
         let i = index(node).map_err(|e| format!("{name}: {e}"))?;
         let j = match to {
             None => None,
@@ -75,10 +86,13 @@ pub fn constraint_rows(
                 let (a, b) = (position(node), position(t));
                 if let (Some(a), Some(b)) = (a, b) {
                     let d = dist(&a, &b);
-                    if d > 1e-6 * extent.max(f64::MIN_POSITIVE) {
+                    if !apart_ok && d > 1e-6 * extent.max(f64::MIN_POSITIVE) {
                         return Err(format!(
-                            "{name}: the nodes are {d:.6e} apart; a relative constraint ties collocated nodes"
+                            "{name}: the nodes are {d:.6e} apart; a relative constraint ties collocated nodes (a `rigid` link ties nodes apart)"
                         ));
+                    }
+                    if rigid {
+                        lever = [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
                     }
                 }
                 Some(j)
@@ -88,6 +102,13 @@ pub fn constraint_rows(
             let mut row = vec![(6 * i + k, 1.0)];
             if let Some(j) = j {
                 row.push((6 * j + k, -1.0));
+                if k < 3 {
+                    // -(theta_to x r)_k: component k of the cross product is
+                    // theta_{k+1} r_{k+2} - theta_{k+2} r_{k+1} (indices mod 3).
+                    let (k1, k2) = ((k + 1) % 3, (k + 2) % 3);
+                    row.push((6 * j + 3 + k1, -lever[k2]));
+                    row.push((6 * j + 3 + k2, lever[k1]));
+                }
             }
             rows.push(row);
             labels.push(format!("{name}, {comp}"));
@@ -162,6 +183,18 @@ fn first_dependent_row(c: &DMatrix<f64>) -> Option<usize> {
         basis.push(v / left);
     }
     None
+}
+
+/// The map A from `to`'s (u, theta) to minus its motion carried rigidly to a point `lever`
+/// from it: -(u + theta x lever, theta) = A (u, theta), with theta x r = -[r]x theta. A tie
+/// through a lever measures node - carried = q_node + A q_to.
+pub fn lever_map(lever: &[f64; 3]) -> nalgebra::Matrix6<f64> {
+    let [x, y, z] = *lever;
+    // [r]x, the cross-product matrix: [r]x v = r x v.
+    let r = nalgebra::Matrix3::new(0.0, -z, y, z, 0.0, -x, -y, x, 0.0);
+    let mut a = -nalgebra::Matrix6::identity();
+    a.fixed_view_mut::<3, 3>(0, 3).copy_from(&r);
+    a
 }
 
 fn dist(a: &[f64; 3], b: &[f64; 3]) -> f64 {

@@ -299,20 +299,28 @@ pub fn tangent_stiffness(
     Ok((&kt + kt.transpose()) * 0.5)
 }
 
-/// The co-rotational solution has no spring supports yet: a grounded spring on rotations
-/// needs a rotation measure that the large-rotation update keeps consistent.
+/// The co-rotational solution has no spring supports and no rigid links yet: a grounded
+/// spring on rotations needs a rotation measure that the large-rotation update keeps
+/// consistent, and a rigid link's lever turns with its host, which the constraint rows hold
+/// only to first order.
 fn refuse_springs(model: &BeamModel) -> Result<(), String> {
-    match model
-        .constraints
-        .iter()
-        .find(|c| matches!(c, fem2beam_converters::beam_model::Constraint::Spring { .. }))
-    {
-        Some(c) => Err(format!(
-            "nonlinear statics does not take spring supports yet ({}): clamp the root for a nonlinear solution",
+    use fem2beam_converters::beam_model::Constraint;
+    for c in &model.constraints {
+        let what = match c {
+            Constraint::Spring { .. } => "spring supports",
+            Constraint::Rigid { .. } => "rigid links",
+            _ => continue,
+        };
+        let fix = match c {
+            Constraint::Spring { .. } => "clamp the root",
+            _ => "give the part its root on its host's axis",
+        };
+        return Err(format!(
+            "nonlinear statics does not take {what} yet ({}): {fix} for a nonlinear solution",
             super::constraints::describe(c)
-        )),
-        None => Ok(()),
+        ));
     }
+    Ok(())
 }
 
 /// Solves for the deformed shape under `loads` at full magnitude.

@@ -11,7 +11,9 @@ use std::collections::HashMap;
 
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix6};
 
-use super::constraints::{constraint_rows, describe, null_space, ConstraintRows, COMPONENT};
+use super::constraints::{
+    constraint_rows, describe, lever_map, null_space, ConstraintRows, COMPONENT,
+};
 use super::element::{flexibility_stiffness, Section};
 use fem2beam_converters::beam_model::{BeamModel, Constraint};
 
@@ -37,13 +39,32 @@ impl BeamAssembly {
     }
 }
 
+/// x_node - x_to: the lever of a tie between the two nodes (zero where either is unknown,
+/// which the constraint rows then name).
+fn lever(model: &BeamModel, node: u32, to: u32) -> [f64; 3] {
+    let at = |id: u32| {
+        model
+            .members
+            .iter()
+            .flat_map(|m| &m.nodes)
+            .find(|n| n.id == id)
+            .map(|n| n.position)
+    };
+    match (at(node), at(to)) {
+        (Some(a), Some(b)) => std::array::from_fn(|k| a[k] - b[k]),
+        _ => [0.0; 3],
+    }
+}
+
 /// What one constraint applies to its node (basic components; for a relative constraint,
-/// `to` receives the opposite).
+/// `to` receives the opposite, and for a rigid link also the opposite force's moment about
+/// `to`).
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct Reaction {
     pub constraint: String,
     pub node: u32,
-    /// The node a relative constraint ties `node` to; it receives `-load`.
+    /// The node a relative constraint ties `node` to; it receives `-load` (and, for a rigid
+    /// link, the moment of `-load`'s force about it).
     pub to: Option<u32>,
     pub load: [f64; 6],
 }
@@ -107,12 +128,33 @@ pub fn assemble(model: &BeamModel) -> Result<BeamAssembly, String> {
             }
         }
     }
-    // Spring supports stiffen their node (basic components, as the assembly's).
+    // Spring supports stiffen their node (basic components, as the assembly's); a spring to
+    // another node acts on d = q_node + A q_to (A carries `to`'s motion to the node, see
+    // `lever_map`): K_nn += K, K_nt += K A, K_tn += A^T K, K_tt += A^T K A.
     for c in &model.constraints {
-        if let Constraint::Spring { node, stiffness } = c {
-            let i = index(*node).map_err(|e| format!("spring at node {node}: {e}"))?;
+        if let Constraint::Spring {
+            node,
+            to,
+            stiffness,
+        } = c
+        {
+            let name = describe(c);
+            let i = index(*node).map_err(|e| format!("{name}: {e}"))?;
+            let ks = Matrix6::from_fn(|r, c| stiffness[r][c]);
             let mut v = k.view_mut((6 * i, 6 * i), (6, 6));
-            v += Matrix6::from_fn(|r, c| stiffness[r][c]);
+            v += ks;
+            if let Some(t) = to {
+                let j = index(*t).map_err(|e| format!("{name}: {e}"))?;
+                let am = lever_map(&lever(model, *node, *t));
+                for (p, q, block) in [
+                    (i, j, ks * am),
+                    (j, i, am.transpose() * ks),
+                    (j, j, am.transpose() * ks * am),
+                ] {
+                    let mut v = k.view_mut((6 * p, 6 * q), (6, 6));
+                    v += block;
+                }
+            }
         }
     }
     // Finite numbers can still overflow in the products (a stiffness of 1e308 over a short
@@ -244,12 +286,21 @@ pub fn solve(model: &BeamModel, loads: &[(u32, [f64; 6])]) -> Result<BeamStatics
             % 6;
         reactions[ci].load[k] = -lambda[r];
     }
-    // A spring puts -K u on its node.
+    // A spring puts -K d on its node, d its motion (less its other node's carried to it).
     for (r, con) in reactions.iter_mut().zip(&model.constraints) {
-        if let Constraint::Spring { node, stiffness } = con {
+        if let Constraint::Spring {
+            node,
+            to,
+            stiffness,
+        } = con
+        {
             let i = asm.index(*node)?;
-            let ui = u.rows(6 * i, 6);
-            r.load = std::array::from_fn(|a| -(0..6).map(|b| stiffness[a][b] * ui[b]).sum::<f64>());
+            let mut d: nalgebra::Vector6<f64> = u.fixed_rows::<6>(6 * i).into_owned();
+            if let Some(t) = to {
+                let j = asm.index(*t)?;
+                d += lever_map(&lever(model, *node, *t)) * u.fixed_rows::<6>(6 * j);
+            }
+            r.load = std::array::from_fn(|a| -(0..6).map(|b| stiffness[a][b] * d[b]).sum::<f64>());
         }
     }
     let displacements = asm

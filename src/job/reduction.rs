@@ -3,7 +3,7 @@
 //! and checked as the beam solver would take it.
 
 use crate::beam::check::check_model;
-use crate::reduce::model::{join_reduced, reduce_member, NodeRead};
+use crate::reduce::model::{attachment_spring, join_reduced, reduce_member, NodeRead};
 use crate::reduce::recipe::{Interpolation, NodeSet};
 use crate::reduce::stiffness::ElementStiffness;
 use crate::reduce::tip::Tip;
@@ -69,7 +69,7 @@ impl Job {
             let cases = self.tips[mi].as_ref().expect("solved above");
             let m = &p.recipe.members[mi];
             let layout = set.layouts[mi].clone();
-            let red = reduce_member(
+            let mut red = reduce_member(
                 &p.reading.deck,
                 &p.assembled,
                 &p.mass,
@@ -78,6 +78,12 @@ impl Job {
                 cases,
                 layout.clone(),
             )?;
+            if let Ok(axis) = m.axis(&layout) {
+                let (deck, a) = (&p.reading.deck, &p.assembled);
+                if let Some(spring) = attachment_spring(deck, a, &axis, &red, cases, &reduced) {
+                    red.root = Some(spring);
+                }
+            }
             said.extend(red.warnings.iter().cloned());
             members.push(MemberReduction {
                 name: m.name.clone(),

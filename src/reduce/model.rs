@@ -12,11 +12,12 @@ use super::reading::{
 use super::recipe::RootChoice;
 use super::recipe::{Interpolation, MassForm, MemberRecipe, SectionForm};
 use super::ribs::{lean_advice, rib_lean};
-use super::root::{root_spring, RootSpring};
+use super::root::{root_spring, HostNode, RootSpring};
 use super::selection::interpolated_grids;
 use super::slices::grid_slices;
 use super::stiffness::{
-    node_fits, readings_agree, section_stiffness, solve_tip_cases, ElementStiffness, TipCases,
+    node_fits, readings_agree, section_stiffness, solve_tip_cases, ElementStiffness, NodeFits,
+    TipCases,
 };
 use super::tip::{find_tip, Tip, TipRequest};
 use super::whole_section::{RigidShear, Summary, WholeSection, RIGID_SHEAR};
@@ -40,6 +41,10 @@ pub struct ReducedMember {
     pub readings: Vec<NodeRead>,
     /// The root's spring where the built-up root is not rigid (see [`super::root`]).
     pub root: Option<RootSpring>,
+    /// The member the recipe attaches its root to (`attach`).
+    pub attach: Option<String>,
+    /// Each node's grids and fit.
+    pub fits: NodeFits,
     pub warnings: Vec<String>,
 }
 
@@ -378,7 +383,12 @@ pub fn reduce_member(
         warnings.extend(short_member_advice(&m.name, &stiffness));
     }
     warnings.extend(unhealthy);
-    let root = root_spring(deck, a, &axis, &fits, tips);
+    // An attached member's root is measured against its host's node once both are
+    // reduced (see [`attachment_spring`]).
+    let root = match m.attach {
+        Some(_) => None,
+        None => root_spring(deck, a, &axis, &fits, tips, None),
+    };
     let readings = fits
         .0
         .iter()
@@ -424,6 +434,8 @@ pub fn reduce_member(
         stiffness,
         readings,
         root,
+        attach: m.attach.clone(),
+        fits,
         warnings,
     })
 }
@@ -823,6 +835,35 @@ fn short_member_advice(member: &str, stiffness: &[ElementStiffness]) -> Option<S
     })
 }
 
+/// The spring of an attached member's root against its host (the recipe's `attach`): the
+/// host's node nearest the root (the one [`join_members`] ties it to), its fit read in the
+/// member's own tip cases, and the root's motion relative to it (see [`super::root`]). None
+/// where the member is not attached, its host is not among `earlier`, or the attachment
+/// moves less than [`super::root::RIGID_ROOT`] of the tip: the rigid link holds it then.
+pub fn attachment_spring(
+    deck: &Deck,
+    a: &Assembled,
+    axis: &ReferenceAxis,
+    red: &ReducedMember,
+    tips: &TipCases,
+    earlier: &[ReducedMember],
+) -> Option<RootSpring> {
+    let name = red.attach.as_ref()?;
+    let root = axis.nodes[0];
+    let apart = |n: &Node| (Vector3::from(n.position) - root).norm();
+    let (host, k) = earlier
+        .iter()
+        .filter(|o| super::recipe::is_part_of(&o.member.name, name))
+        .flat_map(|o| (0..o.member.nodes.len()).map(move |k| (o, k)))
+        .min_by(|x, y| apart(&x.0.member.nodes[x.1]).total_cmp(&apart(&y.0.member.nodes[y.1])))?;
+    let node = HostNode {
+        grids: &host.fits.0[k],
+        fit: &host.fits.1[k],
+        at: Vector3::from(host.member.nodes[k].position),
+    };
+    root_spring(deck, a, axis, &red.fits, tips, Some(&node))
+}
+
 /// Joins reduced members into one beam model (see [`join_members`]); a member clamped at its
 /// root whose built-up root is not rigid is held by its measured root spring instead, with a
 /// warning, returned beside the model. A member whose root stands on another member's node
@@ -830,16 +871,38 @@ fn short_member_advice(member: &str, stiffness: &[ElementStiffness]) -> Option<S
 /// flexibility, not a support's.
 pub fn join_reduced(header: Header, reduced: Vec<ReducedMember>) -> (BeamModel, Vec<String>) {
     let roots: Vec<Option<RootSpring>> = reduced.iter().map(|r| r.root.clone()).collect();
-    let mut model = join_members(header, reduced.into_iter().map(|r| r.member).collect());
+    let hosts: Vec<Option<String>> = reduced.iter().map(|r| r.attach.clone()).collect();
+    let mut model = join_members(
+        header,
+        reduced.into_iter().map(|r| r.member).collect(),
+        &hosts,
+    );
     let mut warnings = Vec::new();
     for (m, root) in model.members.iter().zip(roots) {
         let (Some(first), Some(r)) = (m.nodes.first(), root) else {
             continue;
         };
         for c in model.constraints.iter_mut() {
+            if let Constraint::Rigid { node, to } = *c {
+                if node == first.id {
+                    *c = Constraint::Spring {
+                        node,
+                        to: Some(to),
+                        stiffness: Box::new(r.stiffness),
+                    };
+                    warnings.push(format!(
+                        "member {}: its attachment to node {to} is not rigid: under the tip loads the root's motion relative to that node makes {:.2}% of the tip's; the beam model ties the root to it by the spring measured there (flexibility {:.1}% asymmetric) instead of a rigid link",
+                        m.name,
+                        100.0 * r.share,
+                        100.0 * r.asymmetry,
+                    ));
+                }
+                continue;
+            }
             if *c == (Constraint::Clamped { node: first.id }) {
                 *c = Constraint::Spring {
                     node: first.id,
+                    to: None,
                     stiffness: Box::new(r.stiffness),
                 };
                 warnings.push(format!(
@@ -862,9 +925,16 @@ pub fn join_reduced(header: Header, reduced: Vec<ReducedMember>) -> (BeamModel, 
 /// Joins reduced members into one beam model. Node ids run on through the members (each
 /// member is reduced with ids from 1). The first member is clamped at its root. A later
 /// member whose root node sits on a node of an earlier member is clamped to that node by a
-/// relative constraint (a winglet on its wing's tip, the dissertation's Section 3.1.2); any
-/// other member is clamped at its own root, as the deck holds its built-up root.
-pub fn join_members(header: Header, mut members: Vec<Member>) -> BeamModel {
+/// relative constraint (a winglet on its wing's tip, the dissertation's Section 3.1.2); a
+/// member attached to a host (`hosts[k]`, the recipe's `attach`) is tied by a rigid link to
+/// the host's node nearest its root (a fin beside a wing's axis; docs/method.md, "Members
+/// off the axis"); any other member is clamped at its own root, as the deck holds its
+/// built-up root.
+pub fn join_members(
+    header: Header,
+    mut members: Vec<Member>,
+    hosts: &[Option<String>],
+) -> BeamModel {
     let mut constraints = Vec::new();
     let mut next = 0u32;
     let extent = members
@@ -888,10 +958,32 @@ pub fn join_members(header: Header, mut members: Vec<Member>) -> BeamModel {
         let Some(root) = members[mi].nodes.first() else {
             continue;
         };
-        let host = members[..mi].iter().flat_map(|o| &o.nodes).find(|o| {
-            let d = Vector3::from(o.position) - Vector3::from(root.position);
-            d.norm() <= 1e-6 * extent
-        });
+        let apart = |o: &Node| (Vector3::from(o.position) - Vector3::from(root.position)).norm();
+        if let Some(name) = hosts.get(mi).and_then(Option::as_ref) {
+            let nearest = members[..mi]
+                .iter()
+                .filter(|o| super::recipe::is_part_of(&o.name, name))
+                .flat_map(|o| &o.nodes)
+                .min_by(|a, b| apart(a).total_cmp(&apart(b)));
+            if let Some(h) = nearest {
+                constraints.push(if apart(h) <= 1e-6 * extent {
+                    Constraint::ClampedRelative {
+                        node: root.id,
+                        to: h.id,
+                    }
+                } else {
+                    Constraint::Rigid {
+                        node: root.id,
+                        to: h.id,
+                    }
+                });
+                continue;
+            }
+        }
+        let host = members[..mi]
+            .iter()
+            .flat_map(|o| &o.nodes)
+            .find(|o| apart(o) <= 1e-6 * extent);
         constraints.push(match host {
             Some(h) => Constraint::ClampedRelative {
                 node: root.id,

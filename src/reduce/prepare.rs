@@ -110,7 +110,17 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
             })
         })
         .collect::<Result<_, _>>()?;
-    let mut owners = owned_grids(deck, &axes);
+    // An attached member with a selection owns only its selection's grids.
+    let only: Vec<Option<Vec<bool>>> = recipe
+        .members
+        .iter()
+        .map(|m| {
+            m.attach
+                .as_ref()
+                .and_then(|_| super::selection::selected_grids(deck, m))
+        })
+        .collect();
+    let mut owners = owned_grids(deck, &axes, &only);
     // Members placed on a chord fraction: move their ends across the chord, then share the
     // structure out again along the moved axes.
     // Members placed on a chord fraction: move their ends across the chord, share the
@@ -137,7 +147,7 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
                     axes[k] = m.axis(&Layout::Even(2)).map_err(|e| named(&m.name, e))?;
                 }
             }
-            owners = owned_grids(deck, &axes);
+            owners = owned_grids(deck, &axes, &only);
             if shift <= 1e-9 {
                 break;
             }

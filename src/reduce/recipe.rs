@@ -24,6 +24,7 @@
 //! tip = "auto"               # optional: "auto", "rigid", "rbe3", "plane" or "region"
 //! # tip_grid = 9999          # optional: load the tip at this grid, all six components
 //! root = "spc"               # optional: "spc" (the subcase's), "clamp", or { rbe3 = N }
+//! # attach = "wing"          # optional: root tied rigidly to that member's nearest node
 //! ```
 
 use std::path::{Path, PathBuf};
@@ -129,6 +130,12 @@ pub struct MemberRecipe {
     /// subcase's, default), "clamp", or `{ rbe3 = N }`.
     #[serde(default)]
     pub root: RootChoice,
+    /// The member whose nearest node this member's root is tied to by a rigid link: a fin, a
+    /// tail or a pylon standing off its host's axis (see [`super::model::join_members`]).
+    /// Listed after its host. With `pids` or `eids`, the member owns only the grids of its
+    /// selection, so that its axis takes none of the host's structure near its root.
+    #[serde(default)]
+    pub attach: Option<String>,
     /// With `rbe3`: what each node reads, from its RBE3 (set when the recipe is prepared).
     #[serde(skip)]
     pub deck_axis: Option<NodeGrids>,
@@ -169,6 +176,7 @@ impl Default for MemberRecipe {
             tip: TipChoice::Auto,
             tip_grid: None,
             root: RootChoice::Spc,
+            attach: None,
             deck_axis: None,
         }
     }
@@ -427,6 +435,11 @@ impl MemberRecipe {
         }
     }
 
+    /// Whether this member is `name` or one of the polyline `name`'s segments.
+    pub fn is_part_of(&self, name: &str) -> bool {
+        is_part_of(&self.name, name)
+    }
+
     /// The member's axis from `start` to `end` with nodes where `layout` puts them, in the
     /// member's own frame (its `up`), cut as its `cut` says.
     pub fn axis(&self, layout: &Layout) -> Result<ReferenceAxis, String> {
@@ -542,10 +555,22 @@ impl Recipe {
                 )));
             }
         }
-        for m in &r.members {
+        for (k, m) in r.members.iter().enumerate() {
             let named = |e: &str| format!("{}: member {}: {e}", path.display(), m.name);
             if let Some(e) = m.non_finite() {
                 return Err(named(&e));
+            }
+            if let Some(host) = &m.attach {
+                if !r.members[..k].iter().any(|o| o.is_part_of(host)) {
+                    return Err(named(&format!(
+                        "attach = {host:?}: no member of that name is listed before this one (a member is attached to one listed above it)"
+                    )));
+                }
+                if m.root != RootChoice::Spc {
+                    return Err(named(
+                        "an attached member is held by its host: give no `root` with `attach`",
+                    ));
+                }
             }
             if m.nodes.counts().iter().any(|&n| n > MAX_NODES)
                 || m.stations.iter().any(|s| s.len() > MAX_NODES)
@@ -667,6 +692,16 @@ impl Recipe {
     }
 }
 
+/// Whether the member named `member` is `name` or one of the polyline `name`'s segments
+/// (`name.1`, `name.2`, ...).
+pub fn is_part_of(member: &str, name: &str) -> bool {
+    member == name
+        || member
+            .strip_prefix(name)
+            .and_then(|r| r.strip_prefix('.'))
+            .is_some_and(|r| !r.is_empty() && r.bytes().all(|b| b.is_ascii_digit()))
+}
+
 /// A polyline member as straight members, one per segment, in order: `<name>.1` from the
 /// root, each later one starting on the one before's tip (which ties them there, see
 /// `reduce::model::join_members`). A node count n places n - 1 elements over the polyline,
@@ -745,8 +780,10 @@ pub fn polyline_members(m: &MemberRecipe) -> Result<Vec<MemberRecipe>, String> {
             points: None,
             nodes: Nodes::Counts(nodes),
             stations,
-            // Only the first segment stands on the root; the others on the one before.
+            // Only the first segment stands on the root (or on its host); the others on the
+            // one before.
             root: if k == 0 { m.root } else { RootChoice::Spc },
+            attach: if k == 0 { m.attach.clone() } else { None },
             ..m.clone()
         })
         .collect())

@@ -5,9 +5,16 @@
 //! tip cases measure the root's flexibility: the root node's motion q_c (read through its fit
 //! as every node's is) against the load that reaches the root, r_c = (F, M + (x_tip - x_root)
 //! x F), gives C = Q R^-1, and the beam is held by the spring K = C^-1.
+//!
+//! A member attached to a host off its axis (a fin on a wing, docs/method.md, "Members off
+//! the axis") is measured the same way, its root's motion taken relative to the host node's
+//! rigid motion carried to the root, q = q_root - (u_h + theta_h x (x_root - x_h), theta_h):
+//! the flexibility of the structure between them, which a rigid link would leave out.
 
 use nalgebra::{Matrix6, Vector3, Vector6};
 
+use super::interpolation::NodeFit;
+use super::node_grid::NodeGrid;
 use super::stiffness::{fitted_motion, NodeFits, TipCases};
 use super::ReferenceAxis;
 use crate::bdf::Deck;
@@ -28,14 +35,40 @@ pub struct RootSpring {
     pub asymmetry: f64,
 }
 
+/// The host node an attached member's root is measured against: the grids it reads, its
+/// fit and where it stands.
+pub struct HostNode<'a> {
+    pub grids: &'a NodeGrid,
+    pub fit: &'a NodeFit,
+    pub at: Vector3<f64>,
+}
+
+impl HostNode<'_> {
+    /// The host node's rigid motion in a solution, carried to the point `x`.
+    fn carried_to(&self, a: &Assembled, u_g: &[f64], x: &Vector3<f64>) -> Vector6<f64> {
+        let h = fitted_motion(
+            a,
+            std::slice::from_ref(self.grids),
+            std::slice::from_ref(self.fit),
+            u_g,
+        )[0];
+        let th: Vector3<f64> = h.fixed_rows::<3>(3).into_owned();
+        let u = h.fixed_rows::<3>(0) + th.cross(&(x - self.at));
+        Vector6::new(u.x, u.y, u.z, th.x, th.y, th.z)
+    }
+}
+
 /// The root spring of a member from its solved tip cases, or none where the root moves less
-/// than [`RIGID_ROOT`] of the tip (a clamped root section reads zero).
+/// than [`RIGID_ROOT`] of the tip (a clamped root section reads zero). With a `host`, the
+/// root's and the tip's motions are taken relative to the host node's: the spring of the
+/// attachment.
 pub fn root_spring(
     deck: &Deck,
     a: &Assembled,
     axis: &ReferenceAxis,
     (grids, fits): &NodeFits,
     tips: &TipCases,
+    host: Option<&HostNode>,
 ) -> Option<RootSpring> {
     let (xr, xt) = (axis.nodes[0], tips.tip.point);
     let l = axis.length();
@@ -46,7 +79,9 @@ pub fn root_spring(
     let mut r = Matrix6::zeros();
     let mut share: f64 = 0.0;
     for (c, (p, u_g)) in tips.cases.iter().zip(&tips.displacements).enumerate() {
-        let root = fitted_motion(a, &grids[..1], &fits[..1], u_g)[0];
+        let relative =
+            |x: &Vector3<f64>| host.map_or(Vector6::zeros(), |h| h.carried_to(a, u_g, x));
+        let root = fitted_motion(a, &grids[..1], &fits[..1], u_g)[0] - relative(&xr);
         let f: Vector3<f64> = p.fixed_rows::<3>(0).into_owned();
         let m = p.fixed_rows::<3>(3) + (xt - xr).cross(&f);
         r.set_column(c, &Vector6::new(f.x, f.y, f.z, m.x, m.y, m.z));
@@ -54,7 +89,7 @@ pub fn root_spring(
         // What the root's rigid motion alone does at the tip, against the tip's motion.
         let th: Vector3<f64> = root.fixed_rows::<3>(3).into_owned();
         let at_tip = root.fixed_rows::<3>(0) + th.cross(&(xt - xr));
-        let tip = tips.tip.motion(deck, a, u_g);
+        let tip = tips.tip.motion(deck, a, u_g) - relative(&xt);
         let scaled =
             |u: Vector3<f64>, t: Vector3<f64>| (u.norm_squared() + (t * l).norm_squared()).sqrt();
         let whole = scaled(

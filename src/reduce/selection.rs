@@ -57,19 +57,7 @@ pub fn interpolated_grids(
             *k &= !h;
         }
     }
-    if m.pids.is_some() || m.eids.is_some() {
-        let mut chosen = vec![false; deck.grids.len()];
-        let pids = m.pids.as_deref().unwrap_or(&[]);
-        let eids = m.eids.as_deref().unwrap_or(&[]);
-        for_each_element(deck, |eid, pid, nodes| {
-            if pids.contains(&pid) || eids.contains(&eid) {
-                for n in nodes {
-                    if let Some(g) = deck.grid_index(*n) {
-                        chosen[g] = true;
-                    }
-                }
-            }
-        });
+    if let Some(chosen) = selected_grids(deck, m) {
         for (k, c) in keep.iter_mut().zip(&chosen) {
             *k &= *c;
         }
@@ -82,6 +70,27 @@ pub fn interpolated_grids(
         }
     }
     keep
+}
+
+/// The grids of the elements a member's `pids` and `eids` select (their union); none when
+/// the recipe gives neither.
+pub fn selected_grids(deck: &Deck, m: &MemberRecipe) -> Option<Vec<bool>> {
+    if m.pids.is_none() && m.eids.is_none() {
+        return None;
+    }
+    let mut chosen = vec![false; deck.grids.len()];
+    let pids = m.pids.as_deref().unwrap_or(&[]);
+    let eids = m.eids.as_deref().unwrap_or(&[]);
+    for_each_element(deck, |eid, pid, nodes| {
+        if pids.contains(&pid) || eids.contains(&eid) {
+            for n in nodes {
+                if let Some(g) = deck.grid_index(*n) {
+                    chosen[g] = true;
+                }
+            }
+        }
+    });
+    Some(chosen)
 }
 
 /// Of a member's `candidates`, the grids of bodies that hang on more springs than the

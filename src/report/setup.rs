@@ -20,6 +20,9 @@ pub struct SetupMember {
     /// The grids of bodies that hang on springs off its structure, which its nodes do not
     /// read (docs/method.md, "Bodies on springs").
     pub hung: Vec<Vector3<f64>>,
+    /// An attached member's lever: its root and the host's node it is tied to (recipe
+    /// `attach`; docs/method.md, "Members off the axis").
+    pub link: Option<(Vector3<f64>, Vector3<f64>)>,
 }
 
 /// The colour of grids on springs that no node reads.
@@ -38,7 +41,9 @@ pub fn setup_svg(
     frame: &Matrix3<f64>,
 ) -> String {
     let (w, panel_h, pad) = (900.0, 330.0, 30.0);
-    let h = 2.0 * panel_h + 80.0;
+    let legend = legend_rows(members, w, pad);
+    let legend_top = 2.0 * panel_h + 60.0;
+    let h = legend_top + 20.0 * legend.len() as f64;
     let mut svg = format!(
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"{pad}\" y=\"20\" font-size=\"14\">{}</text>\n",
         escape(title)
@@ -108,6 +113,10 @@ pub fn setup_svg(
                 "<polyline points=\"{}\" stroke=\"{colour}\" stroke-width=\"2\" fill=\"none\"/>",
                 pts.join(" ")
             );
+            if let Some((root, host)) = &m.link {
+                let ((ax, ay), (bx, by)) = (at(root), at(host));
+                let _ = writeln!(svg, "<path d=\"M{ax:.1} {ay:.1}L{bx:.1} {by:.1}\" stroke=\"{colour}\" stroke-width=\"1.5\" stroke-dasharray=\"5 3\" fill=\"none\"/>");
+            }
             for p in &m.nodes {
                 let (x, y) = at(p);
                 let _ = writeln!(svg, "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"4\" fill=\"white\" stroke=\"{colour}\" stroke-width=\"2\"/>");
@@ -123,23 +132,74 @@ pub fn setup_svg(
             }
         }
     }
-    // The legend.
-    let mut x = pad;
-    let y = h - 12.0;
-    for (mi, m) in members.iter().enumerate() {
-        let colour = COLOURS[mi % COLOURS.len()];
-        let text = format!("{}: axis, nodes, grids read", m.name);
-        let _ = writeln!(svg, "<circle cx=\"{x}\" cy=\"{}\" r=\"4\" fill=\"white\" stroke=\"{colour}\" stroke-width=\"2\"/><text x=\"{}\" y=\"{y}\">{}</text>", y - 4.0, x + 10.0, escape(&text));
-        // About 7 px a character at this size.
-        x += 30.0 + 7.0 * text.chars().count() as f64;
-    }
-    let _ = writeln!(svg, "<rect x=\"{x}\" y=\"{}\" width=\"5\" height=\"5\" fill=\"#d62728\"/><text x=\"{}\" y=\"{y}\">grids that carry the tip loads</text>", y - 7.0, x + 10.0);
-    if members.iter().any(|m| !m.hung.is_empty()) {
-        let x = x + 240.0;
-        let _ = writeln!(svg, "<circle cx=\"{x}\" cy=\"{}\" r=\"3\" fill=\"{HUNG}\"/><text x=\"{}\" y=\"{y}\">grids on springs, not read</text>", y - 4.0, x + 10.0);
+    for (r, row) in legend.iter().enumerate() {
+        let y = legend_top + 20.0 * r as f64 + 8.0;
+        for (x, marker, text) in row {
+            let _ = writeln!(
+                svg,
+                "{}<text x=\"{}\" y=\"{y}\">{}</text>",
+                marker.draw(*x, y),
+                x + 10.0,
+                escape(text)
+            );
+        }
     }
     svg.push_str("</svg>\n");
     svg
+}
+
+/// A legend entry's mark.
+enum Marker {
+    /// A member's node, in its colour.
+    Node(&'static str),
+    Tip,
+    Hung,
+}
+
+impl Marker {
+    /// The mark at the start of an entry whose text stands on the baseline `y`.
+    fn draw(&self, x: f64, y: f64) -> String {
+        match self {
+            Marker::Node(colour) => format!("<circle cx=\"{x}\" cy=\"{}\" r=\"4\" fill=\"white\" stroke=\"{colour}\" stroke-width=\"2\"/>", y - 4.0),
+            Marker::Tip => format!("<rect x=\"{x}\" y=\"{}\" width=\"5\" height=\"5\" fill=\"#d62728\"/>", y - 7.0),
+            Marker::Hung => format!("<circle cx=\"{x}\" cy=\"{}\" r=\"3\" fill=\"{HUNG}\"/>", y - 4.0),
+        }
+    }
+}
+
+/// The legend's entries, (x, mark, text), in rows that fit the width `w` (about 7 px a
+/// character at this size).
+fn legend_rows(members: &[SetupMember], w: f64, pad: f64) -> Vec<Vec<(f64, Marker, String)>> {
+    let mut items: Vec<(Marker, String)> = members
+        .iter()
+        .enumerate()
+        .map(|(mi, m)| {
+            let text = match m.link {
+                Some(_) => format!(
+                    "{}: axis, nodes, grids read, its tie to its host (dashed)",
+                    m.name
+                ),
+                None => format!("{}: axis, nodes, grids read", m.name),
+            };
+            (Marker::Node(COLOURS[mi % COLOURS.len()]), text)
+        })
+        .collect();
+    items.push((Marker::Tip, "grids that carry the tip loads".into()));
+    if members.iter().any(|m| !m.hung.is_empty()) {
+        items.push((Marker::Hung, "grids on springs, not read".into()));
+    }
+    let mut rows: Vec<Vec<(f64, Marker, String)>> = vec![Vec::new()];
+    let mut x = pad;
+    for (marker, text) in items {
+        let width = 30.0 + 7.0 * text.chars().count() as f64;
+        if x + width > w && x > pad {
+            rows.push(Vec::new());
+            x = pad;
+        }
+        rows.last_mut().expect("a row").push((x, marker, text));
+        x += width;
+    }
+    rows
 }
 
 fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
@@ -197,8 +257,22 @@ pub fn write_setup(
             });
         let owned = &p.owners[mi];
         let held = crate::reduce::selection::held_structure(deck, m, owned);
+        // The host's node nearest the root, as the beam model ties them.
+        let link = m.attach.as_ref().and_then(|host| {
+            let root = axis.as_ref()?.nodes[0];
+            let hosts = p.recipe.members[..mi]
+                .iter()
+                .zip(&set.layouts)
+                .filter(|(o, _)| o.is_part_of(host))
+                .filter_map(|(o, layout)| o.axis(layout).ok());
+            let nearest = hosts
+                .flat_map(|ax| ax.nodes)
+                .min_by(|a, b| (a - root).norm().total_cmp(&(b - root).norm()))?;
+            Some((root, nearest))
+        });
         members.push(SetupMember {
             name: m.name.clone(),
+            link,
             nodes: axis.map_or(Vec::new(), |ax| ax.nodes),
             read,
             tip: tip.into_iter().map(|g| x[g]).collect(),

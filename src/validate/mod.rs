@@ -286,7 +286,7 @@ pub fn unread_modes(pairs: &[ModePair]) -> Option<String> {
         .collect();
     (!listed.is_empty()).then(|| {
         format!(
-            "built-up mode(s) {}: that share of their kinetic energy is in grids no node reads, moving relative to the section beside them (a control surface on its hinges, a fin, a part on springs or left out by `pids`, `eids` or `band`); the beam holds those as rigid lumped mass, so it cannot carry these modes: give such a part a member of its own, or read it with the structure",
+            "built-up mode(s) {}: that share of their kinetic energy is in grids no node reads, moving relative to the section beside them (a control surface on its hinges, a fin, a part on springs or left out by `pids`, `eids` or `band`); the beam holds those as rigid lumped mass, so it cannot carry these modes: give such a part a member of its own (`attach` it to its host where it stands off the axis), or read it with the structure",
             listed.join(", ")
         )
     })
