@@ -170,6 +170,49 @@ fn goland_wing_frequencies_and_flutter_match_the_published_values() {
     }
 }
 
+/// Free flight lets go of the ground only: the Goland wing with a second Goland wing tied on
+/// at its tip (a relative constraint, as a winglet is) has six rigid-body modes, not twelve,
+/// and the two are one free-free beam of twice the length. Its first bending mode stands to
+/// the 20-ft cantilever's 7.66 Hz as (4.730 / 1.875)^2 / 2^2 (the first roots of the
+/// free-free and the clamped-free uniform beam, frequency as 1 / length^2): 12.19 Hz, within
+/// 2% (the Goland section's bending-torsion coupling).
+#[test]
+fn free_flight_keeps_the_ties_between_members() {
+    use fem2beam_converters::beam_model::Constraint;
+    let mut model = goland(20);
+    let mut outer = model.members[0].clone();
+    let tip = model.members[0].nodes.last().unwrap().clone();
+    outer.name = "outer".into();
+    let id = |i: u32| i + 100;
+    for n in &mut outer.nodes {
+        n.id = id(n.id);
+        n.position[0] += tip.position[0];
+        n.station += tip.station;
+    }
+    for e in &mut outer.elements {
+        e.nodes = [id(e.nodes[0]), id(e.nodes[1])];
+    }
+    for i in &mut outer.inertia {
+        i.node = id(i.node);
+    }
+    let outer_root = outer.nodes[0].id;
+    model.members.push(outer);
+    model.constraints.push(Constraint::ClampedRelative {
+        node: outer_root,
+        to: tip.id,
+    });
+    let aero = goland_aero();
+    let ms = modal_system(&model, &aero, 8, 1.0, true).unwrap();
+    let rigid = ms.modes.iter().filter(|m| m.frequency_hz < 1e-3).count();
+    assert_eq!(rigid, 6, "{:?}", ms.modes);
+    let first = ms.modes[6].frequency_hz;
+    let want = (4.730f64 / 1.875).powi(2) * 7.66 / 4.0;
+    assert!(
+        (first / want - 1.0).abs() < 0.02,
+        "{first} Hz against {want}"
+    );
+}
+
 #[test]
 fn a_free_flying_wing_on_a_heavy_body_flutters_like_the_cantilever() {
     // As the centre body's mass and inertia grow, the free-free wing's elastic modes and

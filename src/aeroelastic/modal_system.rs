@@ -99,8 +99,8 @@ fn characters(
 }
 
 /// The modal structure (lowest `modes` modes) and the strips moving with them. `free`
-/// drops the model's constraints, so that the six rigid-body modes are among the
-/// coordinates.
+/// drops the model's constraints to the ground (its ties between members stay), so that
+/// the six rigid-body modes are among the coordinates.
 pub fn modal_system(
     model: &BeamModel,
     aero: &AeroFile,
@@ -124,7 +124,9 @@ pub fn modal_system_about(
 ) -> Result<ModalSystem, String> {
     let mut m = model.clone();
     if free {
-        m.constraints.clear();
+        // Free flight lets go of the ground, not of the joints: ties between members (a
+        // winglet on its wing, a fin on its attachment) stay.
+        m.constraints.retain(|c| c.parts().1.is_some());
     }
     let (ids, found) = match about {
         Some(d) => modal::modes_about(&m, wtmass, modes, d)?,

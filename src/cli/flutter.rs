@@ -65,7 +65,8 @@ pub struct FlutterArgs {
     /// Quasi-steady aerodynamics (C(k) = 1).
     #[arg(long)]
     pub quasi_steady: bool,
-    /// Free flight: drop the model's constraints, so the rigid-body modes take part.
+    /// Free flight: drop the model's constraints to the ground (its ties between members
+    /// stay), so the rigid-body modes take part.
     #[arg(long)]
     pub free: bool,
     /// Multiply masses by this (PARAM WTMASS of the deck the model came from).
