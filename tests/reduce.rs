@@ -371,6 +371,13 @@ fn two_members_split_the_structure_and_its_mass() {
             units: "N, mm, t, s".into(),
         })
     };
+    // Attached to the inner member (`attach`), the outer one is tied to its nearest node by a
+    // rigid link, a lever of zero here, which a measured attachment spring would replace.
+    let attached = fem2beam::reduce::model::join_members(
+        header(),
+        members.clone(),
+        &[None, Some("inner".into())],
+    );
     let joined = fem2beam::reduce::model::join_members(header(), members, &[]);
     use fem2beam_converters::beam_model::Constraint;
     assert_eq!(
@@ -379,6 +386,10 @@ fn two_members_split_the_structure_and_its_mass() {
             Constraint::Clamped { node: 1 },
             Constraint::ClampedRelative { node: 12, to: 11 }
         ]
+    );
+    assert_eq!(
+        attached.constraints[1],
+        Constraint::Rigid { node: 12, to: 11 }
     );
     let whole = MemberRecipe {
         name: "whole".into(),

@@ -891,10 +891,15 @@ pub fn join_reduced(header: Header, reduced: Vec<ReducedMember>) -> (BeamModel, 
                         stiffness: Box::new(r.stiffness),
                     };
                     warnings.push(format!(
-                        "member {}: its attachment to node {to} is not rigid: under the tip loads the root's motion relative to that node makes {:.2}% of the tip's; the beam model ties the root to it by the spring measured there (flexibility {:.1}% asymmetric) instead of a rigid link",
+                        "member {}: its attachment to node {to} is not rigid: under the tip loads the root's motion relative to that node makes {:.2}% of the tip's; the beam model ties the root to it by the spring measured there (flexibility {:.1}% asymmetric) instead of a rigid link{}",
                         m.name,
                         100.0 * r.share,
                         100.0 * r.asymmetry,
+                        if r.asymmetry > ASYMMETRIC {
+                            "; the structure between the root and that node does not move as a spring between two bodies (it deforms apart under the loads), so the spring is uncertain: check the member's tips in the validation"
+                        } else {
+                            ""
+                        }
                     ));
                 }
                 continue;
@@ -965,17 +970,12 @@ pub fn join_members(
                 .filter(|o| super::recipe::is_part_of(&o.name, name))
                 .flat_map(|o| &o.nodes)
                 .min_by(|a, b| apart(a).total_cmp(&apart(b)));
+            // A rigid link even where the nodes stand together (its lever is then zero), so
+            // that the attachment's measured spring replaces it (see [`join_reduced`]).
             if let Some(h) = nearest {
-                constraints.push(if apart(h) <= 1e-6 * extent {
-                    Constraint::ClampedRelative {
-                        node: root.id,
-                        to: h.id,
-                    }
-                } else {
-                    Constraint::Rigid {
-                        node: root.id,
-                        to: h.id,
-                    }
+                constraints.push(Constraint::Rigid {
+                    node: root.id,
+                    to: h.id,
                 });
                 continue;
             }
