@@ -378,7 +378,7 @@ fn two_members_split_the_structure_and_its_mass() {
         members.clone(),
         &[None, Some("inner".into())],
     );
-    let joined = fem2beam::reduce::model::join_members(header(), members, &[]);
+    let joined = fem2beam::reduce::model::join_members(header(), members.clone(), &[]);
     use fem2beam_converters::beam_model::Constraint;
     assert_eq!(
         joined.constraints,
@@ -390,6 +390,22 @@ fn two_members_split_the_structure_and_its_mass() {
     assert_eq!(
         attached.constraints[1],
         Constraint::Rigid { node: 12, to: 11 }
+    );
+    assert!(
+        fem2beam::reduce::model::lever_warnings(&attached, &[None, Some("inner".into())])
+            .is_empty()
+    );
+    // Moved 3000 mm away from the inner member's tip, farther than it is long: said.
+    let mut far = members.clone();
+    for n in &mut far[1].nodes {
+        n.position[1] += 3000.0;
+    }
+    let hosts = [None, Some("inner".into())];
+    let far = fem2beam::reduce::model::join_members(header(), far, &hosts);
+    let said = fem2beam::reduce::model::lever_warnings(&far, &hosts);
+    assert!(
+        said.len() == 1 && said[0].contains("member outer: its root is tied to node 11 of inner, 3.0000e3 away, farther than the member is long (1.0000e3)"),
+        "{said:?}"
     );
     let whole = MemberRecipe {
         name: "whole".into(),

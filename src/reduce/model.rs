@@ -864,6 +864,40 @@ pub fn attachment_spring(
     root_spring(deck, a, axis, &red.fits, tips, Some(&node))
 }
 
+/// A warning for each attached member whose lever to its host's nearest node is longer
+/// than the member itself: likely the wrong host, or a host with no node near the root.
+pub fn lever_warnings(model: &BeamModel, hosts: &[Option<String>]) -> Vec<String> {
+    let at = |id: u32| {
+        model
+            .members
+            .iter()
+            .flat_map(|m| &m.nodes)
+            .find(|n| n.id == id)
+            .map(|n| Vector3::from(n.position))
+    };
+    let mut out = Vec::new();
+    for (m, host) in model.members.iter().zip(hosts) {
+        let (Some(host), Some(first)) = (host, m.nodes.first()) else {
+            continue;
+        };
+        let length: f64 = m.elements.iter().map(|e| e.length).sum();
+        let tied = model.constraints.iter().find_map(|c| match c.parts() {
+            (n, Some(t), _) if n == first.id => Some(t),
+            _ => None,
+        });
+        if let Some(t) = tied {
+            let lever = at(t).map_or(0.0, |x| (x - Vector3::from(first.position)).norm());
+            if lever > length {
+                out.push(format!(
+                    "member {}: its root is tied to node {t} of {host}, {lever:.4e} away, farther than the member is long ({length:.4e}): check that `attach` names the part it stands on, and that the host has a node near its root",
+                    m.name
+                ));
+            }
+        }
+    }
+    out
+}
+
 /// Joins reduced members into one beam model (see [`join_members`]); a member clamped at its
 /// root whose built-up root is not rigid is held by its measured root spring instead, with a
 /// warning, returned beside the model. A member whose root stands on another member's node
@@ -877,7 +911,7 @@ pub fn join_reduced(header: Header, reduced: Vec<ReducedMember>) -> (BeamModel, 
         reduced.into_iter().map(|r| r.member).collect(),
         &hosts,
     );
-    let mut warnings = Vec::new();
+    let mut warnings = lever_warnings(&model, &hosts);
     for (m, root) in model.members.iter().zip(roots) {
         let (Some(first), Some(r)) = (m.nodes.first(), root) else {
             continue;
