@@ -43,11 +43,25 @@ fn valid() -> String {
         s,
         3,
     );
+    // A fin on a rigid link off node 2 and another on a spring to node 3 (format 0.7), so
+    // that the levers' positions and the spring's numbers are mutated too.
+    let c = uniform_member("c", 21, [0.5, 0.0, 0.3], [0.5, 0.0, 1.0], 2, s);
+    let d = uniform_member("d", 31, [0.7, 0.2, 0.1], [0.7, 0.2, 0.8], 2, s);
+    let mut spring = [[0.0; 6]; 6];
+    for (i, row) in spring.iter_mut().enumerate() {
+        row[i] = if i < 3 { 1e6 } else { 1e4 };
+    }
     model(
-        vec![a, b],
+        vec![a, b, c, d],
         vec![
             Constraint::Clamped { node: 1 },
             Constraint::ClampedRelative { node: 11, to: 4 },
+            Constraint::Rigid { node: 21, to: 2 },
+            Constraint::Spring {
+                node: 31,
+                to: Some(3),
+                stiffness: Box::new(spring),
+            },
         ],
     )
     .to_json()
@@ -92,7 +106,7 @@ fn one_number_changed_never_panics() {
         file!(),
         "beam model: one number changed",
         300,
-        (0usize..600, replacement()),
+        (0usize..900, replacement()),
         |(which, with)| {
             let text = valid();
             // The `which`-th number in the text (digits after a ':' , '[' or ',').
@@ -150,6 +164,18 @@ fn the_unmutated_model_solves_and_bad_numbers_are_named() {
     bad.members[1].nodes[0].frame[0][0] = 2.0;
     assert!(statics::solve(&bad, &[]).unwrap_err().contains("node 11"));
     assert!(modal::modes(&m, 1.0, 3).is_ok());
+    // Nonlinear statics names the ties it does not take.
+    let load = nonlinear::NodalLoad {
+        node: 13,
+        force: [0.0, 0.0, 10.0],
+        moment: [0.0; 3],
+        follower: false,
+    };
+    let e = nonlinear::solve(&m, &[load], &nonlinear::Options::default()).unwrap_err();
+    assert!(
+        e.contains("rigid links") && e.contains("rigid link from node 2 to node 21"),
+        "{e}"
+    );
     // An element slice outside its element, or of negative mass, is named (format 0.6).
     let mut bad = m.clone();
     bad.members[1].elements[1].inertia[2].at = 0.6;
