@@ -186,7 +186,7 @@ fn first_dependent_row(c: &DMatrix<f64>) -> Option<usize> {
 }
 
 /// The map A from `to`'s (u, theta) to minus its motion carried rigidly to a point `lever`
-/// from it: -(u + theta x lever, theta) = A (u, theta), with theta x r = -[r]x theta. A tie
+/// from it: -(u + theta x lever, theta) = A (u, theta), with theta x r = -`[r]x` theta. A tie
 /// through a lever measures node - carried = q_node + A q_to.
 pub fn lever_map(lever: &[f64; 3]) -> nalgebra::Matrix6<f64> {
     let [x, y, z] = *lever;

@@ -76,7 +76,7 @@ impl Unread {
     /// phi^T M phi with M the built-up mass matrix, that the unread grids' motion relative
     /// to the rigid motion of the axis point nearest them holds, r^T M r with r zero on every
     /// grid read. The axis point moves as the nodes either side of it, interpolated linearly
-    /// (`at_nodes`: each vector read at every member's nodes, [member][vector][node],
+    /// (`at_nodes`: each vector read at every member's nodes, `[member][vector][node]`,
     /// (u, theta) in basic), and carries the grid as a rigid arm.
     pub fn shares(
         &self,
