@@ -186,6 +186,14 @@ impl BeamModel {
         })
     }
 
+    /// The node with this id, in whichever member it stands.
+    pub fn node(&self, id: u32) -> Option<&Node> {
+        self.members
+            .iter()
+            .flat_map(|m| &m.nodes)
+            .find(|n| n.id == id)
+    }
+
     /// The total mass of every member.
     pub fn total_mass(&self) -> f64 {
         let lumped: f64 = self

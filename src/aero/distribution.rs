@@ -369,10 +369,7 @@ pub fn distribute(loaded: &Loaded, model: &BeamModel) -> Result<Distribution, St
     let strips = node_strips(model, &aero)?;
     let position = |id: u32| {
         model
-            .members
-            .iter()
-            .flat_map(|m| &m.nodes)
-            .find(|n| n.id == id)
+            .node(id)
             .map(|n| Vector3::from(n.position))
             .expect("a node strip's node is in the model")
     };

@@ -98,17 +98,17 @@ pub fn constraint_rows(
                 Some(j)
             }
         };
+        // Row k ties component k of q_node + A q_to (A = -I for a tie of collocated nodes,
+        // the lever's map for a rigid link).
+        let a = lever_map(&lever);
         for (k, comp) in COMPONENT.iter().enumerate().take(count) {
             let mut row = vec![(6 * i + k, 1.0)];
             if let Some(j) = j {
-                row.push((6 * j + k, -1.0));
-                if k < 3 {
-                    // -(theta_to x r)_k: component k of the cross product is
-                    // theta_{k+1} r_{k+2} - theta_{k+2} r_{k+1} (indices mod 3).
-                    let (k1, k2) = ((k + 1) % 3, (k + 2) % 3);
-                    row.push((6 * j + 3 + k1, -lever[k2]));
-                    row.push((6 * j + 3 + k2, lever[k1]));
-                }
+                row.extend(
+                    (0..6)
+                        .filter(|&c| a[(k, c)] != 0.0)
+                        .map(|c| (6 * j + c, a[(k, c)])),
+                );
             }
             rows.push(row);
             labels.push(format!("{name}, {comp}"));

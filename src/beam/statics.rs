@@ -42,14 +42,7 @@ impl BeamAssembly {
 /// x_node - x_to: the lever of a tie between the two nodes (zero where either is unknown,
 /// which the constraint rows then name).
 fn lever(model: &BeamModel, node: u32, to: u32) -> [f64; 3] {
-    let at = |id: u32| {
-        model
-            .members
-            .iter()
-            .flat_map(|m| &m.nodes)
-            .find(|n| n.id == id)
-            .map(|n| n.position)
-    };
+    let at = |id: u32| model.node(id).map(|n| n.position);
     match (at(node), at(to)) {
         (Some(a), Some(b)) => std::array::from_fn(|k| a[k] - b[k]),
         _ => [0.0; 3],

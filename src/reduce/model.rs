@@ -835,6 +835,27 @@ fn short_member_advice(member: &str, stiffness: &[ElementStiffness]) -> Option<S
     })
 }
 
+/// The node of the member `host` (or of its polyline segments) nearest `root`, among
+/// `members`: its member's index there and its own.
+fn nearest_host<'a>(
+    members: impl IntoIterator<Item = &'a Member>,
+    host: &str,
+    root: &Vector3<f64>,
+) -> Option<(usize, usize)> {
+    members
+        .into_iter()
+        .enumerate()
+        .filter(|(_, m)| super::recipe::is_part_of(&m.name, host))
+        .flat_map(|(i, m)| {
+            m.nodes
+                .iter()
+                .enumerate()
+                .map(move |(k, n)| ((i, k), (Vector3::from(n.position) - root).norm()))
+        })
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(at, _)| at)
+}
+
 /// The spring of an attached member's root against its host (the recipe's `attach`): the
 /// host's node nearest the root (the one [`join_members`] ties it to), its fit read in the
 /// member's own tip cases, and the root's motion relative to it (see [`super::root`]). None
@@ -849,13 +870,8 @@ pub fn attachment_spring(
     earlier: &[ReducedMember],
 ) -> Option<RootSpring> {
     let name = red.attach.as_ref()?;
-    let root = axis.nodes[0];
-    let apart = |n: &Node| (Vector3::from(n.position) - root).norm();
-    let (host, k) = earlier
-        .iter()
-        .filter(|o| super::recipe::is_part_of(&o.member.name, name))
-        .flat_map(|o| (0..o.member.nodes.len()).map(move |k| (o, k)))
-        .min_by(|x, y| apart(&x.0.member.nodes[x.1]).total_cmp(&apart(&y.0.member.nodes[y.1])))?;
+    let (h, k) = nearest_host(earlier.iter().map(|r| &r.member), name, &axis.nodes[0])?;
+    let host = &earlier[h];
     let node = HostNode {
         grids: &host.fits.0[k],
         fit: &host.fits.1[k],
@@ -867,14 +883,7 @@ pub fn attachment_spring(
 /// A warning for each attached member whose lever to its host's nearest node is longer
 /// than the member itself: likely the wrong host, or a host with no node near the root.
 pub fn lever_warnings(model: &BeamModel, hosts: &[Option<String>]) -> Vec<String> {
-    let at = |id: u32| {
-        model
-            .members
-            .iter()
-            .flat_map(|m| &m.nodes)
-            .find(|n| n.id == id)
-            .map(|n| Vector3::from(n.position))
-    };
+    let at = |id: u32| model.node(id).map(|n| Vector3::from(n.position));
     let mut out = Vec::new();
     for (m, host) in model.members.iter().zip(hosts) {
         let (Some(host), Some(first)) = (host, m.nodes.first()) else {
@@ -999,11 +1008,9 @@ pub fn join_members(
         };
         let apart = |o: &Node| (Vector3::from(o.position) - Vector3::from(root.position)).norm();
         if let Some(name) = hosts.get(mi).and_then(Option::as_ref) {
-            let nearest = members[..mi]
-                .iter()
-                .filter(|o| super::recipe::is_part_of(&o.name, name))
-                .flat_map(|o| &o.nodes)
-                .min_by(|a, b| apart(a).total_cmp(&apart(b)));
+            let at = Vector3::from(root.position);
+            let nearest =
+                nearest_host(&members[..mi], name, &at).map(|(h, k)| &members[h].nodes[k]);
             // A rigid link even where the nodes stand together (its lever is then zero), so
             // that the attachment's measured spring replaces it (see [`join_reduced`]).
             if let Some(h) = nearest {
