@@ -926,45 +926,38 @@ pub fn join_reduced(header: Header, reduced: Vec<ReducedMember>) -> (BeamModel, 
             continue;
         };
         for c in model.constraints.iter_mut() {
-            if let Constraint::Rigid { node, to } = *c {
-                if node == first.id {
-                    *c = Constraint::Spring {
-                        node,
-                        to: Some(to),
-                        stiffness: Box::new(r.stiffness),
-                    };
-                    warnings.push(format!(
-                        "member {}: its attachment to node {to} is not rigid: under the tip loads the root's motion relative to that node makes {:.2}% of the tip's; the beam model ties the root to it by the spring measured there (flexibility {:.1}% asymmetric) instead of a rigid link{}",
-                        m.name,
-                        100.0 * r.share,
-                        100.0 * r.asymmetry,
-                        if r.asymmetry > ASYMMETRIC {
-                            "; the structure between the root and that node does not move as a spring between two bodies (it deforms apart under the loads), so the spring is uncertain: check the member's tips in the validation"
-                        } else {
-                            ""
-                        }
-                    ));
-                }
-                continue;
-            }
-            if *c == (Constraint::Clamped { node: first.id }) {
-                *c = Constraint::Spring {
-                    node: first.id,
-                    to: None,
-                    stiffness: Box::new(r.stiffness),
-                };
-                warnings.push(format!(
-                    "member {}: the built-up root is not rigid: under the tip loads the root section's motion makes {:.2}% of the tip's; the beam model holds the root by the spring measured there (flexibility {:.1}% asymmetric) instead of clamping it{}",
-                    m.name,
-                    100.0 * r.share,
-                    100.0 * r.asymmetry,
-                    if r.asymmetry > ASYMMETRIC {
-                        "; the root section does not move as one body (its grids deform apart, as skins on springs beside a root fitting do), so the spring is uncertain: hold the root's structure in the deck, or move the axis's root to where the structure is held"
-                    } else {
-                        ""
-                    }
-                ));
-            }
+            // A clamp (to the ground) or an attachment's rigid link (to its host's node).
+            let to = match *c {
+                Constraint::Clamped { node } if node == first.id => None,
+                Constraint::Rigid { node, to } if node == first.id => Some(to),
+                _ => continue,
+            };
+            *c = Constraint::Spring {
+                node: first.id,
+                to,
+                stiffness: Box::new(r.stiffness),
+            };
+            let uncertain = r.asymmetry > ASYMMETRIC;
+            let (what, instead, doubt) = match to {
+                None => (
+                    "the built-up root is not rigid: under the tip loads the root section's motion makes".to_string(),
+                    "holds the root by the spring measured there",
+                    "; the root section does not move as one body (its grids deform apart, as skins on springs beside a root fitting do), so the spring is uncertain: hold the root's structure in the deck, or move the axis's root to where the structure is held",
+                ),
+                Some(t) => (
+                    format!("its attachment to node {t} is not rigid: under the tip loads the root's motion relative to that node makes"),
+                    "ties the root to it by the spring measured there",
+                    "; the structure between the root and that node does not move as a spring between two bodies (it deforms apart under the loads), so the spring is uncertain: check the member's tips in the validation",
+                ),
+            };
+            warnings.push(format!(
+                "member {}: {what} {:.2}% of the tip's; the beam model {instead} (flexibility {:.1}% asymmetric) instead of {}{}",
+                m.name,
+                100.0 * r.share,
+                100.0 * r.asymmetry,
+                if to.is_some() { "a rigid link" } else { "clamping it" },
+                if uncertain { doubt } else { "" }
+            ));
         }
     }
     (model, warnings)
