@@ -356,6 +356,9 @@ fn run_the_main_job_on_the_box_beam() {
     let html = std::fs::read_to_string(dir.path().join("report.html")).unwrap();
     assert!(html.starts_with("<!DOCTYPE html>") && html.contains("<img src=\"beam_k11.svg\""));
     assert!(html.contains("Where the time went"));
+    // box_beam's reduction warns of nothing, so its report has no section of warnings.
+    assert!(!stdout.contains("warning:"), "{stdout}");
+    assert!(!html.contains("What the reduction warned of"));
     // The span plots: the built-up curve and one beam curve per node set.
     let svg = std::fs::read_to_string(dir.path().join("beam_span_torsion_moment.svg")).unwrap();
     assert_eq!(svg.matches("<polyline").count(), 4);

@@ -605,6 +605,14 @@ fn bwb_fin_as_a_member_on_its_attachment() {
         .find(|c| c["spring"]["to"] == 3)
         .unwrap_or_else(|| panic!("{}", model["constraints"]));
     assert_eq!(link["spring"]["node"], 9, "the fin's root node");
+    // The report says what the reduction warned of, the attachment among it.
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(
+        report.contains("## What the reduction warned of")
+            && report
+                .contains("- node set 2-6-4: member fin: its attachment to node 3 is not rigid"),
+        "{report}"
+    );
     // The set-up picture draws the tie, dashed, in both views.
     let setup = std::fs::read_to_string(out.join("setup.svg")).unwrap();
     assert_eq!(setup.matches("stroke-dasharray").count(), 2, "{setup}");

@@ -140,6 +140,7 @@ fn report(job: &Job, run: &RunRecord) -> String {
         );
     }
     let _ = writeln!(md, "\n## Summary\n\nMass error is the beam's total against the deck's, relative; the CG offset is the distance between the two CGs, in the deck's length unit. The frequency error is over the built-up modes a beam mode matches one to one (MAC at least {}); the others are counted as unmatched, and the lowest MAC is over every pair. {}\n\n{}", options.match_mac, shear_note(job, run.reductions), summary(run.validations));
+    md += &reduction_warnings(run.reductions);
     // The validation tables, less their own title.
     let tables = run.validation_md;
     md += tables.split_once('\n').map_or(tables, |x| x.1);
@@ -168,6 +169,40 @@ fn report(job: &Job, run: &RunRecord) -> String {
         let _ = writeln!(md, "| {what} | {t:.3} | {:.0}% |", 100.0 * t / total);
     }
     let _ = writeln!(md, "| total | {total:.3} | 100% |");
+    md
+}
+
+/// What the reduction warned of, each warning once with the node sets that gave it, as a
+/// section of the report (none when nothing was said): a reader of the report alone must
+/// see what the run said of its sections, its root and its attachments.
+fn reduction_warnings(reductions: &[SetReduction]) -> String {
+    let mut said: Vec<(&str, Vec<&str>)> = Vec::new();
+    for s in reductions {
+        let all = s
+            .members
+            .iter()
+            .flat_map(|m| &m.warnings)
+            .chain(&s.warnings);
+        for w in all {
+            match said.iter_mut().find(|(t, _)| *t == w.as_str()) {
+                Some((_, sets)) if !sets.contains(&s.set.as_str()) => sets.push(&s.set),
+                Some(_) => {}
+                None => said.push((w, vec![&s.set])),
+            }
+        }
+    }
+    if said.is_empty() {
+        return String::new();
+    }
+    let mut md = String::from("\n## What the reduction warned of\n\n");
+    for (w, sets) in said {
+        let which = if sets.len() == reductions.len() && sets.len() > 1 {
+            "every node set".to_string()
+        } else {
+            format!("node set {}", sets.join(", "))
+        };
+        let _ = writeln!(md, "- {which}: {}", w.replace('\n', " "));
+    }
     md
 }
 
@@ -217,7 +252,7 @@ fn shear_note(job: &Job, reductions: &[SetReduction]) -> String {
     };
     if !whole.is_empty() {
         note += &format!(
-            " {} whole 6x6 sections (`section = \"6x6\"`): each element has the flexibility its six tip cases measure, so the tip responses are the built-up model's as the tip node reads them and the modes are the check (the validation reads the built-up tip through the grids that carry the tip loads: where those turn apart from the node's, as a long rib's or a warping tip's do, the two differ).",
+            " {} whole 6x6 sections (`section = \"6x6\"`): each element has the flexibility its six tip cases measure, so the tip responses are the built-up model's as the tip node reads them and the modes are the check (the validation reads the built-up tip through the grids that carry the tip loads: where those turn apart from the node's, as a long rib's or a warping tip's do, the two differ; so do they where a section's asymmetry, its shear below resolution or a root's or an attachment's spring had to be mended, which the reduction's warnings below name).",
             who(&whole, "carries", "carry")
         );
     }
