@@ -488,15 +488,7 @@ fn bwb_centre_body_as_one_element() {
         return;
     };
     let dir = tempfile::tempdir().unwrap();
-    let main = corpus.canonicalize().unwrap().join("bwb/bwb_freq.bdf");
-    let structure = "1, 2, 3, 4, 10103, 10203, 10301, 10401, 10501, 10601, 10701, 10801, 10901, 20103, 20203, 20301, 20401, 20501, 20601, 20701, 20801, 20901, 30103, 30105, 30106, 30113, 30302, 30303, 30304, 30602, 30603, 30802, 30803, 40105, 40203, 40301, 40402, 40403, 40502, 40602, 40702, 40802, 40902, 41001";
-    let rp = recipe(
-        dir.path(),
-        &format!(
-            "deck = {:?}\nunits = \"lbf, in, lbf s^2/in, s\"\n[[member]]\nname = \"body\"\nstart = [1250.0, 0.0, 50.0]\nend = [1250.0, 270.0, 50.0]\nstations = [[0.0, 270.0]]\nroot = \"clamp\"\nsection = \"6x6\"\n[[member]]\nname = \"wing\"\nstart = [1250.0, 270.0, 50.0]\nend = [1390.0, 1262.0, 82.0]\ncut = [0.0, 1.0, 0.0]\nstations = [[0.0, 285.1418, 455.2974, 625.0487, 794.8, 1002.3413]]\nsection = \"6x6\"\npids = [{structure}]\n",
-            main.to_str().unwrap()
-        ),
-    );
+    let rp = recipe(dir.path(), &bwb_as_advised(&corpus, ""));
     let out = dir.path().join("out");
     let (code, stdout) = fem2beam(&["run", &rp, "--out", out.to_str().unwrap()]);
     assert_eq!(code, Some(0), "{stdout}");
@@ -560,6 +552,19 @@ fn bwb_centre_body_as_one_element() {
     }
 }
 
+/// bwb's recipe as the reduction advises (`bwb_centre_body_as_one_element`): the centre body
+/// one element clamped at the symmetry plane, the wing along its box line through its ribs,
+/// cut along them, its structure's properties only (no control surfaces, no fins), whole
+/// sections; `more` is appended (further members).
+fn bwb_as_advised(corpus: &Path, more: &str) -> String {
+    let main = corpus.canonicalize().unwrap().join("bwb/bwb_freq.bdf");
+    let structure = "1, 2, 3, 4, 10103, 10203, 10301, 10401, 10501, 10601, 10701, 10801, 10901, 20103, 20203, 20301, 20401, 20501, 20601, 20701, 20801, 20901, 30103, 30105, 30106, 30113, 30302, 30303, 30304, 30602, 30603, 30802, 30803, 40105, 40203, 40301, 40402, 40403, 40502, 40602, 40702, 40802, 40902, 41001";
+    format!(
+        "deck = {:?}\nunits = \"lbf, in, lbf s^2/in, s\"\n[[member]]\nname = \"body\"\nstart = [1250.0, 0.0, 50.0]\nend = [1250.0, 270.0, 50.0]\nstations = [[0.0, 270.0]]\nroot = \"clamp\"\nsection = \"6x6\"\n[[member]]\nname = \"wing\"\nstart = [1250.0, 270.0, 50.0]\nend = [1390.0, 1262.0, 82.0]\ncut = [0.0, 1.0, 0.0]\nstations = [[0.0, 285.1418, 455.2974, 625.0487, 794.8, 1002.3413]]\nsection = \"6x6\"\npids = [{structure}]\n{more}",
+        main.to_str().unwrap()
+    )
+}
+
 /// bwb's fin as a member of its own (`attach = "wing"`): it stands beside the wing's axis
 /// (its root 165 in aft of the wing's first node), hung on 31 RBE2s off the wing's skin, and
 /// without it the beam holds it rigid as lumped mass (built-up modes 3 and 4, 71% and 26% of
@@ -579,17 +584,10 @@ fn bwb_fin_as_a_member_on_its_attachment() {
         return;
     };
     let dir = tempfile::tempdir().unwrap();
-    let main = corpus.canonicalize().unwrap().join("bwb/bwb_freq.bdf");
-    let structure = "1, 2, 3, 4, 10103, 10203, 10301, 10401, 10501, 10601, 10701, 10801, 10901, 20103, 20203, 20301, 20401, 20501, 20601, 20701, 20801, 20901, 30103, 30105, 30106, 30113, 30302, 30303, 30304, 30602, 30603, 30802, 30803, 40105, 40203, 40301, 40402, 40403, 40502, 40602, 40702, 40802, 40902, 41001";
     // The fin's ribs stand at z = 125 and 200 and its tip at 282: stations along its axis
     // from z = 80, cut by horizontal planes.
-    let rp = recipe(
-        dir.path(),
-        &format!(
-            "deck = {:?}\nunits = \"lbf, in, lbf s^2/in, s\"\n[[member]]\nname = \"body\"\nstart = [1250.0, 0.0, 50.0]\nend = [1250.0, 270.0, 50.0]\nstations = [[0.0, 270.0]]\nroot = \"clamp\"\nsection = \"6x6\"\n[[member]]\nname = \"wing\"\nstart = [1250.0, 270.0, 50.0]\nend = [1390.0, 1262.0, 82.0]\ncut = [0.0, 1.0, 0.0]\nstations = [[0.0, 285.1418, 455.2974, 625.0487, 794.8, 1002.3413]]\nsection = \"6x6\"\npids = [{structure}]\n[[member]]\nname = \"fin\"\nstart = [1410.0, 311.0, 80.0]\nend = [1562.0, 353.5, 282.0]\ncut = [0.0, 0.0, 1.0]\nup = [0.0, -1.0, 0.0]\nstations = [[0.0, 57.1072, 152.2859, 256.3479]]\nsection = \"6x6\"\npids = [701512, 801812, 901512, 901612, 901711, 901911, 902011]\nattach = \"wing\"\ntip = \"region\"\n",
-            main.to_str().unwrap()
-        ),
-    );
+    let fin = "[[member]]\nname = \"fin\"\nstart = [1410.0, 311.0, 80.0]\nend = [1562.0, 353.5, 282.0]\ncut = [0.0, 0.0, 1.0]\nup = [0.0, -1.0, 0.0]\nstations = [[0.0, 57.1072, 152.2859, 256.3479]]\nsection = \"6x6\"\npids = [701512, 801812, 901512, 901612, 901711, 901911, 902011]\nattach = \"wing\"\ntip = \"region\"\n";
+    let rp = recipe(dir.path(), &bwb_as_advised(&corpus, fin));
     let out = dir.path().join("out");
     let (code, stdout) = fem2beam(&["run", &rp, "--out", out.to_str().unwrap()]);
     assert_eq!(code, Some(0), "{stdout}");
