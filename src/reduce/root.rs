@@ -44,18 +44,22 @@ pub struct HostNode<'a> {
 }
 
 impl HostNode<'_> {
-    /// The host node's rigid motion in a solution, carried to the point `x`.
-    fn carried_to(&self, a: &Assembled, u_g: &[f64], x: &Vector3<f64>) -> Vector6<f64> {
-        let h = fitted_motion(
+    /// The host node's rigid motion (u, theta) in a solution, read through its fit.
+    fn motion(&self, a: &Assembled, u_g: &[f64]) -> Vector6<f64> {
+        fitted_motion(
             a,
             std::slice::from_ref(self.grids),
             std::slice::from_ref(self.fit),
             u_g,
-        )[0];
-        let th: Vector3<f64> = h.fixed_rows::<3>(3).into_owned();
-        let u = h.fixed_rows::<3>(0) + th.cross(&(x - self.at));
-        Vector6::new(u.x, u.y, u.z, th.x, th.y, th.z)
+        )[0]
     }
+}
+
+/// A rigid motion (u, theta) of the point `from`, carried to the point `to`.
+fn carried(q: &Vector6<f64>, from: &Vector3<f64>, to: &Vector3<f64>) -> Vector6<f64> {
+    let th: Vector3<f64> = q.fixed_rows::<3>(3).into_owned();
+    let u = q.fixed_rows::<3>(0) + th.cross(&(to - from));
+    Vector6::new(u.x, u.y, u.z, th.x, th.y, th.z)
 }
 
 /// The root spring of a member from its solved tip cases, or none where the root moves less
@@ -79,8 +83,9 @@ pub fn root_spring(
     let mut r = Matrix6::zeros();
     let mut share: f64 = 0.0;
     for (c, (p, u_g)) in tips.cases.iter().zip(&tips.displacements).enumerate() {
+        let host_motion = host.map(|h| (h.motion(a, u_g), h.at));
         let relative =
-            |x: &Vector3<f64>| host.map_or(Vector6::zeros(), |h| h.carried_to(a, u_g, x));
+            |x: &Vector3<f64>| host_motion.map_or(Vector6::zeros(), |(q, at)| carried(&q, &at, x));
         let root = fitted_motion(a, &grids[..1], &fits[..1], u_g)[0] - relative(&xr);
         let f: Vector3<f64> = p.fixed_rows::<3>(0).into_owned();
         let m = p.fixed_rows::<3>(3) + (xt - xr).cross(&f);
