@@ -255,6 +255,7 @@ fn the_45_degree_bend_of_bathe_and_bolourchi() {
             shear: None,
             shear_centre: None,
             stiffness_6x6: None,
+            flexibility_6x6: None,
             inertia: Vec::new(),
         })
         .collect();

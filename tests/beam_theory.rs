@@ -138,6 +138,94 @@ fn a_timoshenko_cantilever_adds_its_shear_deflection() {
     check(u[1], p * l.powi(3) / (3.0 * K[3]) + p * l / ga2, "in plane");
 }
 
+/// An element may carry its measured flexibility instead of a section (beam-model format
+/// 0.8, `flexibility_6x6`): the reduction writes it where no uniform section has the
+/// flexibility the tip cases measure, a tapered element's (docs/method.md, "Shear below
+/// resolution"). A cantilever whose bending compliance grows linearly from w0 at the root to
+/// r w0 at the tip, 1/EI(s) = w0 (1 + (r - 1) s / l), as two elements each carrying its
+/// segment's flexibility (the unit-load integrals, exact by Simpson's rule for these cubic
+/// integrands), deflects as beam theory says: under a tip force P,
+/// w(l) = P w0 l^3 (1/3 + (r - 1)/12), the tip slope P w0 l^2 (1/2 + (r - 1)/6), and at
+/// mid-span P times the integral of (l/2 - s)(l - s) / EI over the inner half. Each element's
+/// section fields hold its uniform mean, which the solver must not use: it would give the tip
+/// 10.7% more (the outer element's mean compliance held over its inner half too).
+#[test]
+fn a_tapered_cantilever_carried_as_its_flexibility_deflects_as_beam_theory_says() {
+    let (l, p, r) = (1.5, 800.0, 4.0);
+    let w0 = 1.0 / K[2];
+    let w = |s: f64| w0 * (1.0 + (r - 1.0) * s / l);
+    let simpson = |f: &dyn Fn(f64) -> f64, a: f64, b: f64| {
+        (b - a) / 6.0 * (f(a) + 4.0 * f(0.5 * (a + b)) + f(b))
+    };
+    let mut m = uniform_member(
+        "tapered",
+        1,
+        [0.0; 3],
+        [l, 0.0, 0.0],
+        2,
+        Uniform::stiffness(K),
+    );
+    let h = l / 2.0;
+    for (k, e) in m.elements.iter_mut().enumerate() {
+        let a = k as f64 * h;
+        // End b's motion over end a's rigid motion under loads at b, in the element's frame
+        // (u1, u2, u3, phi1, phi2, phi3 against F1, F2, F3, M1, M2, M3): phi2 = -w'.
+        let mut f = [[0.0; 6]; 6];
+        f[0][0] = h / K[0];
+        f[3][3] = h / K[1];
+        f[1][1] = h.powi(3) / (3.0 * K[3]);
+        f[1][5] = h * h / (2.0 * K[3]);
+        f[5][1] = f[1][5];
+        f[5][5] = h / K[3];
+        f[2][2] = simpson(&|s| (a + h - s).powi(2) * w(s), a, a + h);
+        f[2][4] = -simpson(&|s| (a + h - s) * w(s), a, a + h);
+        f[4][2] = f[2][4];
+        f[4][4] = simpson(&w, a, a + h);
+        e.flexibility_6x6 = Some(f);
+        e.stiffness[2][2] = h / f[4][4];
+    }
+    let b = model(vec![m], vec![Clamped { node: 1 }]);
+    let check = |got: f64, want: f64, what: &str| {
+        assert!(
+            (got - want).abs() < 1e-9 * want.abs(),
+            "{what}: {got} against {want}"
+        );
+    };
+    let solved = solve(&b, &[(3, [0.0, 0.0, p, 0.0, 0.0, 0.0])]).unwrap();
+    let tip = solved.at(3).unwrap();
+    check(
+        tip[2],
+        p * w0 * l.powi(3) * (1.0 / 3.0 + (r - 1.0) / 12.0),
+        "tip deflection",
+    );
+    check(
+        -tip[4],
+        p * w0 * l * l * (0.5 + (r - 1.0) / 6.0),
+        "tip slope",
+    );
+    let mid = solved.at(2).unwrap();
+    check(
+        mid[2],
+        p * simpson(&|s| (h - s) * (l - s) * w(s), 0.0, h),
+        "mid-span deflection",
+    );
+    // The section fields alone (each element's uniform mean) are another beam.
+    let mut sections = b.clone();
+    for e in &mut sections.members[0].elements {
+        e.flexibility_6x6 = None;
+    }
+    let mean = solve(&sections, &[(3, [0.0, 0.0, p, 0.0, 0.0, 0.0])])
+        .unwrap()
+        .at(3)
+        .unwrap();
+    assert!(
+        (mean[2] / tip[2] - 1.107).abs() < 0.001,
+        "{} against {}",
+        mean[2],
+        tip[2]
+    );
+}
+
 /// beta_n L of a clamped-free Euler-Bernoulli beam: the roots of cos x cosh x = -1
 /// (Blevins, Formulas for Natural Frequency and Mode Shape, Table 8-1).
 const BETA_L: [f64; 5] = [

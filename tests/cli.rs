@@ -1203,7 +1203,8 @@ fn a_beam_model_file_that_contradicts_itself_is_refused() {
             && out.contains("and in member copy at [0.0, 0.0, 0.5]: a node in two members joins them there and must stand at one place"),
         "{out}"
     );
-    // A whole 6x6 section must be an elastic one: symmetric and positive definite.
+    // A whole 6x6 section, and an element's measured flexibility, must be an elastic one:
+    // symmetric and positive definite.
     let unit: Vec<Vec<f64>> = (0..6)
         .map(|i| (0..6).map(|j| if i == j { 1.0 } else { 0.0 }).collect())
         .collect();
@@ -1224,6 +1225,14 @@ fn a_beam_model_file_that_contradicts_itself_is_refused() {
         let (code, out) = beam(&whole);
         assert_eq!(code, Some(1), "{out}");
         assert!(out.contains(says), "{out}");
+        let mut measured = good.clone();
+        measured["members"][0]["elements"][1]["flexibility_6x6"] = serde_json::json!(k6);
+        let (code, out) = beam(&measured);
+        assert_eq!(code, Some(1), "{out}");
+        assert!(
+            out.contains(&says.replace("stiffness_6x6", "flexibility_6x6")),
+            "{out}"
+        );
     }
     let mut repeated = good.clone();
     let node = repeated["members"][0]["nodes"][1].clone();

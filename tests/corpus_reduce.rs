@@ -181,9 +181,8 @@ fn wingbox_stitched_whole_sections_meet_the_tips_and_refuse_the_skin() {
     let (code, stdout) = fem2beam(&["reduce", &r, "--out", out.to_str().unwrap()]);
     assert_eq!(code, Some(0), "{stdout}");
     assert!(
-        stdout.contains("member wing: element(s) 1, 2, 3, 11, 12, 13, 14, 15: the whole section the six tip cases measure is not positive definite")
-            && stdout.contains("would move an element's own response to an end load by more than 25% on 1 (e3, measured -53%; moved 355.5%), 2 (e3, measured -83%; moved 484.5%)")
-            && stdout.contains("the member is reduced with the 4x4 section instead"),
+        stdout.contains("member wing: element(s) 1, 2, 3, 8, 9, 10, 11, 12, 13, 14, 15, 16: the whole section the six tip cases measure is not positive definite")
+            && stdout.contains("; nor is the flexibility the tip cases measure between each one's two nodes; the member is reduced with the 4x4 section instead"),
         "{stdout}"
     );
     assert!(!stdout.contains("hang on springs"), "{stdout}");
@@ -444,10 +443,10 @@ fn bwb_centre_body_is_named_not_passed() {
         stdout.contains("node set 5-7: error: the reduced beam model is not one the beam solver takes: member body: element 1-2: the stiffness has a number that is not finite or a diagonal term that is not positive"),
         "{stdout}"
     );
-    // The body is 270 long and its sections about 844 across: the reduction says so and
+    // The body is 270 long and its sections about 885 across: the reduction says so and
     // names the one-element reading that works (bwb_centre_body_as_one_element).
     assert!(
-        stdout.contains("member body: 2.7000e2 long with sections 8.4412e2 across (twice their radius about the axis): shorter than it is wide"),
+        stdout.contains("member body: 2.7000e2 long with sections 8.8546e2 across (twice their radius about the axis): shorter than it is wide"),
         "{stdout}"
     );
     assert!(stdout
@@ -462,26 +461,28 @@ fn bwb_centre_body_is_named_not_passed() {
     assert!(out.join("setup.svg").exists());
 }
 
-/// bwb as the advice above says: the centre body (270 long, its sections about 844 across) as
+/// bwb as the advice above says: the centre body (270 long, its sections about 885 across) as
 /// one element of whole 6x6 sections, its flexibility between the clamped symmetry plane and
 /// the side of body measured whole; the wing along its own swept box line (from x = 1250 at
 /// the joint to x = 1390 at the tip, rising 32 for the dihedral), cut along its streamwise
 /// ribs, nodes at the joint and the ribs the corpus README lists (the blend up to the rib at
 /// 285 one element), read without the control surfaces (properties 1101-2901) and the fins
 /// (70xxxx-90xxxx), whole sections. Five of the wing's six elements measure a shear
-/// compliance past their twist coupling that is not positive (-1 to -52% of the coupled one:
-/// the axis runs far from the shear centre); they are taken as shear-rigid with a warning,
-/// which moves their own responses to end loads by 0.5 to 22.5% (the blend's element and the
-/// tip's the most), and every element is then positive definite (before: every element's
-/// whole section was refused, and the 4x4 sections were not positive definite; with the 4x4
-/// on this recipe the modes are -7.5, -32, no match, -19%). Measured against the built-up
-/// model: modes 1-4 -0.90, -4.81, -0.41, +26.3% (MAC 1.00, 1.00, 0.92, 0.87); tips: the wing
-/// +2.44, +6.91, +2.56%, the body -13.8, -8.7, -16.6% (its tip read through the side-of-body
-/// rib's 71 grids, its node through the 194 of its slice: a rib 1600 long that does not
-/// turn as one body). Issue 16 asks 2% and 3%: the second mode (the wing's in-plane
-/// bending) and the fourth are open, and so is the body's tip; modes 3 and 4 move the fins,
-/// which the beam holds rigid. Held here within a third of a
-/// point to a point of what was measured, so that a change is seen.
+/// compliance past their twist coupling that is not positive (-1 to -53% of the coupled one:
+/// deep, tapered elements read along an axis far from the shear centre), while the
+/// flexibility each measures between its two nodes is positive definite: they carry that
+/// flexibility (`flexibility_6x6`), with a warning, beside the nearest elastic section (shear
+/// taken as rigid, which would move their own responses by 0.5 to 22.6%). Before, the beam
+/// carried that section alone: modes -0.90, -4.81, -0.41, +26.3% and wing tips +2.44,
+/// +6.91, +2.56% (and before that every element's whole section was refused; with the 4x4 on
+/// this recipe the modes are -7.5, -32, no match, -19%). Measured against the built-up model:
+/// modes 1-4 -0.34, -2.12, -0.07, +34.9% (MAC 1.00, 1.00, 0.92, 0.86); tips: the wing +0.45,
+/// +2.81, +0.01% (within 0.01% with the wing alone clamped at the joint: the body's share
+/// under the wing's loads is what differs), the body within 0.01% (its tip node reads the
+/// side-of-body rib's plane, a joint, and the built-up tip is read there too). Modes 3 and 4
+/// move the fins, which the beam holds rigid here (`bwb_fin_as_a_member_on_its_attachment`
+/// gives the fin a member). Held here within a third of a point to a point of what was
+/// measured, so that a change is seen.
 #[test]
 fn bwb_centre_body_as_one_element() {
     let Some(corpus) = common::corpus("bwb_centre_body_as_one_element") else {
@@ -494,29 +495,36 @@ fn bwb_centre_body_as_one_element() {
     assert_eq!(code, Some(0), "{stdout}");
     assert!(!stdout.contains("not positive definite"), "{stdout}");
     assert!(
-        stdout.contains("member wing: element(s) 1 (e3, measured -35%; moved 22.5%), 2 (e3, measured -1%; moved 0.5%), 3 (e3, measured -3%; moved 2.5%), 4 (e3, measured -16%; moved 4.1%), 5 (e3, measured -52%; moved 20.9%): the shear compliance left after the couplings with twist and bending measured not positive"),
+        stdout.contains("member wing: element(s) 1 (e3, measured -35%; moved 22.6%), 2 (e3, measured -1%; moved 0.5%), 3 (e3, measured -3%; moved 2.5%), 4 (e3, measured -16%; moved 4.1%), 5 (e3, measured -53%; moved 20.1%): no uniform elastic section has the flexibility measured there")
+            && stdout.contains("the element carries its measured flexibility (`flexibility_6x6`, elastic), which the beam solver uses"),
         "{stdout}"
     );
     let model = common::read_json(out.join("beam_2-6.json"));
     for m in model["members"].as_array().unwrap() {
         for e in m["elements"].as_array().unwrap() {
             assert!(e["stiffness_6x6"].is_array(), "{}: {e}", m["name"]);
+            assert_eq!(
+                e["flexibility_6x6"].is_array(),
+                m["name"] == "wing",
+                "{}: {e}",
+                m["name"]
+            );
         }
     }
     let val = common::read_json(out.join("validation.json"));
     let v = &val["validations"][0];
     let measured = [
-        (-0.0090, 0.003),
-        (-0.0481, 0.01),
-        (-0.0041, 0.003),
-        (0.263, 0.03),
+        (-0.0034, 0.003),
+        (-0.0212, 0.003),
+        (-0.0007, 0.003),
+        (0.349, 0.03),
     ];
     for (p, (want, within)) in v["modes"].as_array().unwrap().iter().zip(measured) {
         let e = p["error"].as_f64().unwrap();
         assert!((e - want).abs() < within, "{p}");
         assert_eq!(p["mode"], p["beam_mode"], "paired one to one");
     }
-    // Modes 3 and 4 (23.0 and 23.5 Hz) move the fins, which no node reads: 71% and 26% of
+    // Modes 3 and 4 (23.0 and 23.5 Hz) move the fins, which no node reads: 72% and 26% of
     // their kinetic energy, most of it in the two fins' skins (properties 701512, 801812).
     // The beam holds the fins rigid as lumped mass, and the validation says so: its mode 3
     // matches at the nodes (MAC 0.92) without carrying the fins' motion.
@@ -528,12 +536,12 @@ fn bwb_centre_body_as_one_element() {
         .collect();
     assert!(unread[0] < 0.01 && unread[1] < 0.01, "{unread:?}");
     assert!(
-        (unread[2] - 0.708).abs() < 0.02 && (unread[3] - 0.261).abs() < 0.02,
+        (unread[2] - 0.717).abs() < 0.02 && (unread[3] - 0.264).abs() < 0.02,
         "{unread:?}"
     );
     assert_eq!(v["modes"][2]["unread_properties"][0][0], 701512);
     assert!(
-        stdout.contains("built-up mode(s) 3 (23.0218 Hz, 71%: property 701512 40%, property 801812 35%, property 901612 7%), 4 (23.4968 Hz, 26%"),
+        stdout.contains("built-up mode(s) 3 (23.0218 Hz, 72%: property 701512 41%, property 801812 35%, property 901612 7%), 4 (23.4968 Hz, 26%"),
         "{stdout}"
     );
     let tips = |m: usize| -> Vec<f64> {
@@ -544,11 +552,11 @@ fn bwb_centre_body_as_one_element() {
             .map(|t| t["error"].as_f64().unwrap())
             .collect()
     };
-    for (got, want) in tips(0).iter().zip([-0.1376, -0.0874, -0.1656]) {
-        assert!((got - want).abs() < 0.01, "body tips {:?}", tips(0));
+    for got in tips(0) {
+        assert!(got.abs() < 1e-4, "body tips {:?}", tips(0));
     }
-    for (got, want) in tips(1).iter().zip([0.0244, 0.0691, 0.0256]) {
-        assert!((got - want).abs() < 0.005, "wing tips {:?}", tips(1));
+    for (got, want) in tips(1).iter().zip([0.0045, 0.0281, 0.0001]) {
+        assert!((got - want).abs() < 0.003, "wing tips {:?}", tips(1));
     }
 }
 
@@ -567,17 +575,18 @@ fn bwb_as_advised(corpus: &Path, more: &str) -> String {
 
 /// bwb's fin as a member of its own (`attach = "wing"`): it stands beside the wing's axis
 /// (its root 165 in aft of the wing's first node), hung on 31 RBE2s off the wing's skin, and
-/// without it the beam holds it rigid as lumped mass (built-up modes 3 and 4, 71% and 26% of
-/// their kinetic energy in the fin; mode 4 +26.3%: `bwb_centre_body_as_one_element`). Its root
+/// without it the beam holds it rigid as lumped mass (built-up modes 3 and 4, 72% and 26% of
+/// their kinetic energy in the fin; mode 4 +34.9%: `bwb_centre_body_as_one_element`). Its root
 /// is tied to the wing's nearest node by the spring measured from its tip cases, the root's
-/// motion relative to that node (21 to 23% of the tip's: the wing's skin and ribs between them
-/// give way). Against the built-up model as fem2beam solves it: the first four modes -0.90,
-/// -4.82, -2.89, +2.20%, MAC 0.96 or more, every mode's unread motion under 1%. The fin's own
-/// tips are the weak part: +0.92% vertical (along its e3, across the fin), -12.8% in plane and
-/// -23.6% in torsion, with its sections 11 to 31% asymmetric and the attachment's flexibility
-/// 54% (a thin surface on a line of RBE2s does not twist as a beam's section). Its tip is the
-/// region (`tip = "region"`): its end plane is one chordwise line of 12 grids, which the tip
-/// node cannot read, and loaded there the tip twists three times the slice below it.
+/// motion relative to that node (18% of the tip's: the wing's skin and ribs between them give
+/// way). Against the built-up model as fem2beam solves it: the first four modes -0.34, -2.13,
+/// -2.58, +2.47% (issue 16 asks 3%), MAC 0.96 or more, every mode's unread motion under 1%.
+/// The fin's own tips: -0.35% vertical (along its e3, across the fin), -12.8% in plane (the
+/// attachment, which does not move as a spring between two bodies, as the warning says) and
+/// -0.07% in torsion. Its tip is the region (`tip = "region"`): its end plane is one chordwise
+/// line of 12 grids, which cannot be read well, and loaded there the tip twists three times
+/// the slice below it; the tip node reads the region as the loads do (before, it read the end
+/// plane's 12 grids: torsion -23.6%, the attachment 54% asymmetric, now 7.9%).
 #[test]
 fn bwb_fin_as_a_member_on_its_attachment() {
     let Some(corpus) = common::corpus("bwb_fin_as_a_member_on_its_attachment") else {
@@ -592,7 +601,7 @@ fn bwb_fin_as_a_member_on_its_attachment() {
     let (code, stdout) = fem2beam(&["run", &rp, "--out", out.to_str().unwrap()]);
     assert_eq!(code, Some(0), "{stdout}");
     assert!(
-        stdout.contains("member fin: its attachment to node 3 is not rigid: under the tip loads the root's motion relative to that node makes 23.30% of the tip's"),
+        stdout.contains("member fin: its attachment to node 3 is not rigid: under the tip loads the root's motion relative to that node makes 18.35% of the tip's"),
         "{stdout}"
     );
     let model = common::read_json(out.join("beam_2-6-4.json"));
@@ -618,14 +627,15 @@ fn bwb_fin_as_a_member_on_its_attachment() {
     let val = common::read_json(out.join("validation.json"));
     let v = &val["validations"][0];
     let measured = [
-        (-0.0090, 0.003),
-        (-0.0482, 0.01),
-        (-0.0289, 0.005),
-        (0.0220, 0.005),
+        (-0.0034, 0.003),
+        (-0.0213, 0.003),
+        (-0.0258, 0.003),
+        (0.0247, 0.003),
     ];
     for (p, (want, within)) in v["modes"].as_array().unwrap().iter().zip(measured) {
         let e = p["error"].as_f64().unwrap();
         assert!((e - want).abs() < within, "{p}");
+        assert!(e.abs() < 0.03, "issue 16 asks 3%: {p}");
         assert_eq!(p["mode"], p["beam_mode"], "paired one to one");
         assert!(p["mac"].as_f64().unwrap() > 0.96, "{p}");
         assert!(p["unread_motion"].as_f64().unwrap() < 0.01, "{p}");
@@ -636,8 +646,8 @@ fn bwb_fin_as_a_member_on_its_attachment() {
         .iter()
         .map(|t| t["error"].as_f64().unwrap())
         .collect();
-    for (got, want) in fin.iter().zip([0.0092, -0.1281, -0.2357]) {
-        assert!((got - want).abs() < 0.01, "fin tips {fin:?}");
+    for (got, want) in fin.iter().zip([-0.0035, -0.1284, -0.0007]) {
+        assert!((got - want).abs() < 0.005, "fin tips {fin:?}");
     }
 }
 

@@ -36,6 +36,14 @@ fn valid() -> String {
     k6[2][5] = 0.2 * (2e4f64 * 1e6).sqrt();
     k6[5][2] = k6[2][5];
     a.elements[2].stiffness_6x6 = Some(k6);
+    // An element's measured flexibility (format 0.8), so that its numbers are mutated too.
+    let mut f6 = [[0.0; 6]; 6];
+    for (i, d) in [1e-7, 1e-4, 1e-4, 1e-4, 1e-4, 1e-5].iter().enumerate() {
+        f6[i][i] = *d;
+    }
+    f6[2][4] = -0.5 * 1e-4;
+    f6[4][2] = f6[2][4];
+    a.elements[0].flexibility_6x6 = Some(f6);
     // Member b's inertia distributed over its elements (format 0.6), so that the slices'
     // numbers are mutated too.
     let b = distributed(

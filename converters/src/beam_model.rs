@@ -52,6 +52,16 @@ pub struct Element {
     /// centre from the twist a shear force makes.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stiffness_6x6: Option<[[f64; 6]; 6]>,
+    /// The element's own flexibility as measured, where no uniform section has it (format
+    /// 0.8): end b's motion relative to end a's rigid motion, (u1, u2, u3, phi1, phi2, phi3)
+    /// in the element's local frame, under end loads (F1, F2, F3, M1, M2, M3) at b, symmetric
+    /// and positive definite. Present, the solver takes the element's stiffness from it, and
+    /// the section fields above are the nearest elastic uniform section, for tables, for the
+    /// shape the element's own inertia moves with and for tools that read only sections. A
+    /// deep or tapered element can measure an elastic flexibility whose uniform section has a
+    /// negative shear compliance; this carries the measurement without that section.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub flexibility_6x6: Option<[[f64; 6]; 6]>,
     /// The element's own inertia, where the reduction distributed it (format 0.6): the span
     /// between its nodes cut into slices, each lumped at its station and moved with the
     /// element's interpolated motion (a consistent mass). Empty, the element is massless and
@@ -248,6 +258,7 @@ mod tests {
                     shear: Some([5.0, 6.0]),
                     shear_centre: Some([0.1, -0.2]),
                     stiffness_6x6: None,
+                    flexibility_6x6: None,
                     inertia: vec![ElementSlice {
                         at: 0.25,
                         mass: 0.5,

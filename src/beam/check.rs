@@ -80,6 +80,11 @@ pub fn check_model(model: &BeamModel) -> Result<(), String> {
                     return Err(at(format!("{name}: stiffness_6x6 {why}")));
                 }
             }
+            if let Some(f6) = &e.flexibility_6x6 {
+                if let Err(why) = whole_section_is_elastic(f6) {
+                    return Err(at(format!("{name}: flexibility_6x6 {why}")));
+                }
+            }
             if e.nodes[0] == e.nodes[1] {
                 return Err(at(format!("{name}: both ends are the same node")));
             }
@@ -169,8 +174,8 @@ pub fn check_model(model: &BeamModel) -> Result<(), String> {
     Ok(())
 }
 
-/// A whole 6x6 section must be finite, symmetric (to round-off: it is written symmetric) and
-/// positive definite, as an elastic section's stiffness is.
+/// A whole 6x6 section, or an element's flexibility, must be finite, symmetric (to
+/// round-off: it is written symmetric) and positive definite, as an elastic body's is.
 fn whole_section_is_elastic(k: &[[f64; 6]; 6]) -> Result<(), String> {
     let m = nalgebra::Matrix6::from_fn(|i, j| k[i][j]);
     if m.iter().any(|v| !v.is_finite()) {

@@ -39,6 +39,10 @@ pub struct Section {
     /// carries a 6x6 section (`stiffness_6x6`): it is then the section, and `k`, `shear` and
     /// `shear_centre` only summarise it.
     pub whole: Option<Matrix6<f64>>,
+    /// The element's measured flexibility, where the beam model carries one no uniform
+    /// section has (`flexibility_6x6`): the element's stiffness is then taken from it, and
+    /// the section above gives only the shape its own inertia moves with.
+    pub flexibility: Option<Matrix6<f64>>,
 }
 
 impl Section {
@@ -49,6 +53,7 @@ impl Section {
             shear,
             shear_centre: [0.0; 2],
             whole: None,
+            flexibility: None,
         }
     }
 
@@ -61,6 +66,7 @@ impl Section {
             whole: e
                 .stiffness_6x6
                 .and_then(|k| Matrix6::from_fn(|i, j| k[i][j]).try_inverse()),
+            flexibility: e.flexibility_6x6.map(|f| Matrix6::from_fn(|i, j| f[i][j])),
         }
     }
 
@@ -132,7 +138,8 @@ pub fn beam_stiffness(k: &Matrix4<f64>, l: f64, frame: &Matrix3<f64>) -> DMatrix
     to_basic(&ke, frame)
 }
 
-/// The exact stiffness of a uniform element of `section`; basic components.
+/// The exact stiffness of a uniform element of `section` (or of the measured flexibility
+/// it carries, [`Section::flexibility`]); basic components.
 pub fn flexibility_stiffness(
     section: &Section,
     l: f64,
@@ -143,7 +150,11 @@ pub fn flexibility_stiffness(
 
 /// [`flexibility_stiffness`] in the element's own frame.
 pub fn local_flexibility_stiffness(section: &Section, l: f64) -> Option<SMatrix<f64, 12, 12>> {
-    let kf = element_flexibility(&section.compliance()?, l).try_inverse()?;
+    let f = match section.flexibility {
+        Some(f) => f,
+        None => element_flexibility(&section.compliance()?, l),
+    };
+    let kf = f.try_inverse()?;
     let g = relative_motion(l);
     let ke = g.transpose() * kf * g;
     Some((ke + ke.transpose()) * 0.5)
@@ -230,6 +241,7 @@ mod tests {
             shear: Some([2e5, 9e4]),
             shear_centre: [0.05, -0.02],
             whole: None,
+            flexibility: None,
         };
         let whole = Section {
             whole: four.compliance(),
@@ -312,6 +324,7 @@ mod tests {
             shear: Some([ga2, ga3]),
             shear_centre: [ys, zs],
             whole: None,
+            flexibility: None,
         };
         let t = flexibility_stiffness(&section, l, &Matrix3::identity()).unwrap();
         let free: Vec<usize> = (6..12).collect();

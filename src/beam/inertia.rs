@@ -211,6 +211,7 @@ mod tests {
             shear: Some([2e5, 9e4]),
             shear_centre: [0.05, -0.02],
             whole: None,
+            flexibility: None,
         }
         .compliance()
         .unwrap()
@@ -231,6 +232,7 @@ mod tests {
             shear: None,
             shear_centre: None,
             stiffness_6x6: None,
+            flexibility_6x6: None,
             inertia,
         }
     }

@@ -114,7 +114,25 @@ impl Job {
             }
             let b = built[mi].as_ref().expect("solved above");
             let p = &self.prep;
-            let tip = tip_response(model, mi, b)?;
+            // A joint's host reads its tip node's end plane (as the joined root reads its
+            // own), not the tip's loaded grids: its built-up tip is read there too.
+            let tip = if p.recipe.members[mi].joint_at_tip {
+                let at_node = BuiltUpTip {
+                    motion: crate::validate::read_at_tip_node(
+                        &p.reading.deck,
+                        &p.assembled,
+                        &model.members[mi],
+                        &fitted[mi],
+                        b,
+                    )?,
+                    solutions: Vec::new(),
+                    notes: Vec::new(),
+                    ..*b
+                };
+                tip_response(model, mi, &at_node)?
+            } else {
+                tip_response(model, mi, b)?
+            };
             // A member that asked for the whole section and fell back to the 4x4 was told
             // why by the reduction: no hint to ask for it again.
             let whole = self.prep.recipe.members[mi].section == SectionForm::SixBySix

@@ -113,6 +113,11 @@ impl RigidFit {
         self.condition
     }
 
+    /// Each grid's weight, in the order of the grids fitted.
+    pub fn weights(&self) -> &[f64] {
+        &self.w
+    }
+
     /// The weighted grids' RMS distance from their centroid: the size of what the fit reads.
     pub fn radius(&self) -> f64 {
         self.radius

@@ -23,9 +23,11 @@ use super::tip::{find_tip, Tip, TipRequest};
 use super::whole_section::{RigidShear, Summary, WholeSection, RIGID_SHEAR};
 use super::{Layout, ReferenceAxis};
 use crate::bdf::Deck;
+use crate::beam::element::element_flexibility;
 use crate::fem::mass::LumpedMass;
 use crate::fem::solve::Assembled;
 use crate::fem::FemError;
+use crate::numerics::positive_definite_scaled;
 use fem2beam_converters::beam_model::{
     BeamModel, Constraint, Element, LumpedInertia, Member, Node,
 };
@@ -214,6 +216,9 @@ pub fn member_reading(
         rbe3: m.deck_axis.clone(),
         ribs: (m.nodes == super::recipe::Nodes::Ribs)
             .then(|| m.stations.first().cloned())
+            .flatten(),
+        tip: (!m.joint_at_tip)
+            .then(|| member_tip(deck, m, owned).ok().and_then(|t| t.reading()))
             .flatten(),
     }
 }
@@ -557,6 +562,7 @@ fn four_by_four_elements(
             shear,
             shear_centre: centres[k],
             stiffness_6x6: None,
+            flexibility_6x6: None,
             inertia: Vec::new(),
         });
     }
@@ -577,30 +583,42 @@ fn whole_elements(
     if form != SectionForm::SixBySix {
         return None;
     }
-    let (sections, rigid, too_far) = whole_sections(stiffness);
+    let WholeSections {
+        sections,
+        rigid,
+        too_far,
+        not_elastic,
+    } = whole_sections(stiffness);
     let bad: Vec<String> = (0..stiffness.len())
         .filter(|&k| sections[k].is_none())
         .map(|k| (k + 1).to_string())
         .collect();
     if !bad.is_empty() {
-        let far = if too_far.is_empty() {
-            String::new()
-        } else {
-            format!(
+        let mut why = String::new();
+        if not_elastic.len() == bad.len() {
+            why += "; nor is the flexibility the tip cases measure between each one's two nodes";
+        } else if !not_elastic.is_empty() {
+            why += &format!(
+                "; on {} nor is the flexibility the tip cases measure between its two nodes",
+                not_elastic.join(", ")
+            );
+        }
+        if !too_far.is_empty() {
+            why += &format!(
                 "; taking the shear the tip cases do not resolve as rigid would make it so, but would move an element's own response to an end load by more than {:.0}% on {} (docs/method.md, \"Shear below resolution\")",
                 100.0 * REPAIR_LIMIT,
                 too_far.join(", ")
-            )
-        };
+            );
+        }
         warnings.push(format!(
-            "member {member}: element(s) {}: the whole section the six tip cases measure is not positive definite (the nodes' readings are not an elastic beam's there: sections that are not rigid in their plane, skins on springs){far}; the member is reduced with the 4x4 section instead",
+            "member {member}: element(s) {}: the whole section the six tip cases measure is not positive definite (the nodes' readings are not an elastic beam's there: sections that are not rigid in their plane, skins on springs){why}; the member is reduced with the 4x4 section instead",
             bad.join(", ")
         ));
         return None;
     }
     if !rigid.is_empty() {
         warnings.push(format!(
-            "member {member}: element(s) {}: the shear compliance left after the couplings with twist and bending measured not positive, below what the tip cases resolve (a shear force at an axis off the shear centre twists the section, and that coupling carries nearly all of the shear compliance); there the section is taken as rigid in shear ({:.0e} of the coupled compliance), its bending, torsion and shear centre as measured, which moves the element's own responses to end loads by the share given (docs/method.md, \"Shear below resolution\")",
+            "member {member}: element(s) {}: no uniform elastic section has the flexibility measured there, whose uniform section leaves a shear compliance past the couplings with twist and bending that is not positive (an element deep against its length, or tapered along it; and a shear force at an axis off the shear centre twists the section, a coupling that carries nearly all of the shear compliance); the element carries its measured flexibility (`flexibility_6x6`, elastic), which the beam solver uses, and its section is the nearest elastic one, rigid in shear there ({:.0e} of the coupled compliance) with bending, torsion and shear centre as measured, which would move the element's own responses to end loads by the share given: tools that read only the section get that (docs/method.md, \"Shear below resolution\")",
             rigid.join(", "),
             RIGID_SHEAR
         ));
@@ -623,7 +641,7 @@ fn whole_elements(
     }
     let mut elements = Vec::new();
     for (k, (el, section)) in stiffness.iter_mut().zip(sections).enumerate() {
-        let (whole, summary, k6) = section?;
+        let (whole, summary, k6, measured) = section?;
         el.k = summary.k;
         el.asymmetry = whole.asymmetry;
         el.shear = summary.shear.map(Some);
@@ -635,9 +653,8 @@ fn whole_elements(
             asymmetry: whole.asymmetry,
             shear: Some(summary.shear),
             shear_centre: Some(summary.shear_centre),
-            stiffness_6x6: Some(std::array::from_fn(|i| {
-                std::array::from_fn(|j| 0.5 * (k6[(i, j)] + k6[(j, i)]))
-            })),
+            stiffness_6x6: Some(symmetric(&k6)),
+            flexibility_6x6: measured.as_ref().map(symmetric),
             inertia: Vec::new(),
         });
     }
@@ -649,22 +666,42 @@ fn whole_elements(
 /// the one the tip cases measured but another.
 const REPAIR_LIMIT: f64 = 0.25;
 
-/// One element's whole section with its summary and stiffness.
-type Whole = (WholeSection, Summary, Matrix6<f64>);
+/// One element's whole section with its summary and stiffness, and the element's measured
+/// flexibility where the section is not the measured one (see [`whole_sections`]).
+type Whole = (WholeSection, Summary, Matrix6<f64>, Option<Matrix6<f64>>);
+
+/// A 6x6 as the beam model writes it, symmetric.
+fn symmetric(m: &Matrix6<f64>) -> [[f64; 6]; 6] {
+    std::array::from_fn(|i| std::array::from_fn(|j| 0.5 * (m[(i, j)] + m[(j, i)])))
+}
+
+/// The whole sections of a member's elements (see [`whole_sections`]), and the elements,
+/// as a warning lists them, whose unresolved shear was taken as rigid in their section, whose
+/// repair would move them too far, and whose measured flexibility is not elastic.
+struct WholeSections {
+    sections: Vec<Option<Whole>>,
+    rigid: Vec<String>,
+    too_far: Vec<String>,
+    not_elastic: Vec<String>,
+}
 
 /// Each element's whole section as the beam would carry it: as measured where positive
-/// definite, else with its unresolved shear taken as rigid where that moves its own responses
-/// by at most [`REPAIR_LIMIT`] (listed for a warning), else none (listed when a repair was
-/// possible but moved them further).
-fn whole_sections(
-    stiffness: &[ElementStiffness],
-) -> (Vec<Option<Whole>>, Vec<String>, Vec<String>) {
-    let (mut rigid, mut too_far) = (Vec::new(), Vec::new());
+/// definite; else, where the element's measured flexibility is elastic and taking its
+/// unresolved shear as rigid gives a section that moves its own responses by at most
+/// [`REPAIR_LIMIT`], that section with the measured flexibility beside it (docs/method.md,
+/// "Shear below resolution"); else none.
+fn whole_sections(stiffness: &[ElementStiffness]) -> WholeSections {
+    let (mut rigid, mut too_far, mut not_elastic) = (Vec::new(), Vec::new(), Vec::new());
     let mut sections = Vec::new();
     for (k, e) in stiffness.iter().enumerate() {
         let whole = e.whole.and_then(|w| {
             if w.positive_definite() {
-                return Some(w);
+                return Some((w, None));
+            }
+            let measured = element_flexibility(&w.compliance, e.length);
+            if !positive_definite_scaled(&measured) {
+                not_elastic.push((k + 1).to_string());
+                return None;
             }
             let (resolved, set, moved) = w.shear_resolved(e.length)?;
             let said = format!(
@@ -678,11 +715,18 @@ fn whole_sections(
                 return None;
             }
             rigid.push(said);
-            Some(resolved)
+            Some((resolved, Some(measured)))
         });
-        sections.push(whole.and_then(|w| Some((w, w.summary()?, w.compliance.try_inverse()?))));
+        sections.push(whole.and_then(|(w, measured)| {
+            Some((w, w.summary()?, w.compliance.try_inverse()?, measured))
+        }));
     }
-    (sections, rigid, too_far)
+    WholeSections {
+        sections,
+        rigid,
+        too_far,
+        not_elastic,
+    }
 }
 
 /// The shear directions taken as rigid, for a warning: "e3, measured -16%".

@@ -170,6 +170,16 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
             m.stations = vec![stations];
         }
     }
+    // A joint: another member's root stands at the member's axis end (see
+    // MemberRecipe::joint_at_tip).
+    let extent: f64 = axes.iter().map(ReferenceAxis::length).sum();
+    for (k, m) in recipe.members.iter_mut().enumerate() {
+        let end = axes[k].end;
+        m.joint_at_tip = axes
+            .iter()
+            .enumerate()
+            .any(|(j, o)| j != k && (o.nodes[0] - end).norm() <= 1e-6 * extent);
+    }
     let (held, holds) = hold_roots(
         &mut reading.deck,
         &recipe.members,

@@ -29,6 +29,10 @@ pub struct NodeReading {
     /// The member's rib stations (`nodes = "ribs"`): `Auto` reads each node's plane where
     /// the mesh has no sections and the nodes stand there (not under `--nodes N`).
     pub ribs: Option<Vec<f64>>,
+    /// The grids (with their weights) the member's tip reads its motion from, where it
+    /// spreads its loads over grids (see [`super::tip::Tip::reading`]): the tip node reads
+    /// them too, so that the node's motion is the tip's the loads and the validation see.
+    pub tip: Option<Vec<(usize, f64)>>,
 }
 
 impl NodeReading {
@@ -39,6 +43,7 @@ impl NodeReading {
             interpolation: Interpolation::Auto,
             rbe3: None,
             ribs: None,
+            tip: None,
         }
     }
 }
@@ -135,21 +140,25 @@ pub fn node_grids(
         }
         return Ok((own.clone(), Interpolation::Rbe3));
     }
-    match reading.interpolation {
-        Interpolation::Slice => Ok(slices()),
-        Interpolation::Planes => Ok(planes()),
+    let (mut grids, interpolation) = match reading.interpolation {
+        Interpolation::Slice => slices(),
+        Interpolation::Planes => planes(),
         Interpolation::Sections => sections()
             .map(|s| (s.bracketing(axis), Interpolation::Sections))
             .ok_or_else(|| {
                 "interpolation = \"sections\": the selected structure is not built of sections normal to the axis (under 90% of its grids stand in sections a tenth of an element deep)".to_string()
-            }),
-        Interpolation::Rbe3 => Err("`interpolation = \"rbe3\"` needs the member's `rbe3` ids".into()),
-        Interpolation::Auto => Ok(match sections() {
+            })?,
+        Interpolation::Rbe3 => return Err("`interpolation = \"rbe3\"` needs the member's `rbe3` ids".into()),
+        Interpolation::Auto => match sections() {
             Some(s) => (s.bracketing(axis), Interpolation::Sections),
             None if at_ribs() => planes(),
             None => slices(),
-        }),
+        },
+    };
+    if let (Some(tip), Some(last)) = (&reading.tip, grids.last_mut()) {
+        *last = NodeGrid::from(tip.clone());
     }
+    Ok((grids, interpolation))
 }
 
 /// How deep a node's plane is read: a tenth of the elements' width along the axis.

@@ -139,6 +139,12 @@ pub struct MemberRecipe {
     /// With `rbe3`: what each node reads, from its RBE3 (set when the recipe is prepared).
     #[serde(skip)]
     pub deck_axis: Option<NodeGrids>,
+    /// Whether another member's root stands at this member's axis end, a joint (set when the
+    /// recipe is prepared): its tip node then reads its end plane, as the joined root reads
+    /// its own, rather than the grids its tip loads are spread over (see
+    /// [`super::reading::NodeReading::tip`]).
+    #[serde(skip)]
+    pub joint_at_tip: bool,
 }
 
 fn unset() -> [f64; 3] {
@@ -178,6 +184,7 @@ impl Default for MemberRecipe {
             root: RootChoice::Spc,
             attach: None,
             deck_axis: None,
+            joint_at_tip: false,
         }
     }
 }

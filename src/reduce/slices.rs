@@ -9,6 +9,7 @@
 //! 50 mm and a 100 mm spacing on box_beam with the inertia slices).
 
 use super::interpolation::{RigidFit, ILL_CONDITIONED};
+use super::tip::local_width;
 use super::ReferenceAxis;
 use crate::bdf::Deck;
 
@@ -60,8 +61,8 @@ pub fn grids_between(
 /// nearer neighbour on either side (weight 1/2 on that boundary, within 1e-6 of it), so that
 /// the slice is centred on the node; the end nodes also take everything beyond them. With
 /// evenly spaced nodes these are the inertia slices of [`grid_slices`]. The two end nodes,
-/// whose slices are one-sided, read the section in their end plane alone when it fixes a
-/// rigid motion, so that a clamped root reads as clamped and the end elements are not biased
+/// whose slices are one-sided, read the section in their end plane alone (within a tenth of
+/// the elements' width, as the tip and the root clamp take it) when it fixes a rigid motion, so that a clamped root reads as clamped and the end elements are not biased
 /// (box_beam: the root element's EI 23% high from the half-slice, 2% from the plane).
 pub fn fit_slices(deck: &Deck, axis: &ReferenceAxis, owned: &[bool]) -> Vec<Vec<(usize, f64)>> {
     let s = axis.stations();
@@ -101,8 +102,11 @@ pub fn fit_slices(deck: &Deck, axis: &ReferenceAxis, owned: &[bool]) -> Vec<Vec<
         }
     }
     let x = &deck.frames.grid_basic;
-    let tol = 1e-6 * axis.length();
     for k in [0, n - 1] {
+        // The end plane as the tip loads and the root clamp take it: within a tenth of the
+        // elements' width there (a rib's grids scattered by the deck's printed digits stay
+        // one section), so that the end node reads the grids the loads are spread over.
+        let tol = (0.1 * local_width(deck, axis, owned, s[k])).min(0.5 * half[k]);
         let plane: Vec<(usize, f64)> = out[k]
             .iter()
             .filter(|&&(g, _)| (axis.station(&x[g]) - s[k]).abs() <= tol)

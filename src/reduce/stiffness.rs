@@ -238,6 +238,7 @@ pub fn section_stiffness(
             shear: None,
             shear_centre: centre.unwrap_or([0.0; 2]),
             whole: None,
+            flexibility: None,
         };
         // A pure unit torque: the combination of the four shear-free cases whose section
         // loads at the midpoint are (0, 1, 0, 0); constant along the element.

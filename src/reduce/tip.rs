@@ -120,6 +120,21 @@ impl Tip {
         }
     }
 
+    /// The grids the tip's motion is read from with their weights, where the tip spreads its
+    /// loads over grids (an end plane, a region, an RBE3); none where one grid carries them.
+    pub fn reading(&self) -> Option<Vec<(usize, f64)>> {
+        match &self.loading {
+            Loading::Grid(_) => None,
+            Loading::Spider(grids, fit) => Some(
+                grids
+                    .iter()
+                    .copied()
+                    .zip(fit.weights().iter().copied())
+                    .collect(),
+            ),
+        }
+    }
+
     /// The grids the tip loads act on (deck indices).
     pub fn loaded_grids(&self) -> Vec<usize> {
         match &self.loading {

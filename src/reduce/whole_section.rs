@@ -231,6 +231,7 @@ mod tests {
             shear: Some([3.0e6, 1.2e6]),
             shear_centre: [0.12, -0.03],
             whole: None,
+            flexibility: None,
         }
     }
 

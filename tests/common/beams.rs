@@ -77,6 +77,7 @@ pub fn uniform_member(
             shear: None,
             shear_centre: None,
             stiffness_6x6: None,
+            flexibility_6x6: None,
             inertia: Vec::new(),
         })
         .collect();

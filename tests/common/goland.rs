@@ -52,6 +52,7 @@ pub fn uniform_wing(
             shear: None,
             shear_centre: None,
             stiffness_6x6: None,
+            flexibility_6x6: None,
             inertia: Vec::new(),
         })
         .collect();
