@@ -710,16 +710,16 @@ fn bwb_ribs_include_the_corpus_readme_stations() {
 /// degrees from its planes and names the cut (the torsion mode is +11.6% so, the fin on its
 /// springs not read). Cut along the ribs, a node at each (read at its plane) and whole sections: every element's section is
 /// positive definite (read over slices, five of eight were not), and the first four modes
-/// pair one to one, measured +0.20, +4.39, +2.13, +5.38% with MAC 0.988 or more. The fin
+/// pair one to one, measured +0.17, +3.90, +2.03, +5.09% with MAC 0.988 or more. The fin
 /// hangs on six CELAS1 springs (RBE3 3 to RBE3 1), so the nodes do not read it and the
 /// reduction names it (read with the wing, its grids at the tip rib took the last element's
 /// in-plane EI from 1.39e3 to 7.9e2 against 1.86e3 inboard, and the MACs were 0.96 to 0.999).
-/// The whole sections give the tip rib's plane reading back exactly; the built-up tip is read
-/// through RBE3 1's five grids, whose twist under the tip torque is 0.63% more than the
-/// plane's (the tip rib warps): the tips within 1%, measured -0.005, -0.019, -0.63%. The beam
-/// carries the fin as the tip's lumped inertia while the built-up fin bends on its springs:
-/// made rigid (`as = "rigid"`), +0.20, +3.71, +0.96, +1.53% with MAC 0.997 or more. The first
-/// torsion mode's +3.7% to +4.4% stays open (issue 16).
+/// The tip is the deck's RBE3 1, and the tip node reads its five grids as the loads do, so
+/// the whole sections give the tips back to 1e-4 (when the tip node read the tip rib's plane,
+/// the tip rib's warping made the torsion tip -0.63%, and the modes +0.20, +4.39, +2.13,
+/// +5.38%). The beam carries the fin as the tip's lumped inertia while the built-up fin bends
+/// on its springs: made rigid (`as = "rigid"`), +0.17, +3.22, +0.85, +1.25% with MAC 0.997
+/// or more. The first torsion mode's +3.2% to +3.9% stays open (issue 16).
 #[test]
 fn wing_b1_cut_along_its_streamwise_ribs() {
     let Some(corpus) = common::corpus("wing_b1_cut_along_its_streamwise_ribs") else {
@@ -748,11 +748,11 @@ fn wing_b1_cut_along_its_streamwise_ribs() {
         ) && stdout.contains("give `cut = [-0.0020, 0.9992, 0.0408]`"),
         "{stdout}"
     );
-    for (fin, bounds) in [
-        ("", [0.005, 0.05, 0.025, 0.06]),
+    for (fin, measured) in [
+        ("", [0.0017, 0.0390, 0.0203, 0.0509]),
         (
             "[[element_set]]\nname = \"fin\"\npids = [17, 18, 19, 20, 22]\nas = \"rigid\"\n",
-            [0.005, 0.04, 0.015, 0.02],
+            [0.0017, 0.0322, 0.0085, 0.0125],
         ),
     ] {
         let along = recipe(
@@ -775,11 +775,11 @@ fn wing_b1_cut_along_its_streamwise_ribs() {
         let val = common::read_json(out.join("validation.json"));
         let v = &val["validations"][0];
         for t in v["members"][0]["tip"].as_array().unwrap() {
-            assert!(t["error"].as_f64().unwrap().abs() < 0.01, "{t}");
+            assert!(t["error"].as_f64().unwrap().abs() < 1e-4, "{t}");
         }
-        for (p, bound) in v["modes"].as_array().unwrap().iter().zip(bounds) {
+        for (p, want) in v["modes"].as_array().unwrap().iter().zip(measured) {
             let (e, mac) = (p["error"].as_f64().unwrap(), p["mac"].as_f64().unwrap());
-            assert!(e.abs() < bound && mac > 0.98, "{fin}: {p}");
+            assert!((e - want).abs() < 0.003 && mac > 0.98, "{fin}: {p}");
             assert_eq!(p["mode"], p["beam_mode"], "paired one to one");
         }
         std::fs::remove_dir_all(&out).unwrap();

@@ -252,7 +252,7 @@ fn shear_note(job: &Job, reductions: &[SetReduction]) -> String {
     };
     if !whole.is_empty() {
         note += &format!(
-            " {} whole 6x6 sections (`section = \"6x6\"`): each element has the flexibility its six tip cases measure, so the tip responses are the built-up model's as the tip node reads them and the modes are the check (the validation reads the built-up tip through the grids that carry the tip loads: where those turn apart from the node's, as a long rib's or a warping tip's do, the two differ; so do they where a section's asymmetry, its shear below resolution or a root's or an attachment's spring had to be mended, which the reduction's warnings below name).",
+            " {} whole 6x6 sections (`section = \"6x6\"`): each element has the flexibility its six tip cases measure, so the tip responses are the built-up model's as the tip node reads them and the modes are the check (the tip node reads the grids that carry the tip loads, or at a joint its end plane, through which the validation then reads the built-up tip too; symmetrising a measured flexibility keeps each load's own response, so the tips differ mostly where a member carries another's loads otherwise than its own tip cases loaded it, at a joint or an attachment, which the reduction's warnings below name).",
             who(&whole, "carries", "carry")
         );
     }
