@@ -10,7 +10,8 @@ use crate::reduce::recipe::SectionForm;
 use crate::validate::flutter::FlutterComparison;
 use crate::validate::span::{span_response, SpanCurve};
 use crate::validate::{
-    built_up_tip, mass, tip_response, BuiltUpTip, MassComparison, ModeComparison, TipComparison,
+    built_up_tip, joint_tip_response, mass, tip_response, BuiltUpTip, MassComparison,
+    ModeComparison, TipComparison,
 };
 
 use super::{per_set, unless_every_set_failed, FailedSet, Job, JobError, SetReduction};
@@ -114,22 +115,9 @@ impl Job {
             }
             let b = built[mi].as_ref().expect("solved above");
             let p = &self.prep;
-            // A joint's host reads its tip node's end plane (as the joined root reads its
-            // own), not the tip's loaded grids: its built-up tip is read there too.
             let tip = if p.recipe.members[mi].joint_at_tip {
-                let at_node = BuiltUpTip {
-                    motion: crate::validate::read_at_tip_node(
-                        &p.reading.deck,
-                        &p.assembled,
-                        &model.members[mi],
-                        &fitted[mi],
-                        b,
-                    )?,
-                    solutions: Vec::new(),
-                    notes: Vec::new(),
-                    ..*b
-                };
-                tip_response(model, mi, &at_node)?
+                let (deck, a) = (&p.reading.deck, &p.assembled);
+                joint_tip_response(deck, a, model, mi, &fitted[mi], b)?
             } else {
                 tip_response(model, mi, b)?
             };

@@ -170,16 +170,7 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
             m.stations = vec![stations];
         }
     }
-    // A joint: another member's root stands at the member's axis end (see
-    // MemberRecipe::joint_at_tip).
-    let extent: f64 = axes.iter().map(ReferenceAxis::length).sum();
-    for (k, m) in recipe.members.iter_mut().enumerate() {
-        let end = axes[k].end;
-        m.joint_at_tip = axes
-            .iter()
-            .enumerate()
-            .any(|(j, o)| j != k && (o.nodes[0] - end).norm() <= 1e-6 * extent);
-    }
+    mark_joints(&mut recipe.members, &axes);
     let (held, holds) = hold_roots(
         &mut reading.deck,
         &recipe.members,
@@ -204,6 +195,20 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
         holds,
         notes,
     })
+}
+
+/// Marks each member at whose axis end another member's root stands, a joint (see
+/// [`MemberRecipe::joint_at_tip`]): within 1e-6 of the members' total length, as the beam
+/// model joins them.
+fn mark_joints(members: &mut [MemberRecipe], axes: &[ReferenceAxis]) {
+    let extent: f64 = axes.iter().map(ReferenceAxis::length).sum();
+    for (k, m) in members.iter_mut().enumerate() {
+        let end = axes[k].end;
+        m.joint_at_tip = axes
+            .iter()
+            .enumerate()
+            .any(|(j, o)| j != k && (o.nodes[0] - end).norm() <= 1e-6 * extent);
+    }
 }
 
 /// The ends of `axis` placed at the fraction `f` of the chord from the leading edge. At each

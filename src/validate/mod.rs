@@ -121,28 +121,36 @@ pub fn built_up_tip(
     })
 }
 
-/// The built-up tip motion of each case read through the member's tip node as `reading`
-/// has it (its end plane, where the member's tip is a joint; see
-/// [`crate::reduce::recipe::MemberRecipe::joint_at_tip`]) rather than through the tip's
-/// loaded grids: what the beam's tip node stands for. In the tip's local frame.
-pub fn read_at_tip_node(
+/// [`tip_response`] for a member whose tip is a joint (see
+/// [`crate::reduce::recipe::MemberRecipe::joint_at_tip`]): its tip node reads its end plane,
+/// as the joined root reads its own, so the built-up tip motion of each case is read through
+/// that node's fit (`reading`) rather than through the tip's loaded grids.
+pub fn joint_tip_response(
     deck: &Deck,
     a: &Assembled,
-    member: &Member,
+    model: &BeamModel,
+    member: usize,
     reading: &crate::reduce::reading::NodeReading,
     built: &BuiltUpTip,
-) -> Result<Vec<[f64; 6]>, FemError> {
-    let tip_node = member
+) -> Result<Vec<TipComparison>, FemError> {
+    let m = &model.members[member];
+    let tip_node = m
         .nodes
         .last()
         .ok_or_else(|| FemError::Model("the member has no nodes".into()))?;
     let frame = nalgebra::Matrix3::from_fn(|i, j| tip_node.frame[i][j]);
     let vectors: Vec<&[f64]> = built.solutions.iter().map(|v| v.as_slice()).collect();
-    let read = span::at_nodes(deck, a, member, reading, &vectors)?;
-    Ok(read
-        .iter()
-        .map(|nodes| to_local(&frame, *nodes.last().expect("a member has nodes")))
-        .collect())
+    let read = span::at_nodes(deck, a, m, reading, &vectors)?;
+    let at_node = BuiltUpTip {
+        motion: read
+            .iter()
+            .map(|nodes| to_local(&frame, *nodes.last().expect("a member has nodes")))
+            .collect(),
+        solutions: Vec::new(),
+        notes: Vec::new(),
+        ..*built
+    };
+    tip_response(model, member, &at_node)
 }
 
 /// The beam's tip response under the same loads, against the built-up model's (Table 2.1).
