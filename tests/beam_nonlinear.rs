@@ -343,3 +343,138 @@ fn a_follower_force_ends_where_its_final_fixed_force_would() {
     let e1_tip = Vector3::new(r[0][0], r[1][0], r[2][0]);
     assert!(e1_tip.dot(&Vector3::from(turned)).abs() < 1e-9 * p[2]);
 }
+
+/// A spring support in basic components: translations held stiffly, rotation about Z by
+/// `k_rot`, the other rotations stiffly.
+fn rotation_spring(
+    node: u32,
+    to: Option<u32>,
+    k_rot: f64,
+) -> fem2beam_converters::beam_model::Constraint {
+    let mut k = [[0.0; 6]; 6];
+    for (i, d) in [1e12, 1e12, 1e12, 1e10, 1e10, k_rot].iter().enumerate() {
+        k[i][i] = *d;
+    }
+    fem2beam_converters::beam_model::Constraint::Spring {
+        node,
+        to,
+        stiffness: Box::new(k),
+    }
+}
+
+/// The angle about Z of a node's rotation (rows, basic), for a rotation about Z.
+fn angle_about_z(r: &[[f64; 3]; 3]) -> f64 {
+    r[1][0].atan2(r[0][0])
+}
+
+/// A cantilever on a root spring (beam-model format 0.3) under a tip moment M about Z: the
+/// spring turns the root by M / k (the whole moment reaches it) and the beam rolls into a
+/// circle of radius EI / M from there, so the tip turns by M / k + M L / EI, exactly at any
+/// rotation, and stands on the arc that starts at the root's angle phi0:
+/// (rho (sin(phi0 + L / rho) - sin phi0), rho (cos phi0 - cos(phi0 + L / rho))). Goal: the
+/// tip's angle to 1e-6 and its place within 0.1% of L (40 elements, as the circle above), at
+/// three quarters of a turn.
+#[test]
+fn a_root_spring_turns_the_root_at_any_rotation() {
+    let (l, ei, k_rot) = (2.0, 8.0e5, 2.0e6);
+    let k = [2.0e9, 3.0e5, 5.0e5, ei];
+    let b = model(
+        vec![uniform_member(
+            "beam",
+            1,
+            [0.0; 3],
+            [l, 0.0, 0.0],
+            40,
+            Uniform::stiffness(k),
+        )],
+        vec![rotation_spring(1, None, k_rot)],
+    );
+    let m = 0.75 * 2.0 * PI / (l / ei + 1.0 / k_rot);
+    let load = NodalLoad {
+        node: 41,
+        force: [0.0; 3],
+        moment: [0.0, 0.0, m],
+        follower: false,
+    };
+    let opts = Options {
+        steps: 30,
+        ..Options::default()
+    };
+    let d = solve(&b, &[load], &opts).unwrap();
+    let tip = d.ids.iter().position(|&id| id == 41).unwrap();
+    let root = d.ids.iter().position(|&id| id == 1).unwrap();
+    let phi0 = m / k_rot;
+    let turned = angle_about_z(&d.rotations[tip]).rem_euclid(2.0 * PI);
+    let want = (phi0 + m * l / ei).rem_euclid(2.0 * PI);
+    assert!((turned - want).abs() < 1e-6, "tip {turned} against {want}");
+    assert!((angle_about_z(&d.rotations[root]) - phi0).abs() < 1e-6);
+    let rho = ei / m;
+    let arc = Vector3::new(
+        rho * ((phi0 + l / rho).sin() - phi0.sin()),
+        rho * (phi0.cos() - (phi0 + l / rho).cos()),
+        0.0,
+    );
+    let err = (Vector3::from(d.positions[tip]) - arc).norm() / l;
+    assert!(
+        err < 1e-3,
+        "tip {:?} against {arc}: {err}",
+        d.positions[tip]
+    );
+}
+
+/// A beam tied to another's tip through a lever by a spring (beam-model format 0.7): under
+/// a tip moment M about Z the host's tip turns by M L / EI, the lever turns with it and keeps
+/// its length (a tie held only to first order would stretch it by the angle's square), the
+/// spring adds M / k, and the part's tip turns by M (2 L / EI + 1 / k) in all, at any
+/// rotation. Goal: the angle to 1e-6 and the lever's length to 1e-6 of it at 1.4 rad.
+#[test]
+fn a_spring_tie_turns_with_its_host() {
+    let (l, ei, k_rot) = (1.0, 8.0e5, 2.0e6);
+    let k = [2.0e9, 3.0e5, 5.0e5, ei];
+    let host = uniform_member(
+        "host",
+        1,
+        [0.0; 3],
+        [l, 0.0, 0.0],
+        20,
+        Uniform::stiffness(k),
+    );
+    let part = uniform_member(
+        "part",
+        31,
+        [l, 0.3, 0.0],
+        [2.0 * l, 0.3, 0.0],
+        20,
+        Uniform::stiffness(k),
+    );
+    let b = model(
+        vec![host, part],
+        vec![Clamped { node: 1 }, rotation_spring(31, Some(21), k_rot)],
+    );
+    let m = 1.4 / (2.0 * l / ei + 1.0 / k_rot);
+    let load = NodalLoad {
+        node: 51,
+        force: [0.0; 3],
+        moment: [0.0, 0.0, m],
+        follower: false,
+    };
+    let opts = Options {
+        steps: 20,
+        ..Options::default()
+    };
+    let d = solve(&b, &[load], &opts).unwrap();
+    let at = |id: u32| d.ids.iter().position(|&x| x == id).unwrap();
+    let turned = angle_about_z(&d.rotations[at(51)]);
+    let want = m * (2.0 * l / ei + 1.0 / k_rot);
+    assert!((turned - want).abs() < 1e-6, "tip {turned} against {want}");
+    let host_tip = angle_about_z(&d.rotations[at(21)]);
+    assert!((host_tip - m * l / ei).abs() < 1e-6, "host tip {host_tip}");
+    let lever = Vector3::from(d.positions[at(31)]) - Vector3::from(d.positions[at(21)]);
+    assert!((lever.norm() - 0.3).abs() < 3e-7, "lever {lever}");
+    // It turned with the host's tip: the undeformed lever (0, 0.3, 0) rotated by its angle.
+    let turned_lever = Vector3::new(-0.3 * host_tip.sin(), 0.3 * host_tip.cos(), 0.0);
+    assert!(
+        (lever - turned_lever).norm() < 1e-6,
+        "{lever} against {turned_lever}"
+    );
+}

@@ -6,4 +6,5 @@ pub mod element;
 pub mod inertia;
 pub mod modal;
 pub mod nonlinear;
+pub mod spring_support;
 pub mod statics;

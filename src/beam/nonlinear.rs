@@ -5,7 +5,8 @@
 //! frame that follows its chord, and what is left, small, goes through the same element as
 //! the linear solver (the exact element of the coupled section, Timoshenko with shear). Nodes carry positions and rotation matrices;
 //! increments are translations and spatial spins (R <- exp(dtheta) R). Newton iterations
-//! with load stepping, the constraints of the linear solver, fixed or follower loads.
+//! with load stepping, the constraints of the linear solver, its spring supports carried to
+//! large rotations ([`super::spring_support`]), fixed or follower loads.
 //!
 //! The internal force is exact, f = B^T K_l d_l with d_l the element's local deformations;
 //! B, their derivative, and the tangent are taken by central differences of exact functions
@@ -14,6 +15,7 @@
 use nalgebra::{DMatrix, DVector, Matrix3, Rotation3, SMatrix, SVector, Vector3};
 
 use super::element::{local_flexibility_stiffness, Section};
+use super::spring_support::SpringSupport;
 use super::statics::assemble;
 use fem2beam_converters::beam_model::BeamModel;
 
@@ -210,7 +212,7 @@ fn rotation(w: &Vector3<f64>) -> Matrix3<f64> {
 /// The rotation vector of a rotation matrix. The angle comes from atan2 of the skew and
 /// symmetric parts, accurate for the small element rotations where acos of the trace loses
 /// half the digits; near a half turn, where the skew part vanishes, nalgebra's own.
-fn log_rotation(m: &Matrix3<f64>) -> Vector3<f64> {
+pub(super) fn log_rotation(m: &Matrix3<f64>) -> Vector3<f64> {
     let s = Vector3::new(
         m[(2, 1)] - m[(1, 2)],
         m[(0, 2)] - m[(2, 0)],
@@ -232,6 +234,56 @@ fn log_rotation(m: &Matrix3<f64>) -> Vector3<f64> {
 
 fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
+}
+
+/// The model's spring supports (see [`SpringSupport`]) among its nodes at `x0`.
+fn spring_supports(
+    model: &BeamModel,
+    asm: &super::statics::BeamAssembly,
+    x0: &[Vector3<f64>],
+) -> Result<Vec<SpringSupport>, String> {
+    let size = model
+        .members
+        .iter()
+        .flat_map(|m| &m.elements)
+        .map(|e| e.length)
+        .fold(0.0, f64::max);
+    let mut out = Vec::new();
+    for c in &model.constraints {
+        if let Some(s) = SpringSupport::of(c, |id| asm.index(id), x0, size)? {
+            out.push(s);
+        }
+    }
+    Ok(out)
+}
+
+/// Adds each spring support's internal force and tangent at the displacements `x` and
+/// rotations `r` into the assembled `f` and `k` (six freedoms per node).
+fn add_springs(
+    springs: &[SpringSupport],
+    (x, r): (&[Vector3<f64>], &[Matrix3<f64>]),
+    f: Option<&mut DVector<f64>>,
+    k: &mut DMatrix<f64>,
+) {
+    let mut f = f;
+    for s in springs {
+        let nodes = s.nodes();
+        if let Some(f) = f.as_deref_mut() {
+            let fs = s.internal_force(x, r);
+            for (p, &g) in nodes.iter().enumerate() {
+                for c in 0..6 {
+                    f[6 * g + c] += fs[6 * p + c];
+                }
+            }
+        }
+        let ks = s.tangent(x, r);
+        for (p, &gp) in nodes.iter().enumerate() {
+            for (q, &gq) in nodes.iter().enumerate() {
+                let mut v = k.view_mut((6 * gp, 6 * gq), (6, 6));
+                v += ks.view((6 * p, 6 * q), (6, 6));
+            }
+        }
+    }
 }
 
 /// The undeformed node positions and the co-rotational elements of a model.
@@ -273,11 +325,12 @@ pub fn tangent_stiffness(
     asm: &super::statics::BeamAssembly,
     d: &Deformed,
 ) -> Result<DMatrix<f64>, String> {
-    refuse_springs(model)?;
+    refuse_rigid_links(model)?;
     if d.ids != asm.ids {
         return Err("the deformed state is not of this model".into());
     }
-    let (_, elements) = corotational(model, asm)?;
+    let (x0, elements) = corotational(model, asm)?;
+    let springs = spring_supports(model, asm, &x0)?;
     let n = asm.ids.len();
     let x: Vec<Vector3<f64>> = d.displacements.iter().map(|u| Vector3::from(*u)).collect();
     let r: Vec<Matrix3<f64>> = d
@@ -295,40 +348,33 @@ pub fn tangent_stiffness(
             }
         }
     }
+    add_springs(&springs, (&x, &r), None, &mut kt);
     // The differenced tangent is symmetric only to its differencing error.
     Ok((&kt + kt.transpose()) * 0.5)
 }
 
-/// The co-rotational solution has no spring supports and no rigid links yet: a grounded
-/// spring on rotations needs a rotation measure that the large-rotation update keeps
-/// consistent, and a rigid link's lever turns with its host, which the constraint rows hold
-/// only to first order.
-fn refuse_springs(model: &BeamModel) -> Result<(), String> {
+/// The co-rotational solution has no rigid links yet: a rigid link's lever turns with its
+/// host, which the constraint rows hold only to first order.
+fn refuse_rigid_links(model: &BeamModel) -> Result<(), String> {
     use fem2beam_converters::beam_model::Constraint;
     for c in &model.constraints {
-        let what = match c {
-            Constraint::Spring { .. } => "spring supports",
-            Constraint::Rigid { .. } => "rigid links",
-            _ => continue,
-        };
-        let fix = match c {
-            Constraint::Spring { .. } => "clamp the root",
-            _ => "give the part its root on its host's axis",
-        };
-        return Err(format!(
-            "nonlinear statics does not take {what} yet ({}): {fix} for a nonlinear solution",
-            super::constraints::describe(c)
-        ));
+        if let Constraint::Rigid { .. } = c {
+            return Err(format!(
+                "nonlinear statics does not take rigid links yet ({}): give the part its root on its host's axis for a nonlinear solution",
+                super::constraints::describe(c)
+            ));
+        }
     }
     Ok(())
 }
 
 /// Solves for the deformed shape under `loads` at full magnitude.
 pub fn solve(model: &BeamModel, loads: &[NodalLoad], opts: &Options) -> Result<Deformed, String> {
-    refuse_springs(model)?;
+    refuse_rigid_links(model)?;
     let asm = assemble(model)?;
     let n = asm.ids.len();
     let (x0, elements) = corotational(model, &asm)?;
+    let springs = spring_supports(model, &asm, &x0)?;
     let mut placed = Vec::new();
     for l in loads {
         placed.push((asm.index(l.node)?, l));
@@ -405,6 +451,7 @@ pub fn solve(model: &BeamModel, loads: &[NodalLoad], opts: &Options) -> Result<D
                     }
                 }
             }
+            add_springs(&springs, (&x, &r), Some(&mut fint), &mut kt);
             let (fext, kext) = external(target, &r);
             let rz = z.transpose() * (&fint - &fext);
             if !rz.iter().all(|v| v.is_finite()) {
