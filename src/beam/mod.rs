@@ -6,5 +6,6 @@ pub mod element;
 pub mod inertia;
 pub mod modal;
 pub mod nonlinear;
+pub mod rotation;
 pub mod spring_support;
 pub mod statics;

@@ -14,7 +14,7 @@
 
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Rotation3, Vector3, Vector6};
 
-use super::nonlinear::log_rotation;
+use super::rotation::log_rotation;
 use fem2beam_converters::beam_model::Constraint;
 
 /// One spring support among the solver's nodes.
