@@ -207,8 +207,9 @@ fn reduce_the_box_beam_recipe() {
     }
     let csv = std::fs::read_to_string(dir.path().join("stations_21.csv")).unwrap();
     assert!(
-        csv.lines().nth(1).unwrap().ends_with(",1") && csv.lines().nth(2).unwrap().ends_with(",0"),
-        "near_end flags"
+        csv.lines().nth(1).unwrap().ends_with(",1,0")
+            && csv.lines().nth(2).unwrap().ends_with(",0,0"),
+        "near_end flags, and no element carries a measured flexibility"
     );
     // Mid-span EA of the 21-node model against thin-walled theory, E (2 b t1 + 2 h t2).
     let text = std::fs::read_to_string(dir.path().join("beam_21.json")).unwrap();

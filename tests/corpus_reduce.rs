@@ -499,6 +499,15 @@ fn bwb_centre_body_as_one_element() {
             && stdout.contains("the element carries its measured flexibility (`flexibility_6x6`, elastic), which the beam solver uses"),
         "{stdout}"
     );
+    // The station table says which rows' sections the beam does not use alone.
+    let csv = std::fs::read_to_string(out.join("stations_2-6.csv")).unwrap();
+    let flagged: Vec<&str> = csv
+        .lines()
+        .skip(1)
+        .filter(|l| l.ends_with(",1"))
+        .map(|l| l.split(',').next().unwrap())
+        .collect();
+    assert_eq!(flagged, ["wing"; 5], "{csv}");
     let model = common::read_json(out.join("beam_2-6.json"));
     for m in model["members"].as_array().unwrap() {
         for e in m["elements"].as_array().unwrap() {

@@ -52,10 +52,12 @@ pub fn write_reduction(
     Ok(written)
 }
 
-/// A set's station table: one row per element of every member.
+/// A set's station table: one row per element of every member. `measured_flexibility` is 1
+/// where the element carries its measured flexibility beside its section (beam-model format
+/// 0.8): the beam uses that, and the row's section is the nearest elastic one.
 pub fn stations_csv(s: &SetReduction) -> String {
     let mut csv = String::from(
-        "member,station,length,k11,k22,k33,k44,k12,k13,k14,k23,k24,k34,ga2,ga3,ys,zs,asymmetry,end_element\n",
+        "member,station,length,k11,k22,k33,k44,k12,k13,k14,k23,k24,k34,ga2,ga3,ys,zs,asymmetry,end_element,measured_flexibility\n",
     );
     let text = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v:e}"));
     for (red, member) in s.members.iter().zip(&s.model.members) {
@@ -67,7 +69,7 @@ pub fn stations_csv(s: &SetReduction) -> String {
             let centre = member.elements[idx].shear_centre;
             let _ = writeln!(
                 csv,
-                "{},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{},{},{},{},{:e},{}",
+                "{},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{},{},{},{},{:e},{},{}",
                 red.name,
                 el.station,
                 el.length,
@@ -86,7 +88,8 @@ pub fn stations_csv(s: &SetReduction) -> String {
                 text(centre.map(|c| c[0])),
                 text(centre.map(|c| c[1])),
                 el.asymmetry,
-                u8::from(idx == 0 || idx == last)
+                u8::from(idx == 0 || idx == last),
+                u8::from(member.elements[idx].flexibility_6x6.is_some())
             );
         }
     }
