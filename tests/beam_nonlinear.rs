@@ -478,3 +478,98 @@ fn a_spring_tie_turns_with_its_host() {
         "{lever} against {turned_lever}"
     );
 }
+
+/// A beam hung from another's tip by a rigid link (beam-model format 0.7): under a tip moment
+/// M about Z the host's tip turns by M L / EI, the lever turns with it at its length, and the
+/// part's tip turns by 2 M L / EI in all, exactly at any rotation. Goal: to 1e-6 at 1.4 rad.
+/// Under a tip force at large rotation, the same two beams tied by a spring a million times
+/// stiffer than the beams (`a_spring_tie_turns_with_its_host`'s kind, an energy of its own)
+/// agree with the link: the tip within 1e-5 of the length.
+#[test]
+fn a_rigid_link_turns_with_its_host() {
+    let (l, ei) = (1.0, 8.0e5);
+    let k = [2.0e9, 3.0e5, 5.0e5, ei];
+    let beams = || {
+        vec![
+            uniform_member(
+                "host",
+                1,
+                [0.0; 3],
+                [l, 0.0, 0.0],
+                20,
+                Uniform::stiffness(k),
+            ),
+            uniform_member(
+                "part",
+                31,
+                [l, 0.3, 0.0],
+                [2.0 * l, 0.3, 0.0],
+                20,
+                Uniform::stiffness(k),
+            ),
+        ]
+    };
+    let linked = model(
+        beams(),
+        vec![
+            Clamped { node: 1 },
+            fem2beam_converters::beam_model::Constraint::Rigid { node: 31, to: 21 },
+        ],
+    );
+    let m = 1.4 / (2.0 * l / ei);
+    let moment = NodalLoad {
+        node: 51,
+        force: [0.0; 3],
+        moment: [0.0, 0.0, m],
+        follower: false,
+    };
+    let opts = Options {
+        steps: 20,
+        ..Options::default()
+    };
+    let d = solve(&linked, &[moment], &opts).unwrap();
+    let at = |d: &fem2beam::beam::nonlinear::Deformed, id: u32| {
+        d.ids.iter().position(|&x| x == id).unwrap()
+    };
+    let turned = angle_about_z(&d.rotations[at(&d, 51)]);
+    assert!((turned - 1.4).abs() < 1e-6, "tip {turned}");
+    let host_tip = angle_about_z(&d.rotations[at(&d, 21)]);
+    assert!((host_tip - 0.7).abs() < 1e-6, "host tip {host_tip}");
+    let lever = Vector3::from(d.positions[at(&d, 31)]) - Vector3::from(d.positions[at(&d, 21)]);
+    let turned_lever = Vector3::new(-0.3 * host_tip.sin(), 0.3 * host_tip.cos(), 0.0);
+    assert!(
+        (lever - turned_lever).norm() < 1e-9,
+        "{lever} against {turned_lever}"
+    );
+    // A tip force out of plane and across, large enough to turn the tips by about 0.5 rad.
+    let force = NodalLoad {
+        node: 51,
+        force: [0.0, 3.0e5, 2.0e5],
+        moment: [0.0; 3],
+        follower: false,
+    };
+    let mut stiff = [[0.0; 6]; 6];
+    for (i, row) in stiff.iter_mut().enumerate() {
+        row[i] = if i < 3 { 1e6 * k[0] } else { 1e6 * k[3] };
+    }
+    let sprung = model(
+        beams(),
+        vec![
+            Clamped { node: 1 },
+            fem2beam_converters::beam_model::Constraint::Spring {
+                node: 31,
+                to: Some(21),
+                stiffness: Box::new(stiff),
+            },
+        ],
+    );
+    let a = solve(&linked, std::slice::from_ref(&force), &opts).unwrap();
+    let b = solve(&sprung, &[force], &opts).unwrap();
+    let (ta, tb) = (
+        Vector3::from(a.positions[at(&a, 51)]),
+        Vector3::from(b.positions[at(&b, 51)]),
+    );
+    let moved = (ta - Vector3::new(2.0 * l, 0.3, 0.0)).norm();
+    assert!(moved > 0.3 * l, "the tip moved only {moved}");
+    assert!((ta - tb).norm() < 1e-5 * l, "link {ta} against spring {tb}");
+}

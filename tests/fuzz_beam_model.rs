@@ -172,14 +172,16 @@ fn the_unmutated_model_solves_and_bad_numbers_are_named() {
     bad.members[1].nodes[0].frame[0][0] = 2.0;
     assert!(statics::solve(&bad, &[]).unwrap_err().contains("node 11"));
     assert!(modal::modes(&m, 1.0, 3).is_ok());
-    // Nonlinear statics names the ties it does not take.
+    // Nonlinear statics takes the rigid link and the spring tie; a linearisation about the
+    // deformed state names the tie it does not take.
     let load = nonlinear::NodalLoad {
         node: 13,
         force: [0.0, 0.0, 10.0],
         moment: [0.0; 3],
         follower: false,
     };
-    let e = nonlinear::solve(&m, &[load], &nonlinear::Options::default()).unwrap_err();
+    let d = nonlinear::solve(&m, &[load], &nonlinear::Options::default()).unwrap();
+    let e = modal::modes_about(&m, 1.0, 2, &d).unwrap_err();
     assert!(
         e.contains("rigid links") && e.contains("rigid link from node 2 to node 21"),
         "{e}"

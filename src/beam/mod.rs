@@ -6,6 +6,7 @@ pub mod element;
 pub mod inertia;
 pub mod modal;
 pub mod nonlinear;
+pub mod rigid_link;
 pub mod rotation;
 pub mod spring_support;
 pub mod statics;

@@ -5,8 +5,9 @@
 //! frame that follows its chord, and what is left, small, goes through the same element as
 //! the linear solver (the exact element of the coupled section, Timoshenko with shear). Nodes carry positions and rotation matrices;
 //! increments are translations and spatial spins (R <- exp(dtheta) R). Newton iterations
-//! with load stepping, the constraints of the linear solver, its spring supports carried to
-//! large rotations ([`super::spring_support`]), fixed or follower loads.
+//! with load stepping, the constraints of the linear solver with rigid links' levers turned
+//! ([`super::rigid_link`]), its spring supports carried to large rotations
+//! ([`super::spring_support`]), fixed or follower loads.
 //!
 //! The internal force is exact, f = B^T K_l d_l with d_l the element's local deformations;
 //! B, their derivative, and the tangent are taken by central differences of exact functions
@@ -15,6 +16,7 @@
 use nalgebra::{DMatrix, DVector, Matrix3, Rotation3, SMatrix, SVector, Vector3};
 
 use super::element::{local_flexibility_stiffness, Section};
+use super::rigid_link::{allowed_motions, place_on_links, rigid_links};
 use super::rotation::log_rotation;
 use super::spring_support::SpringSupport;
 use super::statics::assemble;
@@ -331,14 +333,16 @@ pub fn tangent_stiffness(
     Ok((&kt + kt.transpose()) * 0.5)
 }
 
-/// The co-rotational solution has no rigid links yet: a rigid link's lever turns with its
-/// host, which the constraint rows hold only to first order.
+/// The tangent about a deformed state is taken with the assembly's constraint basis, whose
+/// rigid-link rows hold the undeformed lever: a linearisation about a state where a lever
+/// has turned would be first-order wrong there, so it is refused (the static solution itself
+/// turns the levers, see [`super::rigid_link`]).
 fn refuse_rigid_links(model: &BeamModel) -> Result<(), String> {
     use fem2beam_converters::beam_model::Constraint;
     for c in &model.constraints {
         if let Constraint::Rigid { .. } = c {
             return Err(format!(
-                "nonlinear statics does not take rigid links yet ({}): give the part its root on its host's axis for a nonlinear solution",
+                "a linearisation about a deformed state does not take rigid links yet ({}): give the part its root on its host's axis, or tie it by a spring",
                 super::constraints::describe(c)
             ));
         }
@@ -348,16 +352,15 @@ fn refuse_rigid_links(model: &BeamModel) -> Result<(), String> {
 
 /// Solves for the deformed shape under `loads` at full magnitude.
 pub fn solve(model: &BeamModel, loads: &[NodalLoad], opts: &Options) -> Result<Deformed, String> {
-    refuse_rigid_links(model)?;
     let asm = assemble(model)?;
     let n = asm.ids.len();
     let (x0, elements) = corotational(model, &asm)?;
     let springs = spring_supports(model, &asm, &x0)?;
+    let links = rigid_links(model, &asm, &x0)?;
     let mut placed = Vec::new();
     for l in loads {
         placed.push((asm.index(l.node)?, l));
     }
-    let z = &asm.z;
     let mut x = vec![Vector3::zeros(); n];
     let mut r = vec![Matrix3::identity(); n];
     if let Some(d) = &opts.start {
@@ -368,6 +371,7 @@ pub fn solve(model: &BeamModel, loads: &[NodalLoad], opts: &Options) -> Result<D
             x[i] = Vector3::from(d.displacements[i]);
             r[i] = Matrix3::from_fn(|a, b| d.rotations[i][a][b]);
         }
+        place_on_links(&links, &mut x, &mut r);
     }
     let size = 6 * n;
     let external = |lambda: f64, r: &[Matrix3<f64>]| {
@@ -391,7 +395,7 @@ pub fn solve(model: &BeamModel, loads: &[NodalLoad], opts: &Options) -> Result<D
         }
         (f, k)
     };
-    let reference = (z.transpose() * external(1.0, &r).0).norm();
+    let reference = (allowed_motions(&asm, &links, &r).transpose() * external(1.0, &r).0).norm();
     if reference == 0.0 {
         return Ok(deformed(&asm.ids, &x0, &x, &r, 0));
     }
@@ -431,6 +435,7 @@ pub fn solve(model: &BeamModel, loads: &[NodalLoad], opts: &Options) -> Result<D
             }
             add_springs(&springs, (&x, &r), Some(&mut fint), &mut kt);
             let (fext, kext) = external(target, &r);
+            let z = allowed_motions(&asm, &links, &r);
             let rz = z.transpose() * (&fint - &fext);
             if !rz.iter().all(|v| v.is_finite()) {
                 break;
@@ -446,11 +451,11 @@ pub fn solve(model: &BeamModel, loads: &[NodalLoad], opts: &Options) -> Result<D
                 converged = true;
                 break;
             }
-            let kz = z.transpose() * (kt - kext) * z;
+            let kz = z.transpose() * (kt - kext) * &z;
             let Some(dp) = kz.lu().solve(&(-rz)) else {
                 break;
             };
-            let dq = z * dp;
+            let dq = &z * dp;
             for i in 0..n {
                 for c in 0..3 {
                     x[i][c] += dq[6 * i + c];
@@ -458,6 +463,7 @@ pub fn solve(model: &BeamModel, loads: &[NodalLoad], opts: &Options) -> Result<D
                 let w = Vector3::new(dq[6 * i + 3], dq[6 * i + 4], dq[6 * i + 5]);
                 r[i] = rotation(&w) * r[i];
             }
+            place_on_links(&links, &mut x, &mut r);
         }
         if converged {
             lambda = target;
