@@ -100,6 +100,7 @@ pub fn section_stations(deck: &Deck, axis: &ReferenceAxis, grids: &[bool]) -> Op
 /// that is (`Sections`, `Slice`, `Planes` or `Rbe3`, never `Auto`). A member on the deck's RBE3 axis
 /// reads its RBE3s; else `Auto` takes the sections when the mesh has them, else each node's
 /// plane for nodes at the ribs, else the slices; `Sections` insists (an error names why not).
+/// The tip node reads the tip's own grids where `reading` has them ([`NodeReading::tip`]).
 pub fn node_grids(
     deck: &Deck,
     axis: &ReferenceAxis,

@@ -62,7 +62,8 @@ pub fn grids_between(
 /// the slice is centred on the node; the end nodes also take everything beyond them. With
 /// evenly spaced nodes these are the inertia slices of [`grid_slices`]. The two end nodes,
 /// whose slices are one-sided, read the section in their end plane alone (within a tenth of
-/// the elements' width, as the tip and the root clamp take it) when it fixes a rigid motion, so that a clamped root reads as clamped and the end elements are not biased
+/// the elements' width, as the tip and the root clamp take theirs) when it fixes a rigid
+/// motion, so that a clamped root reads as clamped and the end elements are not biased
 /// (box_beam: the root element's EI 23% high from the half-slice, 2% from the plane).
 pub fn fit_slices(deck: &Deck, axis: &ReferenceAxis, owned: &[bool]) -> Vec<Vec<(usize, f64)>> {
     let s = axis.stations();
@@ -103,9 +104,9 @@ pub fn fit_slices(deck: &Deck, axis: &ReferenceAxis, owned: &[bool]) -> Vec<Vec<
     }
     let x = &deck.frames.grid_basic;
     for k in [0, n - 1] {
-        // The end plane as the tip loads and the root clamp take it: within a tenth of the
-        // elements' width there (a rib's grids scattered by the deck's printed digits stay
-        // one section), so that the end node reads the grids the loads are spread over.
+        // The end plane as the tip and the root clamp take theirs: within a tenth of the
+        // elements' width there, so that a rib's grids scattered by the deck's printed
+        // digits stay one section.
         let tol = (0.1 * local_width(deck, axis, owned, s[k])).min(0.5 * half[k]);
         let plane: Vec<(usize, f64)> = out[k]
             .iter()
