@@ -422,6 +422,17 @@ fn a_root_spring_turns_the_root_at_any_rotation() {
     );
 }
 
+/// Two cantilevers of 20 elements along X, of length `l` and in-plane EI `ei`: the host
+/// from the origin (nodes 1-21), the part from (l, 0.3, 0) (nodes 31-51), beside the host's
+/// tip by a lever of 0.3 along Y.
+fn host_and_part(l: f64, ei: f64) -> Vec<Member> {
+    let k = Uniform::stiffness([2.0e9, 3.0e5, 5.0e5, ei]);
+    vec![
+        uniform_member("host", 1, [0.0; 3], [l, 0.0, 0.0], 20, k),
+        uniform_member("part", 31, [l, 0.3, 0.0], [2.0 * l, 0.3, 0.0], 20, k),
+    ]
+}
+
 /// A beam tied to another's tip through a lever by a spring (beam-model format 0.7): under
 /// a tip moment M about Z the host's tip turns by M L / EI, the lever turns with it and keeps
 /// its length (a tie held only to first order would stretch it by the angle's square), the
@@ -430,25 +441,8 @@ fn a_root_spring_turns_the_root_at_any_rotation() {
 #[test]
 fn a_spring_tie_turns_with_its_host() {
     let (l, ei, k_rot) = (1.0, 8.0e5, 2.0e6);
-    let k = [2.0e9, 3.0e5, 5.0e5, ei];
-    let host = uniform_member(
-        "host",
-        1,
-        [0.0; 3],
-        [l, 0.0, 0.0],
-        20,
-        Uniform::stiffness(k),
-    );
-    let part = uniform_member(
-        "part",
-        31,
-        [l, 0.3, 0.0],
-        [2.0 * l, 0.3, 0.0],
-        20,
-        Uniform::stiffness(k),
-    );
     let b = model(
-        vec![host, part],
+        host_and_part(l, ei),
         vec![Clamped { node: 1 }, rotation_spring(31, Some(21), k_rot)],
     );
     let m = 1.4 / (2.0 * l / ei + 1.0 / k_rot);
@@ -489,26 +483,7 @@ fn a_spring_tie_turns_with_its_host() {
 fn a_rigid_link_turns_with_its_host() {
     let (l, ei) = (1.0, 8.0e5);
     let k = [2.0e9, 3.0e5, 5.0e5, ei];
-    let beams = || {
-        vec![
-            uniform_member(
-                "host",
-                1,
-                [0.0; 3],
-                [l, 0.0, 0.0],
-                20,
-                Uniform::stiffness(k),
-            ),
-            uniform_member(
-                "part",
-                31,
-                [l, 0.3, 0.0],
-                [2.0 * l, 0.3, 0.0],
-                20,
-                Uniform::stiffness(k),
-            ),
-        ]
-    };
+    let beams = || host_and_part(l, ei);
     let linked = model(
         beams(),
         vec![

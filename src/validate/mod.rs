@@ -1,7 +1,7 @@
 //! Validation of a beam model against the built-up model it came from (the dissertation's
 //! Tables 2.1 and 2.2): the same tip loads on both, and the mass and centre of gravity.
 
-use nalgebra::{Vector3, Vector6};
+use nalgebra::{Matrix3, Vector3, Vector6};
 
 pub mod flutter;
 pub mod gates;
@@ -95,11 +95,7 @@ pub fn built_up_tip(
     member: &Member,
     tip: &Tip,
 ) -> Result<BuiltUpTip, FemError> {
-    let tip_node = member
-        .nodes
-        .last()
-        .ok_or_else(|| FemError::Model("the member has no nodes".into()))?;
-    let frame = nalgebra::Matrix3::from_fn(|i, j| tip_node.frame[i][j]);
+    let (_, frame) = tip_node(member)?;
     let cases = tip_cases(member);
     let loads: Vec<Vec<f64>> = cases
         .iter()
@@ -134,11 +130,7 @@ pub fn joint_tip_response(
     built: &BuiltUpTip,
 ) -> Result<Vec<TipComparison>, FemError> {
     let m = &model.members[member];
-    let tip_node = m
-        .nodes
-        .last()
-        .ok_or_else(|| FemError::Model("the member has no nodes".into()))?;
-    let frame = nalgebra::Matrix3::from_fn(|i, j| tip_node.frame[i][j]);
+    let (_, frame) = tip_node(m)?;
     let vectors: Vec<&[f64]> = built.solutions.iter().map(|v| v.as_slice()).collect();
     let read = span::at_nodes(deck, a, m, reading, &vectors)?;
     let at_node = BuiltUpTip {
@@ -153,6 +145,17 @@ pub fn joint_tip_response(
     tip_response(model, member, &at_node)
 }
 
+/// A member's tip node and its local axes (rows e1, e2, e3 in basic).
+fn tip_node(
+    m: &Member,
+) -> Result<(&fem2beam_converters::beam_model::Node, Matrix3<f64>), FemError> {
+    let node = m
+        .nodes
+        .last()
+        .ok_or_else(|| FemError::Model("the member has no nodes".into()))?;
+    Ok((node, Matrix3::from_fn(|i, j| node.frame[i][j])))
+}
+
 /// The beam's tip response under the same loads, against the built-up model's (Table 2.1).
 pub fn tip_response(
     model: &BeamModel,
@@ -160,11 +163,7 @@ pub fn tip_response(
     built: &BuiltUpTip,
 ) -> Result<Vec<TipComparison>, FemError> {
     let m = &model.members[member];
-    let tip_node = m
-        .nodes
-        .last()
-        .ok_or_else(|| FemError::Model("the member has no nodes".into()))?;
-    let frame = nalgebra::Matrix3::from_fn(|i, j| tip_node.frame[i][j]);
+    let (tip_node, frame) = tip_node(m)?;
     let mut out = Vec::new();
     for ((name, p, comp), fem) in built.cases.iter().zip(&built.motion) {
         let beam = beam_solve(model, &[(tip_node.id, std::array::from_fn(|k| p[k]))])
