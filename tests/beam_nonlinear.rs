@@ -362,6 +362,26 @@ fn rotation_spring(
     }
 }
 
+/// The nonlinear solution under a fixed moment `m` about Z at `node`, in `steps` increments.
+fn under_moment_about_z(
+    b: &fem2beam_converters::BeamModel,
+    node: u32,
+    m: f64,
+    steps: usize,
+) -> fem2beam::beam::nonlinear::Deformed {
+    let load = NodalLoad {
+        node,
+        force: [0.0; 3],
+        moment: [0.0, 0.0, m],
+        follower: false,
+    };
+    let opts = Options {
+        steps,
+        ..Options::default()
+    };
+    solve(b, &[load], &opts).unwrap()
+}
+
 /// The angle about Z of a node's rotation (rows, basic), for a rotation about Z.
 fn angle_about_z(r: &[[f64; 3]; 3]) -> f64 {
     r[1][0].atan2(r[0][0])
@@ -390,17 +410,7 @@ fn a_root_spring_turns_the_root_at_any_rotation() {
         vec![rotation_spring(1, None, k_rot)],
     );
     let m = 0.75 * 2.0 * PI / (l / ei + 1.0 / k_rot);
-    let load = NodalLoad {
-        node: 41,
-        force: [0.0; 3],
-        moment: [0.0, 0.0, m],
-        follower: false,
-    };
-    let opts = Options {
-        steps: 30,
-        ..Options::default()
-    };
-    let d = solve(&b, &[load], &opts).unwrap();
+    let d = under_moment_about_z(&b, 41, m, 30);
     let tip = d.ids.iter().position(|&id| id == 41).unwrap();
     let root = d.ids.iter().position(|&id| id == 1).unwrap();
     let phi0 = m / k_rot;
@@ -446,17 +456,7 @@ fn a_spring_tie_turns_with_its_host() {
         vec![Clamped { node: 1 }, rotation_spring(31, Some(21), k_rot)],
     );
     let m = 1.4 / (2.0 * l / ei + 1.0 / k_rot);
-    let load = NodalLoad {
-        node: 51,
-        force: [0.0; 3],
-        moment: [0.0, 0.0, m],
-        follower: false,
-    };
-    let opts = Options {
-        steps: 20,
-        ..Options::default()
-    };
-    let d = solve(&b, &[load], &opts).unwrap();
+    let d = under_moment_about_z(&b, 51, m, 20);
     let at = |id: u32| d.ids.iter().position(|&x| x == id).unwrap();
     let turned = angle_about_z(&d.rotations[at(51)]);
     let want = m * (2.0 * l / ei + 1.0 / k_rot);
@@ -492,17 +492,7 @@ fn a_rigid_link_turns_with_its_host() {
         ],
     );
     let m = 1.4 / (2.0 * l / ei);
-    let moment = NodalLoad {
-        node: 51,
-        force: [0.0; 3],
-        moment: [0.0, 0.0, m],
-        follower: false,
-    };
-    let opts = Options {
-        steps: 20,
-        ..Options::default()
-    };
-    let d = solve(&linked, &[moment], &opts).unwrap();
+    let d = under_moment_about_z(&linked, 51, m, 20);
     let at = |d: &fem2beam::beam::nonlinear::Deformed, id: u32| {
         d.ids.iter().position(|&x| x == id).unwrap()
     };
@@ -538,6 +528,10 @@ fn a_rigid_link_turns_with_its_host() {
             },
         ],
     );
+    let opts = Options {
+        steps: 20,
+        ..Options::default()
+    };
     let a = solve(&linked, std::slice::from_ref(&force), &opts).unwrap();
     let b = solve(&sprung, &[force], &opts).unwrap();
     let (ta, tb) = (

@@ -74,11 +74,52 @@ pub fn allowed_motions(
 
 /// Puts each link's node back on it exactly: its displacement the host's plus the turned
 /// lever's change, its rotation the host's. `u` holds displacements from the undeformed
-/// positions. Links are taken in the model's order, so a link hung from a linked node
-/// follows it.
+/// positions. A link hung from a linked node follows it whatever their order in the model:
+/// as many passes as links reach the end of any chain of them.
 pub fn place_on_links(links: &[RigidLink], u: &mut [Vector3<f64>], r: &mut [Matrix3<f64>]) {
-    for link in links {
-        u[link.node] = u[link.to] + r[link.to] * link.lever - link.lever;
-        r[link.node] = r[link.to];
+    for _ in 0..links.len() {
+        for link in links {
+            u[link.node] = u[link.to] + r[link.to] * link.lever - link.lever;
+            r[link.node] = r[link.to];
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Rotation3;
+
+    /// A chain of links listed from its far end (node 2 hangs from node 1, which hangs from
+    /// node 0) still follows node 0 exactly: each node where the rigid motion of node 0
+    /// carries it.
+    #[test]
+    fn a_chain_of_links_follows_its_root_in_any_order() {
+        let x0 = [
+            Vector3::zeros(),
+            Vector3::new(0.0, 0.3, 0.0),
+            Vector3::new(0.2, 0.3, 0.1),
+        ];
+        let link = |node: usize, to: usize| RigidLink {
+            node,
+            to,
+            lever: x0[node] - x0[to],
+            rows: Vec::new(),
+        };
+        let links = [link(2, 1), link(1, 0)];
+        let q = Rotation3::from_scaled_axis(Vector3::new(0.3, -0.9, 1.2)).into_inner();
+        let shift = Vector3::new(0.1, -0.2, 0.05);
+        let mut u = vec![shift, Vector3::zeros(), Vector3::zeros()];
+        let mut r = vec![q, Matrix3::identity(), Matrix3::identity()];
+        place_on_links(&links, &mut u, &mut r);
+        for k in 1..3 {
+            let want = q * x0[k] + shift - x0[k];
+            assert!(
+                (u[k] - want).norm() < 1e-14,
+                "node {k}: {} against {want}",
+                u[k]
+            );
+            assert!((r[k] - q).norm() < 1e-14);
+        }
     }
 }

@@ -60,7 +60,12 @@ impl SpringSupport {
             nodes,
             k: Matrix6::from_fn(|i, j| stiffness[i][j]),
             lever,
-            step: 1e-6 * size.max(lever.norm()).max(f64::MIN_POSITIVE),
+            // The deformation is linear in the translations, so any step is exact but for
+            // round-off; a model without a length (springs alone) takes a unit one.
+            step: 1e-6
+                * Some(size.max(lever.norm()))
+                    .filter(|s| *s > 0.0)
+                    .unwrap_or(1.0),
         }))
     }
 
