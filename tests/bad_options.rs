@@ -195,7 +195,7 @@ fn recipe_numbers_and_sizes_are_checked_before_any_work() {
             "--out",
             o,
         ],
-        "unknown variant `spread`, expected `lumped` or `distributed`",
+        "unknown variant `spread`, expected one of `lumped`, `distributed`, `mixed`",
     );
     refused(
         &[

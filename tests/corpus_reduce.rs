@@ -658,6 +658,19 @@ fn bwb_fin_as_a_member_on_its_attachment() {
     for (got, want) in fin.iter().zip([-0.0035, -0.1284, -0.0007]) {
         assert!((got - want).abs() < 0.005, "fin tips {fin:?}");
     }
+    // Carried as one body on its spring instead (`as = "mounted"`), the fin cannot bend as
+    // it does in modes 3 and 4 (2.7% and 2.9% of their motion is its own deformation), and
+    // the validation names that and what to do: mode 3 then finds no beam mode (MAC 0.70).
+    let set = "[[element_set]]\nname = \"fin\"\npids = [701512, 801812, 901512, 901612, 901711, 901911, 902011]\nas = \"mounted\"\n";
+    let rp = recipe(dir.path(), &bwb_as_advised(&corpus, set));
+    let out = dir.path().join("mounted");
+    let (code, stdout) = fem2beam(&["run", &rp, "--out", out.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{stdout}");
+    assert!(
+        stdout.contains("built-up mode(s) 3 (23.0218 Hz) bends fin (2.7% of the mode's motion), 4 (23.4968 Hz) bends fin (2.9% of the mode's motion)")
+            && stdout.contains("better a member of its own"),
+        "{stdout}"
+    );
 }
 
 /// bwb's ribs found by `nodes = "ribs"` include every rib station the corpus README lists for
@@ -728,7 +741,9 @@ fn bwb_ribs_include_the_corpus_readme_stations() {
 /// the tip rib's warping made the torsion tip -0.63%, and the modes +0.20, +4.39, +2.13,
 /// +5.38%). The beam carries the fin as the tip's lumped inertia while the built-up fin bends
 /// on its springs: made rigid (`as = "rigid"`), +0.17, +3.22, +0.85, +1.25% with MAC 0.997
-/// or more. The first torsion mode's +3.2% to +3.9% stays open (issue 16).
+/// or more. Carried as one body on the spring its own inertial loads measure (`as =
+/// "mounted"`; the built-up model keeps it on its springs as the deck has it): +0.06, -0.25,
+/// -0.06, -1.33% with MAC 0.97 or more, the tips still to 1e-4.
 #[test]
 fn wing_b1_cut_along_its_streamwise_ribs() {
     let Some(corpus) = common::corpus("wing_b1_cut_along_its_streamwise_ribs") else {
@@ -792,5 +807,30 @@ fn wing_b1_cut_along_its_streamwise_ribs() {
             assert_eq!(p["mode"], p["beam_mode"], "paired one to one");
         }
         std::fs::remove_dir_all(&out).unwrap();
+    }
+    let mounted = recipe(
+        dir.path(),
+        &format!("{head}nodes = \"ribs\"\ncut = [0.0, 1.0, 0.0]\nsection = \"6x6\"\n[[element_set]]\nname = \"fin\"\npids = [17, 18, 19, 20, 22]\nas = \"mounted\"\n"),
+    );
+    let out = dir.path().join("c");
+    let (code, stdout) = fem2beam(&["run", &mounted, "--out", out.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{stdout}");
+    assert!(
+        stdout.contains(
+            "element set fin: mounted on node 9 by the spring its own inertial loads measure"
+        ) && !stdout.contains("hang on springs")
+            && !stdout.contains("bends fin"),
+        "{stdout}"
+    );
+    let val = common::read_json(out.join("validation.json"));
+    let v = &val["validations"][0];
+    for t in v["members"][0]["tip"].as_array().unwrap() {
+        assert!(t["error"].as_f64().unwrap().abs() < 1e-4, "{t}");
+    }
+    let measured = [0.0006, -0.0025, -0.0006, -0.0133];
+    for (p, want) in v["modes"].as_array().unwrap().iter().zip(measured) {
+        let (e, mac) = (p["error"].as_f64().unwrap(), p["mac"].as_f64().unwrap());
+        assert!((e - want).abs() < 0.003 && mac > 0.97, "mounted: {p}");
+        assert_eq!(p["mode"], p["beam_mode"], "paired one to one");
     }
 }

@@ -1,6 +1,6 @@
 //! Fuzzing the reduction recipe (issue 17: a property test per input kind): box_beam's
-//! recipe with a selection, a frame, a cut, a tip load, explicit stations and distributed
-//! inertia, one number replaced
+//! recipe with a selection, a frame, a cut, a tip load, explicit stations, mixed inertia
+//! and a store mounted on its bushes (tests/mounted.rs), one number replaced
 //! (huge, zero, negative, tiny, not a number) or one line dropped, reduced by the binary.
 //! Each run must exit 0 or 1, never panic or abort; an exit 0 must have written beam models
 //! whose every number is finite; no temporary file may be left behind.
@@ -31,16 +31,20 @@ up = [0.0, 0.0, 1.0]
 cut = [0.1, 0.0, 1.0e-3]
 tip_force = 10.0
 tip_moment = 5000.0
-mass = "distributed"
+mass = "mixed"
+
+[[element_set]]
+name = "store"
+pids = [9, 98]
+as = "mounted"
+host = "beam"
 "#;
 
 /// Reduces `recipe` beside a copy of the box beam: the exit code, what was said and the
 /// output folder (in the returned temporary folder).
 fn reduce(recipe: &str) -> (Option<i32>, String, std::path::PathBuf, tempfile::TempDir) {
     let dir = tempfile::tempdir().unwrap();
-    let deck = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("nastran_samples/box_beam/box_beam.bdf");
-    std::fs::copy(deck, dir.path().join("box_beam.bdf")).unwrap();
+    std::fs::write(dir.path().join("box_beam.bdf"), common::store_deck(15.8)).unwrap();
     let path = dir.path().join("recipe.toml");
     std::fs::write(&path, recipe).unwrap();
     let out = dir.path().join("out");
@@ -91,6 +95,7 @@ fn the_recipe_is_valid() {
     assert_eq!(code, Some(0), "{said}");
     let model = common::read_json(out.join("beam_7.json"));
     assert_eq!(model["members"][0]["nodes"].as_array().unwrap().len(), 7);
+    assert_eq!(model["members"][1]["name"], "store", "{model}");
 }
 
 #[test]
@@ -112,7 +117,7 @@ fn a_number_replaced_is_reduced_or_refused() {
 
 #[test]
 fn a_line_dropped_is_reduced_or_refused() {
-    property(file!(), "recipe: a line dropped", 24, 0usize..21, |k| {
+    property(file!(), "recipe: a line dropped", 24, 0usize..22, |k| {
         exercise(&with_line_dropped(VALID, k));
         Ok(())
     });

@@ -220,3 +220,49 @@ fn swept_wing_without_its_aileron_matches_in_every_mode() {
         }
     }
 }
+
+/// The aileron on its hinges (nastran_samples/swept_wing/aileron_mounted.toml, issue 16's
+/// control surfaces): the built-up model keeps it as the deck has it, and the beam carries
+/// it as one body at its centre of gravity on the spring its own inertial loads measure
+/// against the wing's nearest node (`as = "mounted"`), the members' inertia half lumped and
+/// half on the elements (`mass = "mixed"`). Measured: the first four modes within 1.00% at
+/// 20, 30 and 40 nodes (the fourth -0.68, -1.00, -0.64%, against +1.57, +1.97, +2.04% with
+/// the aileron lumped rigid into its slices) and at 10 nodes -0.33, -0.26, +0.24, -2.05%
+/// (the third -2.65% lumped: the mixed inertia's share); MAC 0.998 or more; the aileron's
+/// motion no node reads at most 0.1% of any mode's (the fourth's 3.6% lumped, most of it the aileron).
+#[test]
+fn swept_wing_with_its_aileron_mounted_matches_every_set() {
+    let dir = tempfile::tempdir().unwrap();
+    let (v, stdout) = validate(
+        &common::sample("swept_wing/aileron_mounted.toml"),
+        dir.path(),
+    );
+    assert_eq!(
+        stdout
+            .matches("element set aileron: mounted on node")
+            .count(),
+        4,
+        "{stdout}"
+    );
+    assert!(!stdout.contains("bends aileron"), "{stdout}");
+    for s in v["validations"].as_array().unwrap() {
+        let set = s["set"].as_str().unwrap();
+        // The beam's members at their nodes: the wing, the winglet and the aileron's one.
+        let shape = s["modes"][3]["beam_shape"].as_array().unwrap();
+        assert_eq!(shape.len(), 3, "{set}");
+        assert_eq!(shape[2].as_array().unwrap().len(), 1, "{set}");
+        let mass = &s["mass"];
+        let (b, d) = (
+            mass["beam_mass"].as_f64().unwrap(),
+            mass["deck_mass"].as_f64().unwrap(),
+        );
+        assert!((b / d - 1.0).abs() < 1e-9, "{set}: {mass}");
+        for (k, p) in s["modes"].as_array().unwrap().iter().enumerate() {
+            assert_eq!(p["beam_mode"].as_u64().unwrap(), k as u64 + 1, "{set}: {p}");
+            assert!(p["mac"].as_f64().unwrap() > 0.995, "{set}: {p}");
+            assert!(p["unread_motion"].as_f64().unwrap() < 0.002, "{set}: {p}");
+            let bound = if set == "10-4" { 0.022 } else { 0.011 };
+            assert!(p["error"].as_f64().unwrap().abs() < bound, "{set}: {p}");
+        }
+    }
+}

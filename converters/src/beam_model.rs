@@ -95,7 +95,9 @@ pub struct LumpedInertia {
     pub inertia: [[f64; 3]; 3],
 }
 
-/// A member: a wing, a winglet, a centre body, with its nodes in order from the root.
+/// A member: a wing, a winglet, a centre body, with its nodes in order from the root; or a
+/// part carried as one body (a control surface on its hinges, a store): one node at its
+/// centre of gravity, no element, its inertia there, held by a constraint to its host.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Member {

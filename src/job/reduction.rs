@@ -100,6 +100,12 @@ impl Job {
             });
             reduced.push(red);
         }
+        // Mounted parts after every member: each hangs on a member reduced above.
+        for body in &self.prep.mounted {
+            let red = body.reduced(&self.prep.assembled, &reduced)?;
+            said.extend(red.warnings.iter().cloned());
+            reduced.push(red);
+        }
         let (model, warnings) = join_reduced(self.header(), reduced);
         said.extend(warnings.iter().cloned());
         check_model(&model).map_err(|why| {

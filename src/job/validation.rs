@@ -72,6 +72,11 @@ impl Job {
             .iter()
             .enumerate()
             .map(|(mi, m)| member_reading(&p.reading.deck, m, &p.axes[mi], &p.owners[mi]))
+            .chain(
+                p.mounted
+                    .iter()
+                    .map(|b| b.reading(p.reading.deck.grids.len())),
+            )
             .collect();
         let mut done = Vec::new();
         let mut failed = Vec::new();
@@ -146,6 +151,9 @@ impl Job {
             warnings.push(format!("node set {}: {w}", s.set));
         }
         if let Some(w) = crate::validate::few_components(model, modal.modes.len()) {
+            warnings.push(format!("node set {}: {w}", s.set));
+        }
+        if let Some(w) = crate::validate::bending_bodies(&modal.modes) {
             warnings.push(format!("node set {}: {w}", s.set));
         }
         if let Some(w) = crate::validate::unread_modes(&modal.modes) {

@@ -256,7 +256,7 @@ pub fn describe_hung(deck: &Deck, hung: &[bool], bodies: &Bodies) -> String {
         .collect();
     let pids: Vec<String> = pids.iter().map(u32::to_string).collect();
     format!(
-        "{grids} grids of {elements} elements (property {}) hang on springs ({}) off the structure the root holds; the nodes do not read them (their mass and stiffness stay in the model): give `pids` or `eids` to choose the structure the nodes read",
+        "{grids} grids of {elements} elements (property {}) hang on springs ({}) off the structure the root holds; the nodes do not read them (their mass and stiffness stay in the model): give `pids` or `eids` to choose the structure the nodes read; a part among them that moves as one body on its springs (a fin, a store) is carried as one by an `[[element_set]]` of its properties with `as = \"mounted\"`",
         pids.join(", "),
         if springs.is_empty() {
             "through other bodies".to_string()

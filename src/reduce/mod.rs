@@ -11,6 +11,7 @@ pub mod hold;
 pub mod inertia;
 pub mod interpolation;
 pub mod model;
+pub mod mount;
 pub mod node_grid;
 pub mod ownership;
 pub mod prepare;

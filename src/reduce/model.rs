@@ -48,6 +48,8 @@ pub struct ReducedMember {
     /// Each node's grids and fit.
     pub fits: NodeFits,
     pub warnings: Vec<String>,
+    /// A mounted part's body (see [`super::mount`]): one node on its host, not a beam.
+    pub mounted: bool,
 }
 
 /// What one reference node read: how many grids (the planes either side, its slice or its
@@ -417,15 +419,32 @@ pub fn reduce_member(
             .iter()
             .map(|w| format!("member {}: the tip cases: {w}", m.name)),
     );
-    let inertia = match m.mass {
-        MassForm::Distributed => Vec::new(),
-        MassForm::Lumped => lumped_inertia(deck, mass, &axis, &all),
+    // The share of the mass lumped at the nodes; the rest rides on the elements.
+    let at_nodes = match m.mass {
+        MassForm::Lumped => 1.0,
+        MassForm::Distributed => 0.0,
+        MassForm::Mixed => 0.5,
     };
-    if m.mass == MassForm::Distributed {
+    let mut inertia = Vec::new();
+    if at_nodes > 0.0 {
+        inertia = lumped_inertia(deck, mass, &axis, &all);
+        for i in inertia.iter_mut() {
+            i.mass *= at_nodes;
+            i.inertia = i.inertia.map(|r| r.map(|v| v * at_nodes));
+        }
+    }
+    if at_nodes < 1.0 {
         let lengths: Vec<f64> = elements.iter().map(|e| e.length).collect();
         let slices = element_slices(deck, mass, &axis, owned, &lengths);
         for (e, s) in elements.iter_mut().zip(slices) {
-            e.inertia = s;
+            e.inertia = s
+                .into_iter()
+                .map(|mut sl| {
+                    sl.mass *= 1.0 - at_nodes;
+                    sl.inertia = sl.inertia.map(|r| r.map(|v| v * (1.0 - at_nodes)));
+                    sl
+                })
+                .collect();
         }
     }
     Ok(ReducedMember {
@@ -442,6 +461,7 @@ pub fn reduce_member(
         attach: m.attach.clone(),
         fits,
         warnings,
+        mounted: false,
     })
 }
 
@@ -881,7 +901,7 @@ fn short_member_advice(member: &str, stiffness: &[ElementStiffness]) -> Option<S
 
 /// The node of the member `host` (or of its polyline segments) nearest `root`, among
 /// `members`: its member's index there and its own.
-fn nearest_host<'a>(
+pub(super) fn nearest_host<'a>(
     members: impl IntoIterator<Item = &'a Member>,
     host: &str,
     root: &Vector3<f64>,
@@ -930,7 +950,9 @@ pub fn lever_warnings(model: &BeamModel, hosts: &[Option<String>]) -> Vec<String
     let at = |id: u32| model.node(id).map(|n| Vector3::from(n.position));
     let mut out = Vec::new();
     for (m, host) in model.members.iter().zip(hosts) {
-        let (Some(host), Some(first)) = (host, m.nodes.first()) else {
+        // A mounted part (one node, no elements) hangs off its host by design.
+        let (Some(host), Some(first), false) = (host, m.nodes.first(), m.elements.is_empty())
+        else {
             continue;
         };
         let length: f64 = m.elements.iter().map(|e| e.length).sum();
@@ -958,6 +980,7 @@ pub fn lever_warnings(model: &BeamModel, hosts: &[Option<String>]) -> Vec<String
 /// flexibility, not a support's.
 pub fn join_reduced(header: Header, reduced: Vec<ReducedMember>) -> (BeamModel, Vec<String>) {
     let roots: Vec<Option<RootSpring>> = reduced.iter().map(|r| r.root.clone()).collect();
+    let mounted: Vec<bool> = reduced.iter().map(|r| r.mounted).collect();
     let hosts: Vec<Option<String>> = reduced.iter().map(|r| r.attach.clone()).collect();
     let mut model = join_members(
         header,
@@ -965,7 +988,7 @@ pub fn join_reduced(header: Header, reduced: Vec<ReducedMember>) -> (BeamModel, 
         &hosts,
     );
     let mut warnings = lever_warnings(&model, &hosts);
-    for (m, root) in model.members.iter().zip(roots) {
+    for ((m, root), mounted) in model.members.iter().zip(roots).zip(mounted) {
         let (Some(first), Some(r)) = (m.nodes.first(), root) else {
             continue;
         };
@@ -982,6 +1005,21 @@ pub fn join_reduced(header: Header, reduced: Vec<ReducedMember>) -> (BeamModel, 
                 stiffness: Box::new(r.stiffness),
             };
             let uncertain = r.asymmetry > ASYMMETRIC;
+            if mounted {
+                warnings.push(format!(
+                    "element set {}: mounted on node {} by the spring its own inertial loads measure (its motion relative to that node makes {:.2}% of its motion; flexibility {:.1}% asymmetric{}), its mass and inertia at its centre of gravity, instead of lumped into its slices",
+                    m.name,
+                    to.unwrap_or(0),
+                    100.0 * r.share,
+                    100.0 * r.asymmetry,
+                    if uncertain {
+                        "; the part does not move as one body against its host under those loads, so the spring is uncertain: check the modes that move it"
+                    } else {
+                        ""
+                    }
+                ));
+                continue;
+            }
             let (what, instead, doubt) = match to {
                 None => (
                     "the built-up root is not rigid: under the tip loads the root section's motion makes".to_string(),

@@ -10,6 +10,7 @@ use nalgebra::Vector3;
 use super::deck_axis::from_rbe3;
 use super::elements::for_each_element;
 use super::hold::{deck_supports, hold_roots, RootHold};
+use super::mount::{mounted_parts, solve_body, MountedBody};
 use super::ownership::owned_grids;
 use super::recipe::{MemberRecipe, Nodes, Recipe};
 use super::ribs::rib_stations;
@@ -33,6 +34,8 @@ pub struct Prepared {
     pub owners: Vec<Vec<bool>>,
     /// What the recipe's element sets did to the deck.
     pub treated: Vec<Treated>,
+    /// The mounted sets, their load cases solved (see [`super::mount`]).
+    pub mounted: Vec<MountedBody>,
     /// What holds each member's root where the recipe says (see [`super::hold`]).
     pub holds: Vec<RootHold>,
     /// What the reduction found in the deck for the report: members' rib stations, the
@@ -153,6 +156,17 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
             }
         }
     }
+    // Mounted parts: their grids belong to no member's slices or sections (see
+    // super::mount).
+    let parts = mounted_parts(deck, &recipe.element_sets, &recipe.members, &axes)
+        .map_err(|e| PrepareError::Recipe(format!("{}: {e}", recipe_path.display())))?;
+    for part in &parts {
+        for owned in owners.iter_mut() {
+            for &g in &part.grids {
+                owned[g] = false;
+            }
+        }
+    }
     // Members with a node at each rib: their one node set, from the deck.
     let mut notes = Vec::new();
     for (k, m) in recipe.members.iter_mut().enumerate() {
@@ -184,7 +198,20 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
     notes.extend(deck_supports(deck, recipe.subcase));
     // Lumped even under PARAM COUPMASS: the slices take each grid's own mass.
     let mass = lumped_only(deck).map_err(PrepareError::Model)?;
+    let mounted = parts
+        .into_iter()
+        .map(|part| {
+            let host = recipe
+                .members
+                .iter()
+                .position(|m| m.is_part_of(&part.host))
+                .expect("a part's host is a member (checked)");
+            solve_body(deck, &assembled, &mass, part, &axes[host])
+        })
+        .collect::<Result<_, _>>()
+        .map_err(PrepareError::Model)?;
     Ok(Prepared {
+        mounted,
         recipe,
         reading,
         assembled,

@@ -25,6 +25,12 @@
 //! # tip_grid = 9999          # optional: load the tip at this grid, all six components
 //! root = "spc"               # optional: "spc" (the subcase's), "clamp", or { rbe3 = N }
 //! # attach = "wing"          # optional: root tied rigidly to that member's nearest node
+//!
+//! [[element_set]]            # optional: a part treated specially
+//! name = "aileron"
+//! pids = [4, 7]              # and/or eids
+//! as = "mounted"             # "keep", "exclude", "rigid" or "mounted" (on its own spring)
+//! # host = "wing"            # optional, mounted only: the member it hangs on
 //! ```
 
 use std::path::{Path, PathBuf};
@@ -299,6 +305,9 @@ pub enum MassForm {
     Lumped,
     /// Each element's span in slices that move with the element (a consistent mass).
     Distributed,
+    /// Half of each: lumped at the nodes and distributed over the elements (an averaged
+    /// mass, docs/method.md "Mixed inertia").
+    Mixed,
 }
 
 /// How a member's nodes read the built-up motion (see [`super::reading`]).
@@ -330,10 +339,17 @@ pub enum Treatment {
     Exclude,
     /// One rigid body (an RBE2 over its grids), its mass kept.
     Rigid,
+    /// Kept as the deck has it in the built-up model; in the beam model, one rigid body at
+    /// its centre of gravity with its mass and inertia, on the spring to its host's nearest
+    /// node that its own inertial loads measure (a control surface on its hinges and
+    /// actuators, a store on its pylon; see [`super::mount`]).
+    Mounted,
 }
 
 /// Elements to treat specially, e.g. a control surface: `[[element_set]]` with a name,
-/// `pids` and/or `eids` (either selects) and `as = "keep" | "exclude" | "rigid"`.
+/// `pids` and/or `eids` (either selects) and `as = "keep" | "exclude" | "rigid" |
+/// "mounted"`; a mounted set may name its `host` member (by default the member whose axis
+/// passes nearest its centre of gravity).
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ElementSet {
@@ -344,6 +360,8 @@ pub struct ElementSet {
     pub eids: Option<Vec<u32>>,
     #[serde(rename = "as")]
     pub treatment: Treatment,
+    #[serde(default)]
+    pub host: Option<String>,
 }
 
 /// A whole recipe.

@@ -45,7 +45,7 @@ pub struct HostNode<'a> {
 
 impl HostNode<'_> {
     /// The host node's rigid motion (u, theta) in a solution, read through its fit.
-    fn motion(&self, a: &Assembled, u_g: &[f64]) -> Vector6<f64> {
+    pub fn motion(&self, a: &Assembled, u_g: &[f64]) -> Vector6<f64> {
         fitted_motion(
             a,
             std::slice::from_ref(self.grids),
@@ -56,7 +56,7 @@ impl HostNode<'_> {
 }
 
 /// A rigid motion (u, theta) of the point `from`, carried to the point `to`.
-fn carried(q: &Vector6<f64>, from: &Vector3<f64>, to: &Vector3<f64>) -> Vector6<f64> {
+pub fn carried(q: &Vector6<f64>, from: &Vector3<f64>, to: &Vector3<f64>) -> Vector6<f64> {
     let th: Vector3<f64> = q.fixed_rows::<3>(3).into_owned();
     let u = q.fixed_rows::<3>(0) + th.cross(&(to - from));
     Vector6::new(u.x, u.y, u.z, th.x, th.y, th.z)
@@ -76,9 +76,6 @@ pub fn root_spring(
 ) -> Option<RootSpring> {
     let (xr, xt) = (axis.nodes[0], tips.tip.point);
     let l = axis.length();
-    // Lengths scale the rotations and moments, so that the flexibility's blocks share a unit
-    // and its eigenvalues mean something: q' = S q, r' = S^-1 r, C' = S C S.
-    let s = Matrix6::from_diagonal(&Vector6::new(1.0, 1.0, 1.0, l, l, l));
     let mut q = Matrix6::zeros();
     let mut r = Matrix6::zeros();
     let mut share: f64 = 0.0;
@@ -108,12 +105,20 @@ pub fn root_spring(
     if share.is_nan() || share < RIGID_ROOT {
         return None;
     }
+    spring_from(&q, &r, l, share)
+}
+
+/// The spring K = C^-1 of the flexibility C = Q R^-1 that motions Q (columns (u, theta))
+/// under loads R (columns (F, M)) measure, rotations and moments scaled by the length `l`
+/// so that its blocks share a unit: q' = S q, r' = S^-1 r, C' = S C S. Directions that do
+/// not move (or move against the load, by noise) are held stiff: a flexibility of 1e-9 of
+/// the largest. None where R is singular.
+pub fn spring_from(q: &Matrix6<f64>, r: &Matrix6<f64>, l: f64, share: f64) -> Option<RootSpring> {
+    let s = Matrix6::from_diagonal(&Vector6::new(1.0, 1.0, 1.0, l, l, l));
     let c = s * q * r.try_inverse()? * s;
     let asymmetry = (c - c.transpose()).norm() / c.norm();
     let eig = ((c + c.transpose()) * 0.5).symmetric_eigen();
     let top = eig.eigenvalues.amax();
-    // Directions the root does not move in (or moves against the load in, by noise) are
-    // held stiff: a flexibility of 1e-9 of the largest.
     let lambda = eig.eigenvalues.map(|v| 1.0 / v.max(1e-9 * top));
     let k_scaled =
         eig.eigenvectors * Matrix6::from_diagonal(&lambda) * eig.eigenvectors.transpose();

@@ -69,8 +69,15 @@ fn apply_one(deck: &mut Deck, set: &ElementSet) -> Result<Treated, String> {
         rbe2: None,
         left_elastic: 0,
     };
+    if set.host.is_some() && set.treatment != Treatment::Mounted {
+        return Err(named(
+            "`host` names the member a mounted set hangs on: it needs `as = \"mounted\"`".into(),
+        ));
+    }
     match set.treatment {
-        Treatment::Keep => {}
+        // A mounted set stays in the built-up model as it is; the reduction carries it
+        // (see super::mount).
+        Treatment::Keep | Treatment::Mounted => {}
         Treatment::Exclude => {
             exclude(deck, &chosen);
             let touched = touched_grids(deck);

@@ -299,6 +299,10 @@ pub fn treated_table(treated: &[crate::reduce::treatment::Treated]) -> String {
     for s in treated {
         let (how, effect) = match s.treatment {
             Treatment::Keep => ("keep", "none".to_string()),
+            Treatment::Mounted => (
+                "mounted",
+                "kept in the built-up model; in the beam model one body at its centre of gravity on the spring its inertial loads measure against its host (see the warnings)".to_string(),
+            ),
             Treatment::Exclude => (
                 "exclude",
                 format!(

@@ -256,6 +256,11 @@ pub struct ModePair {
     /// The properties whose grids carry most of it (up to three, each over 1% of the mode's
     /// energy), with their shares; none names the grids of no element.
     pub unread_properties: Vec<(Option<u32>, f64)>,
+    /// The mounted parts whose grids move apart from their rigid motion by over
+    /// [`BODY_DISTORTED`] of the mode's motion on the grids read, with that share: a part
+    /// that bends in the mode, which one body on a spring does not carry.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub body_distortion: Vec<(String, f64)>,
 }
 
 /// The section distortion (see [`ModePair::section_distortion`]) above which a built-up mode
@@ -341,6 +346,34 @@ pub fn distorted_modes(pairs: &[ModePair]) -> Option<String> {
     (!listed.is_empty()).then(|| {
         format!(
             "built-up mode(s) {}: that share of their motion on the grids the nodes read is not their sections' rigid motion, so their sections change shape as they move (a box without ribs, a skin on springs, a panel or a local mode); no beam carries that, and the beam's frequency against them measures the model's limit rather than the reduction",
+            listed.join(", ")
+        )
+    })
+}
+
+/// The share of a mode's motion (as [`ModePair::section_distortion`]) above which a
+/// mounted part is said to bend in it: swept_wing's aileron reads under 0.1% in its first
+/// four modes, bwb's fin 2.7 and 2.9% in modes 3 and 4, where it bends as a cantilever.
+pub const BODY_DISTORTED: f64 = 0.01;
+
+/// A warning naming the modes in which a mounted part bends, or none.
+pub fn bending_bodies(pairs: &[ModePair]) -> Option<String> {
+    let listed: Vec<String> = pairs
+        .iter()
+        .flat_map(|p| {
+            p.body_distortion.iter().map(move |(name, share)| {
+                format!(
+                    "{} ({:.4} Hz) bends {name} ({:.1}% of the mode's motion)",
+                    p.mode,
+                    p.built_up_hz,
+                    100.0 * share
+                )
+            })
+        })
+        .collect();
+    (!listed.is_empty()).then(|| {
+        format!(
+            "built-up mode(s) {}: a mounted part moves as one body on its spring in the beam, and there it changes shape; a part that bends in the modes compared is better a member of its own (`[[member]]` along it, with `attach` naming its host)",
             listed.join(", ")
         )
     })
@@ -465,6 +498,7 @@ pub fn pair_modes(
                 section_distortion: 0.0,
                 unread_motion: 0.0,
                 unread_properties: Vec::new(),
+                body_distortion: Vec::new(),
             }
         })
         .collect();
@@ -567,6 +601,15 @@ pub fn modes(
             .iter()
             .fold((0.0, 0.0), |(o, t), m| (o + m[i].0, t + m[i].1));
         p.section_distortion = if all > 0.0 { off / all } else { 0.0 };
+        // A mounted part is one node with no element (see crate::reduce::mount).
+        p.body_distortion = model
+            .members
+            .iter()
+            .zip(&distortion)
+            .filter(|(m, _)| m.elements.is_empty() && m.nodes.len() == 1)
+            .map(|(m, d)| (m.name.clone(), if all > 0.0 { d[i].0 / all } else { 0.0 }))
+            .filter(|(_, share)| *share > BODY_DISTORTED)
+            .collect();
         let fem_i: Vec<Vec<[f64; 6]>> = built.iter().map(|m| m[i].clone()).collect();
         p.built_up_shape = local_shapes(model, &fem_i, 1.0);
         if let Some(j) = p.beam_mode.map(|j| j - 1) {

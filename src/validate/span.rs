@@ -57,6 +57,20 @@ pub fn member_fits(deck: &Deck, m: &Member, reading: &NodeReading) -> Result<Nod
     let (Some(first), Some(last)) = (m.nodes.first(), m.nodes.last()) else {
         return Err(FemError::Model("the member has no nodes".into()));
     };
+    // A mounted part's one node reads its own grids (see crate::reduce::mount).
+    if let ([node], Some([grids])) = (m.nodes.as_slice(), reading.rbe3.as_deref()) {
+        let x = &deck.frames.grid_basic;
+        let fit = crate::reduce::interpolation::RigidFit::weighted(
+            node.position.into(),
+            grids.iter().map(|&(g, _)| x[g]).collect(),
+            grids.iter().map(|&(_, w)| w).collect(),
+        )
+        .map_err(|e| FemError::Model(format!("member {}: {e}", m.name)))?;
+        return Ok((
+            vec![grids.clone()],
+            vec![crate::reduce::interpolation::NodeFit::One(fit)],
+        ));
+    }
     let stations = Layout::Stations(m.nodes.iter().map(|n| n.station).collect());
     let axis = ReferenceAxis::new(first.position.into(), last.position.into(), &stations)
         .map_err(FemError::Model)?;

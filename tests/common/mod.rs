@@ -85,6 +85,34 @@ pub fn sample(rel: &str) -> PathBuf {
         .join(rel)
 }
 
+/// The four box grids the store hangs from: the bottom skin at y = -50 and 50 mm, on the
+/// ribs at x = 1400 and 1600 mm.
+pub const HANGERS: [&str; 4] = ["2803", "3203", "3207", "2807"];
+
+/// box_beam.bdf with a store under it: a 10 mm plate (PSHELL 9) on four grids beside the
+/// [`HANGERS`], each tied to its box grid by a CBUSH of `k` (PBUSH 98, translations
+/// only), and a CONM2 of 1 kg (inertia 2, 3, 4 t mm^2) on a hub grid 100 mm below the plate
+/// that an RBE2 ties to the plate's corners.
+pub fn store_deck(k: f64) -> String {
+    let src = std::fs::read_to_string(sample("box_beam/box_beam.bdf")).unwrap();
+    let mut at = std::collections::HashMap::new();
+    for l in src.lines().filter(|l| l.starts_with("GRID,")) {
+        let f: Vec<&str> = l.split(',').collect();
+        at.insert(f[1].to_string(), f[3..6].join(","));
+    }
+    let mut add = String::new();
+    for (i, g) in HANGERS.iter().enumerate() {
+        add += &format!("GRID,{},,{}\n", 9001 + i, at[*g]);
+        add += &format!("CBUSH,{},98,{g},{},,,,0\n", 9201 + i, 9001 + i);
+    }
+    add +=
+        "GRID,9005,,1500.0,0.0,-150.0\nCQUAD4,9101,9,9001,9002,9003,9004\nPSHELL,9,1,10.0,1,,1\n";
+    add += &format!("PBUSH,98,K,{k},{k},{k}\n");
+    add += "RBE2,9401,9005,123456,9001,9002,9003,9004\n";
+    add += "CONM2,9301,9005,0,1.0e-3,,,,\n,2.0,0.0,3.0,0.0,0.0,4.0\n";
+    src.replace("ENDDATA", &format!("{add}ENDDATA"))
+}
+
 /// Grid id of point (i, j) of a structured mesh with `ny` cells across: 1 + i (ny + 1) + j.
 pub fn grid_id(ny: usize, i: usize, j: usize) -> usize {
     1 + i * (ny + 1) + j
