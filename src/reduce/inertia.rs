@@ -31,6 +31,22 @@ pub fn inertia_of(
     grids: &[(usize, f64)],
     axis: &ReferenceAxis,
 ) -> SliceInertia {
+    let (m, c, icg) = basic_inertia(deck, mass, grids);
+    SliceInertia {
+        mass: m,
+        cg: c,
+        inertia_basic: icg,
+        inertia_local: axis.frame * icg * axis.frame.transpose(),
+    }
+}
+
+/// The mass, centre of gravity and inertia about it (basic axes) of weighted grids, as
+/// [`inertia_of`] finds them.
+pub fn basic_inertia(
+    deck: &Deck,
+    mass: &LumpedMass,
+    grids: &[(usize, f64)],
+) -> (f64, Vector3<f64>, Matrix3<f64>) {
     let mut m0 = Matrix6::zeros();
     for &(g, w) in grids {
         let b = mass.blocks[g] * w;
@@ -47,12 +63,7 @@ pub fn inertia_of(
     };
     let i0: Matrix3<f64> = m0.fixed_view::<3, 3>(3, 3).into_owned();
     let icg = i0 - m * (Matrix3::identity() * c.norm_squared() - c * c.transpose());
-    SliceInertia {
-        mass: m,
-        cg: c,
-        inertia_basic: icg,
-        inertia_local: axis.frame * icg * axis.frame.transpose(),
-    }
+    (m, c, icg)
 }
 
 /// How many span slices each element carries when the inertia is distributed: enough for

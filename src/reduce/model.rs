@@ -302,43 +302,17 @@ pub fn reduce_member(
     let reading = member_reading(deck, m, &axis, owned);
     let (slices, interpolation) = node_grids(deck, &axis, &reading)
         .map_err(|e| FemError::Model(format!("member {}: {e}", m.name)))?;
-    let mut warnings = Vec::new();
     let spacing = closest_spacing(&axis);
-    // (A deck's own RBE3s read what its analysts chose: no slices to crowd.)
-    if let Some(w) = crowded(deck, &axis).filter(|_| interpolation != Interpolation::Rbe3) {
-        let how = match interpolation {
-            Interpolation::Sections => "each node reads the two sections either side of it",
-            _ => "slices may hold no grid or the same grids as a neighbour",
-        };
-        warnings.push(format!(
-            "member {}: {n} nodes put {spacing:.4} between the closest two, less than the elements' width {w:.4} along the axis: slices hold less than one full column of elements, and {how} (expect spikes, as the dissertation's 40-node set)",
-            m.name
-        ));
-    }
-    let crowding = warnings.first().cloned();
-    if interpolation == Interpolation::Planes {
-        let fell_back = planes_fell_back(deck, &axis, &reading);
-        if !fell_back.is_empty() {
-            let listed: Vec<String> = fell_back.iter().map(|k| (k + 1).to_string()).collect();
-            warnings.push(format!(
-                "member {}: node(s) {} at {n} nodes stand where no section fixes a rigid motion well in their plane (no rib there): they read their slices",
-                m.name,
-                listed.join(", ")
-            ));
-        }
-    }
-    if interpolation != Interpolation::Rbe3 {
-        if let Some(note) = super::selection::hung_note(deck, m, owned) {
-            warnings.push(format!("member {}: {note}", m.name));
-        }
-        if let Some((lean, n)) = rib_lean(deck, &axis, owned) {
-            warnings.push(format!(
-                "member {}: {}",
-                m.name,
-                lean_advice(lean, &n, &axis)
-            ));
-        }
-    }
+    let crowding = crowding(deck, m, &axis, interpolation);
+    let mut warnings: Vec<String> = crowding.iter().cloned().collect();
+    warnings.extend(reading_warnings(
+        deck,
+        m,
+        &axis,
+        &reading,
+        interpolation,
+        owned,
+    ));
     let with_crowding = |msg: String| match &crowding {
         Some(w) => FemError::Model(format!("{msg}; {w}")),
         None => FemError::Model(msg),
@@ -373,17 +347,6 @@ pub fn reduce_member(
             four_by_four_elements(deck, a, m, read, tips, &mut stiffness, &mut warnings)
         }
     };
-    let nodes: Vec<Node> = axis
-        .nodes
-        .iter()
-        .enumerate()
-        .map(|(k, x)| Node {
-            id: k as u32 + 1,
-            position: (*x).into(),
-            frame: std::array::from_fn(|i| std::array::from_fn(|j| axis.frame[(i, j)])),
-            station: axis.station(x),
-        })
-        .collect();
     let whole = elements.iter().any(|e| e.stiffness_6x6.is_some());
     let unhealthy = health(&m.name, &stiffness, &fits.1, whole);
     if !unhealthy.is_empty() {
@@ -396,8 +359,107 @@ pub fn reduce_member(
         Some(_) => None,
         None => root_spring(deck, a, &axis, &fits, tips, None),
     };
-    let readings = fits
-        .0
+    let readings = node_reads(deck, &axis, &fits);
+    warnings.extend(
+        tips.notes
+            .iter()
+            .map(|w| format!("member {}: the tip cases: {w}", m.name)),
+    );
+    let inertia = place_inertia(deck, mass, m.mass, (&axis, &all, owned), &mut elements);
+    Ok(ReducedMember {
+        interpolation,
+        member: Member {
+            name: m.name.clone(),
+            nodes: member_nodes(&axis),
+            elements,
+            inertia,
+        },
+        stiffness,
+        readings,
+        root,
+        attach: m.attach.clone(),
+        fits,
+        warnings,
+        mounted: false,
+    })
+}
+
+/// The warning that a node set is crowded: its closest nodes nearer than the elements' width
+/// (a deck's own RBE3s read what its analysts chose: no slices to crowd).
+fn crowding(
+    deck: &Deck,
+    m: &MemberRecipe,
+    axis: &ReferenceAxis,
+    interpolation: Interpolation,
+) -> Option<String> {
+    let w = crowded(deck, axis).filter(|_| interpolation != Interpolation::Rbe3)?;
+    let how = match interpolation {
+        Interpolation::Sections => "each node reads the two sections either side of it",
+        _ => "slices may hold no grid or the same grids as a neighbour",
+    };
+    Some(format!(
+        "member {}: {} nodes put {:.4} between the closest two, less than the elements' width {w:.4} along the axis: slices hold less than one full column of elements, and {how} (expect spikes, as the dissertation's 40-node set)",
+        m.name,
+        axis.nodes.len(),
+        closest_spacing(axis)
+    ))
+}
+
+/// What the nodes' reading warns of: nodes at the ribs that found no rib and read their
+/// slices, bodies on springs left unread, ribs that lean from the cutting planes.
+fn reading_warnings(
+    deck: &Deck,
+    m: &MemberRecipe,
+    axis: &ReferenceAxis,
+    reading: &NodeReading,
+    interpolation: Interpolation,
+    owned: &[bool],
+) -> Vec<String> {
+    let mut warnings = Vec::new();
+    if interpolation == Interpolation::Planes {
+        let fell_back = planes_fell_back(deck, axis, reading);
+        if !fell_back.is_empty() {
+            let listed: Vec<String> = fell_back.iter().map(|k| (k + 1).to_string()).collect();
+            warnings.push(format!(
+                "member {}: node(s) {} at {} nodes stand where no section fixes a rigid motion well in their plane (no rib there): they read their slices",
+                m.name,
+                listed.join(", "),
+                axis.nodes.len()
+            ));
+        }
+    }
+    if interpolation != Interpolation::Rbe3 {
+        if let Some(note) = super::selection::hung_note(deck, m, owned) {
+            warnings.push(format!("member {}: {note}", m.name));
+        }
+        if let Some((lean, n)) = rib_lean(deck, axis, owned) {
+            warnings.push(format!(
+                "member {}: {}",
+                m.name,
+                lean_advice(lean, &n, axis)
+            ));
+        }
+    }
+    warnings
+}
+
+/// The beam nodes of `axis`, ids from 1, each in the member's frame.
+fn member_nodes(axis: &ReferenceAxis) -> Vec<Node> {
+    axis.nodes
+        .iter()
+        .enumerate()
+        .map(|(k, x)| Node {
+            id: k as u32 + 1,
+            position: (*x).into(),
+            frame: std::array::from_fn(|i| std::array::from_fn(|j| axis.frame[(i, j)])),
+            station: axis.station(x),
+        })
+        .collect()
+}
+
+/// What each node read, for the report: its grids, the stations they span, its condition.
+fn node_reads(deck: &Deck, axis: &ReferenceAxis, fits: &NodeFits) -> Vec<NodeRead> {
+    fits.0
         .iter()
         .zip(&fits.1)
         .zip(axis.stations())
@@ -413,56 +475,49 @@ pub fn reduce_member(
                 condition: fit.condition(),
             }
         })
-        .collect();
-    warnings.extend(
-        tips.notes
-            .iter()
-            .map(|w| format!("member {}: the tip cases: {w}", m.name)),
-    );
+        .collect()
+}
+
+/// The member's inertia as its `form` says: the nodes' slices lumped at them (returned),
+/// the elements' own slices (set on `elements`), or half of each (docs/method.md, "Mixed
+/// inertia"). `all` is each node's span slice, `owned` the member's grids.
+fn place_inertia(
+    deck: &Deck,
+    mass: &LumpedMass,
+    form: MassForm,
+    (axis, all, owned): (&ReferenceAxis, &[Vec<(usize, f64)>], &[bool]),
+    elements: &mut [Element],
+) -> Vec<LumpedInertia> {
     // The share of the mass lumped at the nodes; the rest rides on the elements.
-    let at_nodes = match m.mass {
+    let at_nodes = match form {
         MassForm::Lumped => 1.0,
         MassForm::Distributed => 0.0,
         MassForm::Mixed => 0.5,
     };
+    let scaled = |i: [[f64; 3]; 3], f: f64| i.map(|r| r.map(|v| v * f));
     let mut inertia = Vec::new();
     if at_nodes > 0.0 {
-        inertia = lumped_inertia(deck, mass, &axis, &all);
+        inertia = lumped_inertia(deck, mass, axis, all);
         for i in inertia.iter_mut() {
             i.mass *= at_nodes;
-            i.inertia = i.inertia.map(|r| r.map(|v| v * at_nodes));
+            i.inertia = scaled(i.inertia, at_nodes);
         }
     }
     if at_nodes < 1.0 {
         let lengths: Vec<f64> = elements.iter().map(|e| e.length).collect();
-        let slices = element_slices(deck, mass, &axis, owned, &lengths);
+        let slices = element_slices(deck, mass, axis, owned, &lengths);
         for (e, s) in elements.iter_mut().zip(slices) {
             e.inertia = s
                 .into_iter()
                 .map(|mut sl| {
                     sl.mass *= 1.0 - at_nodes;
-                    sl.inertia = sl.inertia.map(|r| r.map(|v| v * (1.0 - at_nodes)));
+                    sl.inertia = scaled(sl.inertia, 1.0 - at_nodes);
                     sl
                 })
                 .collect();
         }
     }
-    Ok(ReducedMember {
-        interpolation,
-        member: Member {
-            name: m.name.clone(),
-            nodes,
-            elements,
-            inertia,
-        },
-        stiffness,
-        readings,
-        root,
-        attach: m.attach.clone(),
-        fits,
-        warnings,
-        mounted: false,
-    })
+    inertia
 }
 
 /// Each node's span slice (see [`grid_slices`]) lumped at the node: its mass, CG offset and

@@ -24,7 +24,7 @@
 use nalgebra::{Matrix6, Vector3, Vector6};
 
 use super::elements::for_each_element;
-use super::inertia::inertia_of;
+use super::inertia::basic_inertia;
 use super::interpolation::{NodeFit, RigidFit};
 use super::model::{nearest_host, NodeRead, ReducedMember};
 use super::node_grid::NodeGrid;
@@ -210,12 +210,11 @@ pub fn solve_body(
     a: &Assembled,
     mass: &LumpedMass,
     part: MountedPart,
-    frame_of: &ReferenceAxis,
 ) -> Result<MountedBody, FemError> {
     let named = |e: String| FemError::Model(format!("element set {}: {e}", part.name));
     let weighted: Vec<(usize, f64)> = part.grids.iter().map(|&g| (g, 1.0)).collect();
-    let si = inertia_of(deck, mass, &weighted, frame_of);
-    if si.mass.is_nan() || si.mass <= 0.0 {
+    let (total, cg, inertia) = basic_inertia(deck, mass, &weighted);
+    if total.is_nan() || total <= 0.0 {
         return Err(named(
             "its grids carry no mass, so there is nothing to mount: keep it (`as = \"keep\"`)"
                 .into(),
@@ -224,7 +223,7 @@ pub fn solve_body(
     let x = &deck.frames.grid_basic;
     let w: Vec<f64> = part.grids.iter().map(|&g| mass.blocks[g][(0, 0)]).collect();
     let fit =
-        RigidFit::weighted(si.cg, part.grids.iter().map(|&g| x[g]).collect(), w).map_err(|e| {
+        RigidFit::weighted(cg, part.grids.iter().map(|&g| x[g]).collect(), w).map_err(|e| {
             named(format!(
                 "its massive grids cannot carry a rigid motion: {e}"
             ))
@@ -241,9 +240,9 @@ pub fn solve_body(
         .collect();
     let solved = solve_loads(deck, a, loads).map_err(|e| named(e.to_string()))?;
     Ok(MountedBody {
-        mass: si.mass,
-        cg: si.cg,
-        inertia: si.inertia_basic,
+        mass: total,
+        cg,
+        inertia,
         fit,
         cases,
         notes: solved.iter().filter_map(|s| s.warning.clone()).collect(),

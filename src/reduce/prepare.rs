@@ -92,18 +92,9 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
     let deck = &reading.deck;
     selections_exist(deck, &recipe.members, !recipe.element_sets.is_empty())
         .map_err(|e| PrepareError::Recipe(format!("{}: {e}", recipe_path.display())))?;
-    // Members on the deck's own RBE3 axis: their ends, stations and readings.
     let mut recipe = recipe;
-    for m in recipe.members.iter_mut() {
-        if let Some(ids) = m.rbe3 {
-            let ax = from_rbe3(deck, ids).map_err(|e| {
-                PrepareError::Recipe(format!("{}: member {}: {e}", recipe_path.display(), m.name))
-            })?;
-            (m.start, m.end) = (ax.start.into(), ax.end.into());
-            m.stations = vec![ax.stations];
-            m.deck_axis = Some(ax.grids);
-        }
-    }
+    on_deck_axes(deck, &mut recipe.members)
+        .map_err(|e| PrepareError::Recipe(format!("{}: {e}", recipe_path.display())))?;
     let axes: Vec<ReferenceAxis> = recipe
         .members
         .iter()
@@ -124,37 +115,10 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
         })
         .collect();
     let mut owners = owned_grids(deck, &axes, &only);
-    // Members placed on a chord fraction: move their ends across the chord, then share the
-    // structure out again along the moved axes.
-    // Members placed on a chord fraction: move their ends across the chord, share the
-    // structure out again along the moved axes, and repeat while the ends still move (the
-    // sharing near a joint depends on where the axes run; two or three rounds).
     let mut axes = axes;
     if recipe.members.iter().any(|m| m.chord_fraction.is_some()) {
-        let named = |m: &str, e: String| {
-            PrepareError::Recipe(format!("{}: member {m}: {e}", recipe_path.display()))
-        };
-        for _ in 0..10 {
-            let mut shift: f64 = 0.0;
-            for (k, m) in recipe.members.iter_mut().enumerate() {
-                if let Some(f) = m.chord_fraction {
-                    let (start, end) =
-                        on_chord(deck, &axes[k], &owners[k], f).map_err(|e| named(&m.name, e))?;
-                    shift = shift.max(
-                        (Vector3::from(start) - Vector3::from(m.start))
-                            .norm()
-                            .max((Vector3::from(end) - Vector3::from(m.end)).norm())
-                            / axes[k].length(),
-                    );
-                    (m.start, m.end) = (start, end);
-                    axes[k] = m.axis(&Layout::Even(2)).map_err(|e| named(&m.name, e))?;
-                }
-            }
-            owners = owned_grids(deck, &axes, &only);
-            if shift <= 1e-9 {
-                break;
-            }
-        }
+        owners = place_on_chords(deck, &mut recipe.members, &mut axes, &only)
+            .map_err(|e| PrepareError::Recipe(format!("{}: {e}", recipe_path.display())))?;
     }
     // Mounted parts: their grids belong to no member's slices or sections (see
     // super::mount).
@@ -167,23 +131,8 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
             }
         }
     }
-    // Members with a node at each rib: their one node set, from the deck.
-    let mut notes = Vec::new();
-    for (k, m) in recipe.members.iter_mut().enumerate() {
-        if m.nodes == Nodes::Ribs {
-            let (stations, found) = rib_stations(deck, &axes[k], &owners[k]).map_err(|e| {
-                PrepareError::Recipe(format!("{}: member {}: {e}", recipe_path.display(), m.name))
-            })?;
-            let listed: Vec<String> = stations.iter().map(|s| format!("{s:.4}")).collect();
-            notes.push(format!(
-                "member {}: nodes at its ribs (nodes = \"ribs\"): {} rib planes found, nodes at stations {}",
-                m.name,
-                found.len(),
-                listed.join(", ")
-            ));
-            m.stations = vec![stations];
-        }
-    }
+    let mut notes = nodes_at_ribs(deck, &mut recipe.members, &axes, &owners)
+        .map_err(|e| PrepareError::Recipe(format!("{}: {e}", recipe_path.display())))?;
     mark_joints(&mut recipe.members, &axes);
     let (held, holds) = hold_roots(
         &mut reading.deck,
@@ -200,14 +149,7 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
     let mass = lumped_only(deck).map_err(PrepareError::Model)?;
     let mounted = parts
         .into_iter()
-        .map(|part| {
-            let host = recipe
-                .members
-                .iter()
-                .position(|m| m.is_part_of(&part.host))
-                .expect("a part's host is a member (checked)");
-            solve_body(deck, &assembled, &mass, part, &axes[host])
-        })
+        .map(|part| solve_body(deck, &assembled, &mass, part))
         .collect::<Result<_, _>>()
         .map_err(PrepareError::Model)?;
     Ok(Prepared {
@@ -222,6 +164,80 @@ pub fn prepare(recipe_path: &Path) -> Result<Prepared, PrepareError> {
         holds,
         notes,
     })
+}
+
+/// Members on the deck's own RBE3 axis (`rbe3`): their ends, stations and readings.
+fn on_deck_axes(deck: &Deck, members: &mut [MemberRecipe]) -> Result<(), String> {
+    for m in members.iter_mut() {
+        if let Some(ids) = m.rbe3 {
+            let ax = from_rbe3(deck, ids).map_err(|e| format!("member {}: {e}", m.name))?;
+            (m.start, m.end) = (ax.start.into(), ax.end.into());
+            m.stations = vec![ax.stations];
+            m.deck_axis = Some(ax.grids);
+        }
+    }
+    Ok(())
+}
+
+/// Members placed on a chord fraction: their ends moved across the chord, the structure
+/// shared out again along the moved axes, and again while the ends still move (the sharing
+/// near a joint depends on where the axes run; two or three rounds). Returns the owners.
+fn place_on_chords(
+    deck: &Deck,
+    members: &mut [MemberRecipe],
+    axes: &mut [ReferenceAxis],
+    only: &[Option<Vec<bool>>],
+) -> Result<Vec<Vec<bool>>, String> {
+    let named = |m: &str, e: String| format!("member {m}: {e}");
+    let mut owners = owned_grids(deck, axes, only);
+    for _ in 0..10 {
+        let mut shift: f64 = 0.0;
+        for (k, m) in members.iter_mut().enumerate() {
+            if let Some(f) = m.chord_fraction {
+                let (start, end) =
+                    on_chord(deck, &axes[k], &owners[k], f).map_err(|e| named(&m.name, e))?;
+                shift = shift.max(
+                    (Vector3::from(start) - Vector3::from(m.start))
+                        .norm()
+                        .max((Vector3::from(end) - Vector3::from(m.end)).norm())
+                        / axes[k].length(),
+                );
+                (m.start, m.end) = (start, end);
+                axes[k] = m.axis(&Layout::Even(2)).map_err(|e| named(&m.name, e))?;
+            }
+        }
+        owners = owned_grids(deck, axes, only);
+        if shift <= 1e-9 {
+            break;
+        }
+    }
+    Ok(owners)
+}
+
+/// Members with a node at each rib (`nodes = "ribs"`): their one node set, from the deck,
+/// and a note for each saying what was found.
+fn nodes_at_ribs(
+    deck: &Deck,
+    members: &mut [MemberRecipe],
+    axes: &[ReferenceAxis],
+    owners: &[Vec<bool>],
+) -> Result<Vec<String>, String> {
+    let mut notes = Vec::new();
+    for (k, m) in members.iter_mut().enumerate() {
+        if m.nodes == Nodes::Ribs {
+            let (stations, found) = rib_stations(deck, &axes[k], &owners[k])
+                .map_err(|e| format!("member {}: {e}", m.name))?;
+            let listed: Vec<String> = stations.iter().map(|s| format!("{s:.4}")).collect();
+            notes.push(format!(
+                "member {}: nodes at its ribs (nodes = \"ribs\"): {} rib planes found, nodes at stations {}",
+                m.name,
+                found.len(),
+                listed.join(", ")
+            ));
+            m.stations = vec![stations];
+        }
+    }
+    Ok(notes)
 }
 
 /// Marks each member at whose axis end another member's root stands, a joint (see

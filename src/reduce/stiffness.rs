@@ -191,25 +191,9 @@ pub fn section_stiffness(
         let (xa, xb) = (axis.nodes[k], axis.nodes[k + 1]);
         let l = (xb - xa).norm();
         let xm = (xa + xb) * 0.5;
-        // Columns: the six cases; rows: (extension, twist rate, k2, k3) and (N, T, M2, M3).
-        let mut strain = SMatrix::<f64, 4, 6>::zeros();
-        let mut load = SMatrix::<f64, 4, 6>::zeros();
-        for (c, p) in cases.iter().enumerate() {
-            let (ma, mb) = (motion[c][k], motion[c][k + 1]);
-            let du: Vector3<f64> = (mb - ma).fixed_rows::<3>(0).into_owned();
-            let dth: Vector3<f64> = (mb - ma).fixed_rows::<3>(3).into_owned();
-            strain[(0, c)] = du.dot(&e1) / l;
-            strain[(1, c)] = dth.dot(&e1) / l;
-            strain[(2, c)] = dth.dot(&e2) / l;
-            strain[(3, c)] = dth.dot(&e3) / l;
-            // Statics of the part outboard of the midpoint.
-            let f: Vector3<f64> = p.fixed_rows::<3>(0).into_owned();
-            let m: Vector3<f64> = p.fixed_rows::<3>(3).into_owned() + (xt - xm).cross(&f);
-            load[(0, c)] = f.dot(&e1);
-            load[(1, c)] = m.dot(&e1);
-            load[(2, c)] = m.dot(&e2);
-            load[(3, c)] = m.dot(&e3);
-        }
+        let ends: [(Vector6<f64>, Vector6<f64>); 6] =
+            std::array::from_fn(|c| (motion[c][k], motion[c][k + 1]));
+        let (strain, load) = strains_and_loads(axis, &ends, &cases, (l, xm, xt));
         let inv = strain
             .fixed_columns::<4>(0)
             .into_owned()
@@ -298,6 +282,37 @@ pub fn section_stiffness(
         });
     }
     Ok(out)
+}
+
+/// One element's strains and section loads in the six cases (columns): rows (extension,
+/// twist rate, k2, k3) from its end motions `ends` over its length `l`, and (N, T, M2, M3)
+/// at its midpoint `xm` from the statics of the part outboard of it, the case loads `cases`
+/// acting at the tip `xt` (eq. 2.1).
+fn strains_and_loads(
+    axis: &ReferenceAxis,
+    ends: &[(Vector6<f64>, Vector6<f64>); 6],
+    cases: &[Vector6<f64>; 6],
+    (l, xm, xt): (f64, Vector3<f64>, Vector3<f64>),
+) -> (SMatrix<f64, 4, 6>, SMatrix<f64, 4, 6>) {
+    let (e1, e2, e3) = (axis.e(0), axis.e(1), axis.e(2));
+    let mut strain = SMatrix::<f64, 4, 6>::zeros();
+    let mut load = SMatrix::<f64, 4, 6>::zeros();
+    for (c, p) in cases.iter().enumerate() {
+        let (ma, mb) = ends[c];
+        let du: Vector3<f64> = (mb - ma).fixed_rows::<3>(0).into_owned();
+        let dth: Vector3<f64> = (mb - ma).fixed_rows::<3>(3).into_owned();
+        strain[(0, c)] = du.dot(&e1) / l;
+        strain[(1, c)] = dth.dot(&e1) / l;
+        strain[(2, c)] = dth.dot(&e2) / l;
+        strain[(3, c)] = dth.dot(&e3) / l;
+        let f: Vector3<f64> = p.fixed_rows::<3>(0).into_owned();
+        let m: Vector3<f64> = p.fixed_rows::<3>(3).into_owned() + (xt - xm).cross(&f);
+        load[(0, c)] = f.dot(&e1);
+        load[(1, c)] = m.dot(&e1);
+        load[(2, c)] = m.dot(&e2);
+        load[(3, c)] = m.dot(&e3);
+    }
+    (strain, load)
 }
 
 /// Shear stiffness of one element from the two transverse tip-force cases. The shear strain

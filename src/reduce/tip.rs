@@ -290,13 +290,12 @@ pub fn find_tip(deck: &Deck, req: &TipRequest) -> Result<Tip, String> {
     let axis = req.axis;
     let x = &deck.frames.grid_basic;
     let l = axis.length();
-    let xt = axis.end;
     if let Some(id) = req.grid {
         let g = deck
             .grid_index(id)
             .ok_or_else(|| format!("tip_grid {id} is not a grid of the deck"))?;
         return Ok(Tip {
-            point: xt,
+            point: axis.end,
             kind: TipKind::Grid { grid: id },
             grids: 1,
             note: None,
@@ -322,155 +321,240 @@ pub fn find_tip(deck: &Deck, req: &TipRequest) -> Result<Tip, String> {
         });
     }
     let w = local_width(deck, axis, req.owned, end);
-    let tol = 0.1 * w;
-    let count = |gs: &[usize]| gs.iter().filter(|&&g| roles.structural[g]).count();
-    let spider =
-        |grids: Vec<usize>, weights: Vec<f64>| -> Result<(Vec<usize>, Box<RigidFit>), String> {
-            let fit = RigidFit::weighted(xt, grids.iter().map(|&g| x[g]).collect(), weights)?;
-            if fit.condition() > ILL_CONDITIONED {
-                return Err(format!(
-                    "its {} grids lie nearly on a line (condition {:.1e})",
-                    grids.len(),
-                    fit.condition()
-                ));
-            }
-            Ok((grids, Box::new(fit)))
-        };
+    let search = Search {
+        deck,
+        req,
+        roles,
+        s,
+        end,
+        w,
+        tol: 0.1 * w,
+    };
     let wants = |c: TipChoice| req.choice == c || req.choice == TipChoice::Auto;
     let mut notes: Vec<String> = Vec::new();
-
     if wants(TipChoice::Rigid) {
-        let best = rigid_groups(deck)
+        if let Some(tip) = search.rigid()? {
+            return Ok(tip);
+        }
+    }
+    if wants(TipChoice::Rbe3) {
+        if let Some(tip) = search.rbe3(&mut notes)? {
+            return Ok(tip);
+        }
+    }
+    let plane = search.plane_grids();
+    if wants(TipChoice::Plane) {
+        if let Some(tip) = search.plane(&plane, &mut notes)? {
+            return Ok(tip);
+        }
+    }
+    search.region(&plane, notes)
+}
+
+/// What the tip finder has found of the member's end: every grid's role and station, the
+/// structure's end station, the element width there and the tolerance it gives.
+struct Search<'a> {
+    deck: &'a Deck,
+    req: &'a TipRequest<'a>,
+    roles: GridRoles,
+    s: Vec<f64>,
+    end: f64,
+    w: f64,
+    tol: f64,
+}
+
+impl Search<'_> {
+    fn count(&self, gs: &[usize]) -> usize {
+        gs.iter().filter(|&&g| self.roles.structural[g]).count()
+    }
+
+    /// A spider at the axis end over `grids` with `weights`, refused where they lie nearly
+    /// on a line.
+    fn spider(
+        &self,
+        grids: Vec<usize>,
+        weights: Vec<f64>,
+    ) -> Result<(Vec<usize>, Box<RigidFit>), String> {
+        let x = &self.deck.frames.grid_basic;
+        let fit = RigidFit::weighted(
+            self.req.axis.end,
+            grids.iter().map(|&g| x[g]).collect(),
+            weights,
+        )?;
+        if fit.condition() > ILL_CONDITIONED {
+            return Err(format!(
+                "its {} grids lie nearly on a line (condition {:.1e})",
+                grids.len(),
+                fit.condition()
+            ));
+        }
+        Ok((grids, Box::new(fit)))
+    }
+
+    fn spider_tip(&self, kind: TipKind, notes: &[String], spider: SpiderFit) -> Tip {
+        let (grids, fit) = spider;
+        Tip {
+            point: self.req.axis.end,
+            kind,
+            grids: self.count(&grids),
+            note: (!notes.is_empty()).then(|| notes.join("; ")),
+            loading: Loading::Spider(grids, fit),
+        }
+    }
+
+    /// The deck's rigid element (RBE2, RBAR on all six) that ties the most of the member's
+    /// structural grids at its end, loaded at its independent grid.
+    fn rigid(&self) -> Result<Option<Tip>, String> {
+        let (s, end, w) = (&self.s, self.end, self.w);
+        let best = rigid_groups(self.deck)
             .into_iter()
             .filter_map(|(card, eid, gi, grids)| {
                 let mine: Vec<usize> = grids
                     .iter()
                     .copied()
-                    .filter(|&g| req.owned[g] && roles.structural[g])
+                    .filter(|&g| self.req.owned[g] && self.roles.structural[g])
                     .collect();
                 let at_end = mine.len() >= 3
                     && mine.iter().all(|&g| s[g] >= end - 2.0 * w)
-                    && mine.iter().any(|&g| (s[g] - end).abs() <= tol);
+                    && mine.iter().any(|&g| (s[g] - end).abs() <= self.tol);
                 at_end.then_some((card, eid, gi, mine.len()))
             })
             .max_by_key(|c| c.3);
         if let Some((card, eid, gi, n)) = best {
-            return Ok(Tip {
-                point: xt,
+            return Ok(Some(Tip {
+                point: self.req.axis.end,
                 kind: TipKind::Rigid {
                     card,
                     eid,
-                    grid: deck.grids.items[gi].id,
+                    grid: self.deck.grids.items[gi].id,
                 },
                 grids: n,
                 note: None,
                 loading: Loading::Grid(gi),
-            });
+            }));
         }
-        if req.choice == TipChoice::Rigid {
+        if self.req.choice == TipChoice::Rigid {
             return Err(format!("tip = \"rigid\": no RBE2 or RBAR with all six components ties three or more of the member's structural grids at its end (station {end:.6}, within {:.4})", 2.0 * w));
         }
+        Ok(None)
     }
-    if wants(TipChoice::Rbe3) {
+
+    /// The deck's RBE3 whose reference grid stands at the axis end, as a spider over its
+    /// translation groups with their weights.
+    fn rbe3(&self, notes: &mut Vec<String>) -> Result<Option<Tip>, String> {
+        let (deck, xt) = (self.deck, self.req.axis.end);
+        let x = &deck.frames.grid_basic;
+        let l = self.req.axis.length();
         let near = deck.rbe3.items.iter().find(|e| {
             deck.grid_index(e.refgrid)
-                .is_some_and(|g| (x[g] - xt).norm() <= tol + 1e-6 * l)
+                .is_some_and(|g| (x[g] - xt).norm() <= self.tol + 1e-6 * l)
         });
-        match near {
-            Some(e) => {
-                let mut grids = Vec::new();
-                let mut weights = Vec::new();
-                for grp in e
-                    .groups
-                    .iter()
-                    .filter(|g| (1..=3).any(|c| g.components.contains(c)))
-                {
-                    for g in grp.grids.iter().filter_map(|&n| deck.grid_index(n)) {
-                        grids.push(g);
-                        weights.push(grp.weight);
-                    }
-                }
-                match spider(grids, weights) {
-                    Ok((grids, fit)) => {
-                        return Ok(Tip {
-                            point: xt,
-                            kind: TipKind::Rbe3 { eid: e.eid },
-                            grids: count(&grids),
-                            note: None,
-                            loading: Loading::Spider(grids, fit),
-                        })
-                    }
-                    Err(m) if req.choice == TipChoice::Rbe3 => {
-                        return Err(format!("tip = \"rbe3\": RBE3 {}: {m}", e.eid))
-                    }
-                    Err(m) => notes.push(format!("RBE3 {} at the axis end: {m}", e.eid)),
-                }
-            }
-            None if req.choice == TipChoice::Rbe3 => {
+        let Some(e) = near else {
+            if self.req.choice == TipChoice::Rbe3 {
                 return Err(format!("tip = \"rbe3\": no RBE3 of the deck has its reference grid at the axis end ({:.6}, {:.6}, {:.6})", xt.x, xt.y, xt.z));
             }
-            None => {}
+            return Ok(None);
+        };
+        let mut grids = Vec::new();
+        let mut weights = Vec::new();
+        for grp in e
+            .groups
+            .iter()
+            .filter(|g| (1..=3).any(|c| g.components.contains(c)))
+        {
+            for g in grp.grids.iter().filter_map(|&n| deck.grid_index(n)) {
+                grids.push(g);
+                weights.push(grp.weight);
+            }
+        }
+        match self.spider(grids, weights) {
+            Ok(fit) => Ok(Some(self.spider_tip(
+                TipKind::Rbe3 { eid: e.eid },
+                &[],
+                fit,
+            ))),
+            Err(m) if self.req.choice == TipChoice::Rbe3 => {
+                Err(format!("tip = \"rbe3\": RBE3 {}: {m}", e.eid))
+            }
+            Err(m) => {
+                notes.push(format!("RBE3 {} at the axis end: {m}", e.eid));
+                Ok(None)
+            }
         }
     }
-    let plane: Vec<usize> = (0..x.len())
-        .filter(|&g| req.selected[g] && roles.carries[g] && (s[g] - end).abs() <= tol)
-        .collect();
-    if wants(TipChoice::Plane) {
-        let n = plane.len();
-        match spider(plane.clone(), vec![1.0; n]) {
-            Ok((grids, fit)) => {
-                return Ok(Tip {
-                    point: xt,
-                    kind: TipKind::Plane { station: end },
-                    grids: count(&grids),
-                    note: (!notes.is_empty()).then(|| notes.join("; ")),
-                    loading: Loading::Spider(grids, fit),
-                })
+
+    /// The load-carrying selected grids in the end plane.
+    fn plane_grids(&self) -> Vec<usize> {
+        (0..self.s.len())
+            .filter(|&g| {
+                self.req.selected[g]
+                    && self.roles.carries[g]
+                    && (self.s[g] - self.end).abs() <= self.tol
+            })
+            .collect()
+    }
+
+    /// The end plane's load-carrying grids as a spider.
+    fn plane(&self, plane: &[usize], notes: &mut Vec<String>) -> Result<Option<Tip>, String> {
+        let (end, n) = (self.end, plane.len());
+        match self.spider(plane.to_vec(), vec![1.0; n]) {
+            Ok(fit) => Ok(Some(self.spider_tip(
+                TipKind::Plane { station: end },
+                notes,
+                fit,
+            ))),
+            Err(m) if self.req.choice == TipChoice::Plane => Err(format!(
+                "tip = \"plane\": the end plane at station {end:.6} holds {n} load-carrying grids ({}), and {m}: use tip = \"region\", name a tip_grid, or add a rigid tip to the deck",
+                grid_list(self.deck, plane)
+            )),
+            Err(m) => {
+                notes.push(format!("the end plane at station {end:.6}: {m}"));
+                Ok(None)
             }
-            Err(m) if req.choice == TipChoice::Plane => {
-                return Err(format!(
-                    "tip = \"plane\": the end plane at station {end:.6} holds {n} load-carrying grids ({}), and {m}: use tip = \"region\", name a tip_grid, or add a rigid tip to the deck",
-                    grid_list(deck, &plane)
-                ))
-            }
-            Err(m) => notes.push(format!("the end plane at station {end:.6}: {m}")),
         }
     }
-    // The region: one element width deep, everything outboard of it included.
-    let from = end - w;
-    let zone = |g: usize| req.selected[g] && s[g] >= from - tol;
-    let carrying: Vec<usize> = (0..x.len())
-        .filter(|&g| zone(g) && roles.carries[g])
-        .collect();
-    let any: Vec<usize> = (0..x.len())
-        .filter(|&g| zone(g) && roles.structural[g])
-        .collect();
-    let to = any.iter().map(|&g| s[g]).fold(end, f64::max);
-    let mut last = String::new();
-    for (grids, which) in [(carrying, "load-carrying"), (any, "structural")] {
-        let n = grids.len();
-        match spider(grids.clone(), vec![1.0; n]) {
-            Ok((grids, fit)) => {
-                if which == "structural" {
-                    notes.push("the load-carrying grids alone are degenerate: every structural grid of the region".into());
+
+    /// The region one element width deep, everything outboard of it included: its
+    /// load-carrying grids, or every structural grid where those alone are degenerate.
+    fn region(&self, plane: &[usize], mut notes: Vec<String>) -> Result<Tip, String> {
+        let (s, end, tol) = (&self.s, self.end, self.tol);
+        let from = end - self.w;
+        let zone = |g: usize| self.req.selected[g] && s[g] >= from - tol;
+        let carrying: Vec<usize> = (0..s.len())
+            .filter(|&g| zone(g) && self.roles.carries[g])
+            .collect();
+        let any: Vec<usize> = (0..s.len())
+            .filter(|&g| zone(g) && self.roles.structural[g])
+            .collect();
+        let to = any.iter().map(|&g| s[g]).fold(end, f64::max);
+        let mut last = String::new();
+        for (grids, which) in [(carrying, "load-carrying"), (any, "structural")] {
+            let n = grids.len();
+            match self.spider(grids.clone(), vec![1.0; n]) {
+                Ok(fit) => {
+                    if which == "structural" {
+                        notes.push("the load-carrying grids alone are degenerate: every structural grid of the region".into());
+                    }
+                    return Ok(self.spider_tip(TipKind::Region { from, to }, &notes, fit));
                 }
-                return Ok(Tip {
-                    point: xt,
-                    kind: TipKind::Region { from, to },
-                    grids: count(&grids),
-                    note: (!notes.is_empty()).then(|| notes.join("; ")),
-                    loading: Loading::Spider(grids, fit),
-                });
+                Err(m) => {
+                    last = format!(
+                        "its {n} {which} grids ({}): {m}",
+                        grid_list(self.deck, &grids)
+                    )
+                }
             }
-            Err(m) => last = format!("its {n} {which} grids ({}): {m}", grid_list(deck, &grids)),
         }
+        Err(format!(
+            "no tip can carry the tip loads: the end plane at station {end:.6} holds {} load-carrying grids, and the region from station {from:.6} to the end, {last}{}; name a tip_grid, add a rigid tip (RBE2) to the deck, or widen the selection",
+            plane.len(),
+            if notes.is_empty() { String::new() } else { format!(" ({})", notes.join("; ")) }
+        ))
     }
-    Err(format!(
-        "no tip can carry the tip loads: the end plane at station {end:.6} holds {} load-carrying grids, and the region from station {from:.6} to the end, {last}{}; name a tip_grid, add a rigid tip (RBE2) to the deck, or widen the selection",
-        plane.len(),
-        if notes.is_empty() { String::new() } else { format!(" ({})", notes.join("; ")) }
-    ))
 }
+
+/// A spider's grids and its fit.
+type SpiderFit = (Vec<usize>, Box<RigidFit>);
 
 /// Up to eight grid ids, for messages.
 fn grid_list(deck: &Deck, grids: &[usize]) -> String {
