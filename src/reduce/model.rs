@@ -365,7 +365,7 @@ pub fn reduce_member(
             .iter()
             .map(|w| format!("member {}: the tip cases: {w}", m.name)),
     );
-    let inertia = place_inertia(deck, mass, m.mass, (&axis, &all, owned), &mut elements);
+    let inertia = place_inertia(deck, mass, m.mass, &axis, &all, owned, &mut elements);
     Ok(ReducedMember {
         interpolation,
         member: Member {
@@ -485,7 +485,9 @@ fn place_inertia(
     deck: &Deck,
     mass: &LumpedMass,
     form: MassForm,
-    (axis, all, owned): (&ReferenceAxis, &[Vec<(usize, f64)>], &[bool]),
+    axis: &ReferenceAxis,
+    all: &[Vec<(usize, f64)>],
+    owned: &[bool],
     elements: &mut [Element],
 ) -> Vec<LumpedInertia> {
     // The share of the mass lumped at the nodes; the rest rides on the elements.
