@@ -563,118 +563,12 @@ impl Recipe {
         }
         r.members = members;
         if let Some(f) = &r.flutter {
-            let named = |e: String| format!("{}: [flutter]: {e}", path.display());
-            if !(f.density.is_finite() && f.density > 0.0) {
-                return Err(named(format!(
-                    "density {} must be a number above zero",
-                    f.density
-                )));
-            }
-            if f.track == 0 {
-                return Err(named("track = 0 follows no mode: give 1 or more".into()));
-            }
-            if f.inflow > MAX_INFLOW {
-                return Err(named(format!(
-                    "inflow = {}: inflow states per strip are 0 (quasi-steady) to {MAX_INFLOW}",
-                    f.inflow
-                )));
-            }
+            f.is_sound()
+                .map_err(|e| format!("{}: [flutter]: {e}", path.display()))?;
         }
         for (k, m) in r.members.iter().enumerate() {
-            let named = |e: &str| format!("{}: member {}: {e}", path.display(), m.name);
-            if let Some(e) = m.non_finite() {
-                return Err(named(&e));
-            }
-            if let Some(host) = &m.attach {
-                if !r.members[..k].iter().any(|o| o.is_part_of(host)) {
-                    return Err(named(&format!(
-                        "attach = {host:?}: no member of that name is listed before this one (a member is attached to one listed above it)"
-                    )));
-                }
-                if m.root != RootChoice::Spc {
-                    return Err(named(
-                        "an attached member is held by its host: give no `root` with `attach`",
-                    ));
-                }
-            }
-            if m.nodes.counts().iter().any(|&n| n > MAX_NODES)
-                || m.stations.iter().any(|s| s.len() > MAX_NODES)
-            {
-                return Err(named(&format!("a member has at most {MAX_NODES} nodes")));
-            }
-            let given = |p: &[f64; 3]| p.iter().all(|v| !v.is_nan());
-            if m.section == SectionForm::SixBySix && !m.shear {
-                return Err(named(
-                    "`section = \"6x6\"` measures the shear with the rest: give no `shear = false` with it",
-                ));
-            }
-            if m.tip_grid.is_some() && m.tip != TipChoice::Auto {
-                return Err(named(
-                    "`tip_grid` names the tip itself: give no `tip` with it",
-                ));
-            }
-            if m.rbe3.is_some() {
-                if m.nodes.is_given() || !m.stations.is_empty() {
-                    return Err(named("with `rbe3` the RBE3s' reference grids are the nodes: give no `nodes` or `stations`"));
-                }
-                if given(&m.start) || given(&m.end) || m.chord_fraction.is_some() {
-                    return Err(named("with `rbe3` the axis runs through the RBE3s' reference grids: give no `start`, `end` or `chord_fraction`"));
-                }
-                if !matches!(m.interpolation, Interpolation::Auto | Interpolation::Rbe3) {
-                    return Err(named(
-                        "with `rbe3` the nodes read their RBE3s: `interpolation` does not apply",
-                    ));
-                }
-                continue;
-            }
-            if m.interpolation == Interpolation::Rbe3 {
-                return Err(named(
-                    "`interpolation = \"rbe3\"` needs `rbe3 = [first, last]`",
-                ));
-            }
-            if !given(&m.start) || !given(&m.end) {
-                return Err(named("give `start` and `end` (or `rbe3`)"));
-            }
-            if m.nodes.is_given() != m.stations.is_empty() {
-                return Err(format!(
-                    "{}: member {}: give either `nodes` (node counts) or `stations` (lists of stations)",
-                    path.display(),
-                    m.name
-                ));
-            }
-            // Two stations make one element: the whole member's flexibility between its
-            // root and its tip, for a member shorter than its section is wide (a blended
-            // wing's centre body), where no section between can be read as a beam's.
-            for s in &m.stations {
-                if s.len() < 2
-                    || s.windows(2)
-                        .any(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater))
-                {
-                    return Err(format!(
-                        "{}: member {}: stations {s:?}: a list needs 2 or more increasing stations, the root (0) and the tip included",
-                        path.display(),
-                        m.name
-                    ));
-                }
-                // An element a millionth of the member long has no strain to read.
-                let span = s[s.len() - 1] - s[0];
-                if let Some(w) = s.windows(2).find(|w| w[1] - w[0] < 1e-6 * span) {
-                    return Err(format!(
-                        "{}: member {}: stations {:?} and {:?} are closer than a millionth of the member's length: an element that short has no stiffness to measure",
-                        path.display(),
-                        m.name,
-                        w[0],
-                        w[1]
-                    ));
-                }
-            }
-            if m.nodes.counts().iter().any(|&n| n < 3) {
-                return Err(format!(
-                    "{}: member {}: every node count must be 3 or more",
-                    path.display(),
-                    m.name
-                ));
-            }
+            member_is_sound(m, &r.members[..k])
+                .map_err(|e| format!("{}: member {}: {e}", path.display(), m.name))?;
         }
         // (An RBE3 member's one node set, and a member's at its ribs, are known once the
         // deck is read.)
@@ -715,6 +609,113 @@ impl Recipe {
         }
         Ok(r)
     }
+}
+
+impl FlutterRecipe {
+    /// The air density above zero, at least one mode tracked, inflow states within
+    /// [`MAX_INFLOW`].
+    fn is_sound(&self) -> Result<(), String> {
+        if !(self.density.is_finite() && self.density > 0.0) {
+            return Err(format!(
+                "density {} must be a number above zero",
+                self.density
+            ));
+        }
+        if self.track == 0 {
+            return Err("track = 0 follows no mode: give 1 or more".into());
+        }
+        if self.inflow > MAX_INFLOW {
+            return Err(format!(
+                "inflow = {}: inflow states per strip are 0 (quasi-steady) to {MAX_INFLOW}",
+                self.inflow
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// One member's keys against each other and against the members listed before it
+/// (`earlier`, which an `attach` must name): finite numbers, node counts and stations that
+/// make elements, an axis given one way.
+fn member_is_sound(m: &MemberRecipe, earlier: &[MemberRecipe]) -> Result<(), String> {
+    if let Some(e) = m.non_finite() {
+        return Err(e);
+    }
+    if let Some(host) = &m.attach {
+        if !earlier.iter().any(|o| o.is_part_of(host)) {
+            return Err(format!(
+                "attach = {host:?}: no member of that name is listed before this one (a member is attached to one listed above it)"
+            ));
+        }
+        if m.root != RootChoice::Spc {
+            return Err(
+                "an attached member is held by its host: give no `root` with `attach`".into(),
+            );
+        }
+    }
+    if m.nodes.counts().iter().any(|&n| n > MAX_NODES)
+        || m.stations.iter().any(|s| s.len() > MAX_NODES)
+    {
+        return Err(format!("a member has at most {MAX_NODES} nodes"));
+    }
+    let given = |p: &[f64; 3]| p.iter().all(|v| !v.is_nan());
+    if m.section == SectionForm::SixBySix && !m.shear {
+        return Err(
+            "`section = \"6x6\"` measures the shear with the rest: give no `shear = false` with it"
+                .into(),
+        );
+    }
+    if m.tip_grid.is_some() && m.tip != TipChoice::Auto {
+        return Err("`tip_grid` names the tip itself: give no `tip` with it".into());
+    }
+    if m.rbe3.is_some() {
+        if m.nodes.is_given() || !m.stations.is_empty() {
+            return Err("with `rbe3` the RBE3s' reference grids are the nodes: give no `nodes` or `stations`".into());
+        }
+        if given(&m.start) || given(&m.end) || m.chord_fraction.is_some() {
+            return Err("with `rbe3` the axis runs through the RBE3s' reference grids: give no `start`, `end` or `chord_fraction`".into());
+        }
+        if !matches!(m.interpolation, Interpolation::Auto | Interpolation::Rbe3) {
+            return Err(
+                "with `rbe3` the nodes read their RBE3s: `interpolation` does not apply".into(),
+            );
+        }
+        return Ok(());
+    }
+    if m.interpolation == Interpolation::Rbe3 {
+        return Err("`interpolation = \"rbe3\"` needs `rbe3 = [first, last]`".into());
+    }
+    if !given(&m.start) || !given(&m.end) {
+        return Err("give `start` and `end` (or `rbe3`)".into());
+    }
+    if m.nodes.is_given() != m.stations.is_empty() {
+        return Err("give either `nodes` (node counts) or `stations` (lists of stations)".into());
+    }
+    // Two stations make one element: the whole member's flexibility between its root and
+    // its tip, for a member shorter than its section is wide (a blended wing's centre
+    // body), where no section between can be read as a beam's.
+    for s in &m.stations {
+        if s.len() < 2
+            || s.windows(2)
+                .any(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater))
+        {
+            return Err(format!(
+                "stations {s:?}: a list needs 2 or more increasing stations, the root (0) and the tip included"
+            ));
+        }
+        // An element a millionth of the member long has no strain to read.
+        let span = s[s.len() - 1] - s[0];
+        if let Some(w) = s.windows(2).find(|w| w[1] - w[0] < 1e-6 * span) {
+            return Err(format!(
+                "stations {:?} and {:?} are closer than a millionth of the member's length: an element that short has no stiffness to measure",
+                w[0], w[1]
+            ));
+        }
+    }
+    if m.nodes.counts().iter().any(|&n| n < 3) {
+        return Err("every node count must be 3 or more".into());
+    }
+    Ok(())
 }
 
 /// Whether the member named `member` is `name` or one of the polyline `name`'s segments
