@@ -125,6 +125,22 @@ fn a_store_on_bushes_is_carried_on_the_bushes_it_hangs_from() {
             }
         }
     }
+    // The reduction's summary names the part, its host node and its spring, per set.
+    let summary = common::read_json(reduced.join("reduction.json"));
+    let parts: Vec<&serde_json::Value> = summary["reductions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r["mounted"] == true)
+        .collect();
+    assert_eq!(parts.len(), 2, "{summary}");
+    for p in parts {
+        assert_eq!(p["member"], "store", "{p}");
+        assert!((p["mass"].as_f64().unwrap() - 1.54e-3).abs() < 1e-12, "{p}");
+        assert!(p["host_node"].as_u64().is_some(), "{p}");
+        let k33 = p["spring"][2][2].as_f64().unwrap();
+        assert!((k33 / (4.0 * K) - 1.0).abs() < 5e-3, "{p}");
+    }
     // The modes against the built-up model: the first four (the store swaying and rolling
     // on its bushes, the box bending with it) within 0.3% and MAC 0.99 (measured at most
     // 0.08%). Lumped into its slices, rigid, the store's first mode came out +180% and the

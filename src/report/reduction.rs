@@ -15,7 +15,7 @@ use serde_json::json;
 use super::atomic::write_atomic;
 use super::svg::{line_plot, Series};
 use crate::job::{Job, JobError, MemberReduction, SetReduction};
-use fem2beam_converters::beam_model::Member;
+use fem2beam_converters::beam_model::{Constraint, Member};
 
 /// Writes `text` to `path` whole, and records the path.
 pub(crate) fn put(written: &mut Vec<PathBuf>, path: PathBuf, text: &str) -> Result<(), JobError> {
@@ -104,7 +104,7 @@ fn summary(job: &Job, sets: &[SetReduction]) -> Vec<serde_json::Value> {
     for s in sets {
         for (red, member) in s.members.iter().zip(&s.model.members) {
             let tip = &red.tip;
-            v.push(json!({
+            let mut entry = json!({
                 "member": red.name, "nodes": red.nodes, "warnings": red.warnings,
                 "interpolation": red.interpolation,
                 "cut": red.cut,
@@ -119,15 +119,65 @@ fn summary(job: &Job, sets: &[SetReduction]) -> Vec<serde_json::Value> {
                 "readings": red.readings,
                 "stations": red.stiffness.iter().map(|e| e.station).collect::<Vec<_>>(),
                 "stiffness": member.elements.iter().map(|e| e.stiffness).collect::<Vec<_>>(),
-                "inertia": if member.inertia.is_empty() { "distributed" } else { "lumped" },
-                "mass": member_masses(member) }));
+                "inertia": inertia_form(member),
+                "mass": member_masses(member) });
+            let slices = slice_masses(member);
+            if !slices.is_empty() {
+                entry["slice_mass"] = json!(slices);
+            }
+            v.push(entry);
+        }
+        // Mounted parts follow the members in the model (see crate::reduce::mount).
+        for part in &s.model.members[s.members.len().min(s.model.members.len())..] {
+            let Some(node) = part.nodes.first() else {
+                continue;
+            };
+            let held = s.model.constraints.iter().find_map(|c| match c {
+                Constraint::Spring {
+                    node: n,
+                    to,
+                    stiffness,
+                } if *n == node.id => Some((*to, Some(stiffness.clone()))),
+                Constraint::Rigid { node: n, to } if *n == node.id => Some((Some(*to), None)),
+                _ => None,
+            });
+            v.push(json!({
+                "member": part.name, "set": s.set, "mounted": true,
+                "centre_of_gravity": node.position,
+                "mass": part.inertia.iter().map(|i| i.mass).sum::<f64>(),
+                "inertia": part.inertia.first().map(|i| i.inertia),
+                "host_node": held.as_ref().and_then(|h| h.0),
+                "spring": held.and_then(|h| h.1) }));
         }
     }
     v
 }
 
-/// The member's masses as its beam model carries them: one per node where they are lumped,
-/// one per element slice (root to tip) where they are distributed.
+/// How a member carries its inertia: at its nodes, on its elements, or half of each.
+fn inertia_form(member: &Member) -> &'static str {
+    let on_elements = member.elements.iter().any(|e| !e.inertia.is_empty());
+    match (member.inertia.is_empty(), on_elements) {
+        (true, _) => "distributed",
+        (false, true) => "mixed",
+        (false, false) => "lumped",
+    }
+}
+
+/// The masses of the elements' slices (root to tip), where they carry any beside the nodes.
+fn slice_masses(member: &Member) -> Vec<f64> {
+    if member.inertia.is_empty() {
+        return Vec::new();
+    }
+    member
+        .elements
+        .iter()
+        .flat_map(|e| e.inertia.iter().map(|i| i.mass))
+        .collect()
+}
+
+/// The member's masses as its beam model carries them: one per node where they are lumped
+/// (the nodes' half where mixed, the slices' then in `slice_mass`), one per element slice
+/// (root to tip) where they are distributed.
 fn member_masses(member: &Member) -> Vec<f64> {
     if member.inertia.is_empty() {
         member
