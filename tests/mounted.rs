@@ -161,6 +161,42 @@ fn a_store_on_bushes_is_carried_on_the_bushes_it_hangs_from() {
     }
 }
 
+/// A store modelled as a stick: three CBAR grids along the box's bottom edge (beside grids
+/// 2803, 3003, 3203), each on a CBUSH to the box and carrying a CONM2.
+fn stick_store_deck() -> String {
+    let src = std::fs::read_to_string(common::sample("box_beam/box_beam.bdf")).unwrap();
+    let mut add = String::new();
+    for (i, (g, x)) in [("2803", 1400.0), ("3003", 1500.0), ("3203", 1600.0)]
+        .iter()
+        .enumerate()
+    {
+        add += &format!("GRID,{},,{x:.1},-50.0,-50.0\n", 9011 + i);
+        add += &format!("CBUSH,{},98,{g},{},,,,0\n", 9211 + i, 9011 + i);
+        add += &format!("CONM2,{},{},0,1.0e-4\n", 9311 + i, 9011 + i);
+    }
+    add += "CBAR,9501,97,9011,9012,0.0,1.0,0.0\nCBAR,9502,97,9012,9013,0.0,1.0,0.0\n";
+    add += "PBAR,97,1,100.0,1000.0,1000.0,2000.0\n";
+    add += &format!("PBUSH,98,K,{K},{K},{K}\n");
+    src.replace("ENDDATA", &format!("{add}ENDDATA"))
+}
+
+#[test]
+fn a_store_on_a_line_is_refused_by_name() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = recipe(
+        dir.path(),
+        "[[element_set]]\nname = \"stick\"\npids = [97, 98]\nas = \"mounted\"\n",
+    );
+    std::fs::write(dir.path().join("store.bdf"), stick_store_deck()).unwrap();
+    let (code, text) = run(&path);
+    assert_ne!(code, Some(0), "{text}");
+    assert!(
+        text.contains("element set stick: its grids with mass do not fix a rigid motion")
+            && text.contains("a store modelled as a stick of beams"),
+        "{text}"
+    );
+}
+
 #[test]
 fn a_mounted_set_is_refused_where_it_cannot_be_carried() {
     let dir = tempfile::tempdir().unwrap();

@@ -43,9 +43,11 @@ use fem2beam_converters::beam_model::{LumpedInertia, Member, Node};
 #[derive(Clone, Debug)]
 pub struct MountedPart {
     pub name: String,
-    /// The host member's name as the recipe lists it (a polyline's segment `<name>.k`).
+    /// The host member's name as the set gives it (a polyline's name stands for all its
+    /// segments), or the nearest member's.
     pub host: String,
-    /// Deck grid indices: the grids of the set's elements that no other element shares.
+    /// Deck grid indices: the grids of the set's elements that no other element shares,
+    /// and the grids of no element that rigid elements hang on them.
     pub grids: Vec<usize>,
 }
 
@@ -225,7 +227,7 @@ pub fn solve_body(
     let fit =
         RigidFit::weighted(cg, part.grids.iter().map(|&g| x[g]).collect(), w).map_err(|e| {
             named(format!(
-                "its massive grids cannot carry a rigid motion: {e}"
+                "its grids with mass do not fix a rigid motion ({e}): a part whose masses lie on a line (a store modelled as a stick of beams) cannot be read as one body from their translations; keep it (`as = \"keep\"`), or reduce it as a member of its own with `attach`"
             ))
         })?;
     let l = fit.radius().max(f64::MIN_POSITIVE);
