@@ -240,7 +240,16 @@ pub fn solve_body(
         .iter()
         .map(|p| load_vector(deck, a, &part.grids, &fit.spread(p)))
         .collect();
-    let solved = solve_loads(deck, a, loads).map_err(|e| named(e.to_string()))?;
+    let solved = solve_loads(deck, a, loads).map_err(|e| {
+        let e = e.to_string();
+        // A model flying free has nothing to hold the part's loads against.
+        let hint = if e.contains("mechanism") {
+            "; its loads are solved with the recipe's subcase and the members' held roots: hold the model where its members' roots are (`root = \"clamp\"` or `root = { rbe3 = N }` on the first member)"
+        } else {
+            ""
+        };
+        named(format!("{e}{hint}"))
+    })?;
     Ok(MountedBody {
         mass: total,
         cg,
