@@ -92,7 +92,7 @@ fn a_store_on_bushes_is_carried_on_the_bushes_it_hangs_from() {
             "{cg:?}"
         );
         // The spring against the box: the four bushes by hand about the CG, each term
-        // within 0.5% of the diagonal it couples (measured within 0.21%; the box and the
+        // within 0.5% of the diagonal it couples (measured within 0.08%; the box and the
         // plate add their own small flexibility in series).
         let spring = model["constraints"]
             .as_array()

@@ -28,9 +28,12 @@ use super::inertia::basic_inertia;
 use super::interpolation::{NodeFit, RigidFit};
 use super::model::{nearest_host, NodeRead, ReducedMember};
 use super::node_grid::NodeGrid;
+use super::ownership::segment_distance;
 use super::reading::NodeReading;
 use super::recipe::{ElementSet, Interpolation, MemberRecipe, Treatment};
 use super::root::{carried, spring_from, HostNode, RootSpring, RIGID_ROOT};
+use super::stiffness::translations;
+use super::tip::add_grid_forces;
 use super::ReferenceAxis;
 use crate::bdf::Deck;
 use crate::fem::mass::LumpedMass;
@@ -97,7 +100,7 @@ pub fn mounted_parts(
             }
         });
         let mut own: Vec<bool> = (0..mine.len()).map(|g| mine[g] && !shared[g]).collect();
-        take_hung_grids(deck, &mut own, &shared);
+        take_hung_grids(deck, &mut own);
         let grids: Vec<usize> = (0..own.len()).filter(|&g| own[g]).collect();
         if grids.is_empty() {
             return Err(named(
@@ -115,11 +118,7 @@ pub fn mounted_parts(
             None => {
                 let x = &deck.frames.grid_basic;
                 let c = grids.iter().map(|&g| x[g]).sum::<Vector3<f64>>() / grids.len() as f64;
-                let d = |a: &ReferenceAxis| {
-                    let e = a.end - a.start;
-                    let t = ((c - a.start).dot(&e) / e.norm_squared()).clamp(0.0, 1.0);
-                    (c - (a.start + e * t)).norm()
-                };
+                let d = |a: &ReferenceAxis| segment_distance(&c, &a.start, &a.end);
                 let k = (0..axes.len())
                     .min_by(|&i, &j| d(&axes[i]).total_cmp(&d(&axes[j])))
                     .ok_or_else(|| named("the recipe has no member to mount it on".into()))?;
@@ -137,9 +136,9 @@ pub fn mounted_parts(
 
 /// Adds to the part's grids `own` every grid of no element that a rigid element ties to
 /// them (an RBE2 hub carrying a CONM2, an RBE3's reference grid), through chains of them:
-/// such a grid's mass moves with the part. A grid of another element (`shared`, or the
-/// host's grid at a hinge's RBE2) stays out.
-fn take_hung_grids(deck: &Deck, own: &mut [bool], shared: &[bool]) {
+/// such a grid's mass moves with the part. A grid of an element (the host's grid at a
+/// hinge's RBE2) stays out.
+fn take_hung_grids(deck: &Deck, own: &mut [bool]) {
     let index = |id: u32| deck.grid_index(id);
     let mut links: Vec<Vec<usize>> = Vec::new();
     for e in &deck.rbe2.items {
@@ -173,7 +172,7 @@ fn take_hung_grids(deck: &Deck, own: &mut [bool], shared: &[bool]) {
         for link in &links {
             if link.iter().any(|&g| own[g]) {
                 for &g in link {
-                    if !own[g] && !element[g] && !shared[g] {
+                    if !own[g] && !element[g] {
                         own[g] = true;
                         grew = true;
                     }
@@ -184,26 +183,6 @@ fn take_hung_grids(deck: &Deck, own: &mut [bool], shared: &[bool]) {
             break;
         }
     }
-}
-
-/// The g-set load vector (CD components) of the forces `f` on `grids` (basic).
-fn load_vector(deck: &Deck, a: &Assembled, grids: &[usize], f: &[Vector3<f64>]) -> Vec<f64> {
-    let mut v = vec![0.0; crate::fem::dofs::n_dofs(deck)];
-    for (fi, &g) in f.iter().zip(grids) {
-        let local = a.frames.axes(g).transpose() * fi;
-        for c in 0..3 {
-            v[6 * g + c] += local[c];
-        }
-    }
-    v
-}
-
-/// The translations in basic of `grids` in a g-set solution (CD components).
-fn translations(a: &Assembled, grids: &[usize], u_g: &[f64]) -> Vec<Vector3<f64>> {
-    grids
-        .iter()
-        .map(|&g| a.frames.axes(g) * Vector3::new(u_g[6 * g], u_g[6 * g + 1], u_g[6 * g + 2]))
-        .collect()
 }
 
 /// The part's inertia and its six inertial load cases solved on the built-up model `a`.
@@ -238,7 +217,11 @@ pub fn solve_body(
     });
     let loads = cases
         .iter()
-        .map(|p| load_vector(deck, a, &part.grids, &fit.spread(p)))
+        .map(|p| {
+            let mut v = vec![0.0; crate::fem::dofs::n_dofs(deck)];
+            add_grid_forces(&mut v, a, &part.grids, &fit.spread(p));
+            v
+        })
         .collect();
     let solved = solve_loads(deck, a, loads).map_err(|e| {
         let e = e.to_string();
@@ -300,8 +283,9 @@ impl MountedBody {
         let mut q = Matrix6::zeros();
         let mut r = Matrix6::zeros();
         let mut share: f64 = 0.0;
+        let reading = self.node_grid();
         for (c, (p, u_g)) in self.cases.iter().zip(&self.displacements).enumerate() {
-            let own = self.fit.motion(&translations(a, &self.part.grids, u_g));
+            let own = self.fit.motion(&translations(a, &reading, u_g));
             let relative = own - carried(&host.motion(a, u_g), &host.at, &self.cg);
             q.set_column(c, &relative);
             r.set_column(c, p);

@@ -9,7 +9,7 @@ use crate::bdf::Deck;
 use nalgebra::Vector3;
 
 /// Distance from `x` to the segment from `a` to `b`.
-fn segment_distance(x: &Vector3<f64>, a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
+pub(super) fn segment_distance(x: &Vector3<f64>, a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
     let d = b - a;
     let t = ((x - a).dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
     (x - (a + d * t)).norm()

@@ -96,7 +96,7 @@ pub fn fitted_motion(
 }
 
 /// The translations in basic of a node's grids in `u_g` (six CD components per grid).
-fn translations(a: &Assembled, gs: &NodeGrid, u_g: &[f64]) -> Vec<Vector3<f64>> {
+pub(super) fn translations(a: &Assembled, gs: &NodeGrid, u_g: &[f64]) -> Vec<Vector3<f64>> {
     gs.iter()
         .map(|&(g, _)| a.frames.axes(g) * Vector3::new(u_g[6 * g], u_g[6 * g + 1], u_g[6 * g + 2]))
         .collect()

@@ -31,6 +31,16 @@ use super::ReferenceAxis;
 use crate::bdf::Deck;
 use crate::fem::solve::Assembled;
 
+/// Adds the forces `f` (basic) on `grids` to the g-set load vector `v` (CD components).
+pub fn add_grid_forces(v: &mut [f64], a: &Assembled, grids: &[usize], f: &[Vector3<f64>]) {
+    for (fi, &g) in f.iter().zip(grids) {
+        let local = a.frames.axes(g).transpose() * fi;
+        for c in 0..3 {
+            v[6 * g + c] += local[c];
+        }
+    }
+}
+
 /// What a tip is, for the report.
 #[derive(Clone, Debug, Serialize, PartialEq)]
 #[serde(tag = "kind", rename_all = "lowercase")]
@@ -89,14 +99,7 @@ impl Tip {
                     v[6 * g + 3 + c] += ml[c];
                 }
             }
-            Loading::Spider(grids, fit) => {
-                for (f, &g) in fit.spread(p).iter().zip(grids) {
-                    let local = a.frames.axes(g).transpose() * f;
-                    for c in 0..3 {
-                        v[6 * g + c] += local[c];
-                    }
-                }
-            }
+            Loading::Spider(grids, fit) => add_grid_forces(&mut v, a, grids, &fit.spread(p)),
         }
         v
     }

@@ -352,8 +352,8 @@ pub fn distorted_modes(pairs: &[ModePair]) -> Option<String> {
 }
 
 /// The share of a mode's motion (as [`ModePair::section_distortion`]) above which a
-/// mounted part is said to bend in it: swept_wing's aileron reads under 0.1% in its first
-/// four modes, bwb's fin 2.7 and 2.9% in modes 3 and 4, where it bends as a cantilever.
+/// mounted part is said to bend in it: swept_wing's aileron stays under it in its first
+/// four modes, bwb's fin reads 2.7 and 2.9% in modes 3 and 4, where it bends as a cantilever.
 pub const BODY_DISTORTED: f64 = 0.01;
 
 /// A warning naming the modes in which a mounted part bends, or none.
