@@ -197,6 +197,32 @@ fn a_store_on_a_line_is_refused_by_name() {
     );
 }
 
+/// A store the deck holds itself (its hub on an SPC) does not move under its loads: the
+/// beam clamps it, and says why, instead of tying it to the box.
+#[test]
+fn a_store_the_deck_holds_is_clamped() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = recipe(dir.path(), MOUNTED);
+    let deck = common::store_deck(K).replace("ENDDATA", "SPC1,1,123456,9005\nENDDATA");
+    std::fs::write(dir.path().join("store.bdf"), deck).unwrap();
+    let (code, text) = run(&path);
+    assert_eq!(code, Some(0), "{text}");
+    assert!(
+        text.contains("element set store: it does not move under its own inertial loads, so the deck holds it"),
+        "{text}"
+    );
+    let model = common::read_json(dir.path().join("reduced").join("beam_11.json"));
+    let store = model["members"][1]["nodes"][0]["id"].clone();
+    assert!(
+        model["constraints"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|c| c["clamped"]["node"] == store),
+        "{model}"
+    );
+}
+
 #[test]
 fn a_mounted_set_is_refused_where_it_cannot_be_carried() {
     let dir = tempfile::tempdir().unwrap();

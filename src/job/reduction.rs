@@ -100,13 +100,16 @@ impl Job {
             });
             reduced.push(red);
         }
-        // Mounted parts after every member: each hangs on a member reduced above.
+        // Mounted parts after every member: each hangs on a member reduced above. What
+        // they say is the set's to report, as the joining's is (they have no member entry).
+        let mut part_warnings = Vec::new();
         for body in &self.prep.mounted {
             let red = body.reduced(&self.prep.assembled, &reduced)?;
-            said.extend(red.warnings.iter().cloned());
+            part_warnings.extend(red.warnings.iter().cloned());
             reduced.push(red);
         }
-        let (model, warnings) = join_reduced(self.header(), reduced);
+        let (model, mut warnings) = join_reduced(self.header(), reduced);
+        warnings.splice(0..0, part_warnings);
         said.extend(warnings.iter().cloned());
         check_model(&model).map_err(|why| {
             JobError::Input(format!(

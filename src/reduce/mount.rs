@@ -299,8 +299,19 @@ impl MountedBody {
         spring_from(&q, &r, l, share)
     }
 
+    /// Whether the part does not move at all under its own loads: the deck holds it (its
+    /// SPCs, a support), not its host.
+    fn held_by_the_deck(&self, a: &Assembled) -> bool {
+        let reading = self.node_grid();
+        self.displacements.iter().all(|u_g| {
+            let own = self.fit.motion(&translations(a, &reading, u_g));
+            own.iter().all(|v| *v == 0.0)
+        })
+    }
+
     /// The body as a reduced member of one node, attached to its host (reduced among
-    /// `earlier`) by its measured spring, or by a rigid link where it moves with the host.
+    /// `earlier`) by its measured spring, or by a rigid link where it moves with the host;
+    /// clamped where the deck holds it.
     pub fn reduced(
         &self,
         a: &Assembled,
@@ -346,7 +357,13 @@ impl MountedBody {
             .iter()
             .map(|n| format!("element set {}: its load cases: {n}", self.part.name))
             .collect();
-        if spring.is_none() {
+        let held = self.held_by_the_deck(a);
+        if held {
+            warnings.push(format!(
+                "element set {}: it does not move under its own inertial loads, so the deck holds it (its SPCs or a support), not {}: the beam model clamps it at its centre of gravity",
+                self.part.name, host.member.name
+            ));
+        } else if spring.is_none() {
             warnings.push(format!(
                 "element set {}: it moves with node {} of {} under its own inertial loads (within {:.1}% of its motion): the beam model ties it there by a rigid link",
                 self.part.name, node.id, host.member.name, 100.0 * RIGID_ROOT
@@ -365,7 +382,8 @@ impl MountedBody {
                 condition: self.fit.condition(),
             }],
             root: spring,
-            attach: Some(host.member.name.clone()),
+            // Unattached, the joining clamps it (see super::model::join_members).
+            attach: (!held).then(|| host.member.name.clone()),
             fits: (vec![self.node_grid()], vec![NodeFit::One(self.fit.clone())]),
             warnings,
             mounted: true,
