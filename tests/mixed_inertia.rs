@@ -4,8 +4,6 @@
 
 mod common;
 
-use std::process::Command;
-
 /// box_beam's recipe at 6 nodes with `mass = "<form>"`: the validation's JSON.
 fn validated(dir: &std::path::Path, form: &str) -> serde_json::Value {
     let deck = common::sample("box_beam/box_beam.bdf");
@@ -16,19 +14,15 @@ fn validated(dir: &std::path::Path, form: &str) -> serde_json::Value {
     )
     .unwrap();
     let json = dir.join(format!("{form}.json"));
-    let out = Command::new(env!("CARGO_BIN_EXE_fem2beam"))
-        .args(["validate", recipe.to_str().unwrap(), "--out"])
-        .arg(dir.join(form))
-        .arg("--json")
-        .arg(&json)
-        .output()
-        .unwrap();
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stdout)
-    );
+    let (code, said) = common::fem2beam_says(&[
+        "validate",
+        recipe.to_str().unwrap(),
+        "--out",
+        dir.join(form).to_str().unwrap(),
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{said}");
     common::read_json(json)
 }
 

@@ -5,7 +5,6 @@
 mod common;
 
 use std::path::Path;
-use std::process::Command;
 
 /// The bushes' stiffness (N/mm, each translation): soft, so that the store's own modes
 /// (16 to 49 Hz on them) fall among the box's (its first bending 27.6 Hz).
@@ -25,16 +24,7 @@ fn recipe(dir: &Path, sets: &str) -> std::path::PathBuf {
 const MOUNTED: &str = "[[element_set]]\nname = \"store\"\npids = [9, 98]\nas = \"mounted\"\n";
 
 fn run(recipe: &Path) -> (Option<i32>, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_fem2beam"))
-        .args(["run", recipe.to_str().unwrap()])
-        .output()
-        .unwrap();
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    (out.status.code(), text)
+    common::fem2beam_says(&["run", recipe.to_str().unwrap()])
 }
 
 /// The 6x6 of springs `k` (translations) at `points`, about `cg`: sum T_i^T k T_i with

@@ -104,8 +104,7 @@ fn element_is_sound(m: &Member, e: &Element) -> Result<(), String> {
         return Err(format!("{name}: both ends are the same node"));
     }
     for (k, i) in e.inertia.iter().enumerate() {
-        let t: Vec<f64> = i.inertia.iter().flatten().copied().collect();
-        if !(i.mass.is_finite() && i.mass >= 0.0 && finite(&i.cg_offset) && finite(&t)) {
+        if !mass_is_sound(i.mass, &i.cg_offset, &i.inertia) {
             return Err(format!(
                 "{name}: inertia slice {}: the mass, CG offset or inertia is not a finite number (or the mass is negative)",
                 k + 1
@@ -164,8 +163,7 @@ fn inertia_is_sound(m: &Member) -> Result<(), String> {
                 i.node
             ));
         }
-        let t: Vec<f64> = i.inertia.iter().flatten().copied().collect();
-        if !(i.mass.is_finite() && i.mass >= 0.0 && finite(&i.cg_offset) && finite(&t)) {
+        if !mass_is_sound(i.mass, &i.cg_offset, &i.inertia) {
             return Err(format!(
                 "node {}: the lumped mass, CG offset or inertia is not a finite number (or the mass is negative)",
                 i.node
@@ -173,6 +171,11 @@ fn inertia_is_sound(m: &Member) -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+/// A mass that is finite and not negative, with a finite CG offset and inertia.
+fn mass_is_sound(mass: f64, cg_offset: &[f64; 3], inertia: &[[f64; 3]; 3]) -> bool {
+    mass.is_finite() && mass >= 0.0 && finite(cg_offset) && finite(inertia.as_flattened())
 }
 
 /// Springs finite and symmetric, with no negative diagonal term.
