@@ -14,4 +14,5 @@ pub mod job;
 pub mod numerics;
 pub mod reduce;
 pub mod report;
+pub mod stick;
 pub mod validate;

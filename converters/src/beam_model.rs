@@ -118,6 +118,10 @@ pub enum Constraint {
     Clamped { node: u32 },
     /// Translations fixed, rotations free.
     Pinned { node: u32 },
+    /// The listed components (1-3 the translations, 4-6 the rotations, basic) fixed and
+    /// the others free: an SPC of some components, as a stick deck's root held in
+    /// everything but plunge and pitch (format 0.9).
+    Held { node: u32, components: Vec<u8> },
     /// `node` and `to` share all six degrees of freedom.
     ClampedRelative { node: u32, to: u32 },
     /// `node` and `to` share their translations and rotate freely of each other.
@@ -143,16 +147,33 @@ pub enum Constraint {
 
 impl Constraint {
     /// The node held, the node it is tied to (none for an absolute constraint), and how many
-    /// leading components (translations first, then rotations) are tied (none for a spring,
-    /// which ties nothing and stiffens its node).
+    /// components are tied (none for a spring, which ties nothing and stiffens its node);
+    /// which ones, [`Constraint::held`] says.
     pub fn parts(&self) -> (u32, Option<u32>, usize) {
         match *self {
             Constraint::Spring { node, to, .. } => (node, to, 0),
+            Constraint::Held {
+                node,
+                ref components,
+            } => (node, None, components.len()),
             Constraint::Clamped { node } => (node, None, 6),
             Constraint::Pinned { node } => (node, None, 3),
             Constraint::ClampedRelative { node, to } => (node, Some(to), 6),
             Constraint::PinnedRelative { node, to } => (node, Some(to), 3),
             Constraint::Rigid { node, to } => (node, Some(to), 6),
+        }
+    }
+
+    /// Which of the six components (translations, then rotations) are tied.
+    pub fn held(&self) -> [bool; 6] {
+        match self {
+            Constraint::Held { components, .. } => {
+                std::array::from_fn(|k| components.contains(&(k as u8 + 1)))
+            }
+            c => {
+                let n = c.parts().2;
+                std::array::from_fn(|k| k < n)
+            }
         }
     }
 }

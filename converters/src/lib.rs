@@ -12,7 +12,7 @@ pub use beam_model::BeamModel;
 
 /// The format version this crate writes: (major, minor). A change a reader of an older minor
 /// version can ignore bumps the minor; anything else bumps the major.
-pub const FORMAT_VERSION: (u32, u32) = (0, 8);
+pub const FORMAT_VERSION: (u32, u32) = (0, 9);
 
 /// Where a beam model came from.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

@@ -5,6 +5,7 @@ use std::collections::HashMap;
 use super::cards::constraint::{SetAdd, Spc, Spc1, Suport};
 use super::cards::coord::{Cord1, Cord2};
 use super::cards::dynamic::{Eigr, Eigrl};
+use super::cards::general::Genel;
 use super::cards::grid::{Grdset, Grid, Spoint};
 use super::cards::line::{BarOr, Cbar, Cbeam, Conrod, Crod, Pbar, Pbarl, Pbeam, Pbeaml, Prod};
 use super::cards::load::{Grav, LoadCombination, Pload4, PointLoad, Sload};
@@ -43,6 +44,7 @@ macro_rules! for_each_card_table {
             celas1,
             celas2,
             cbush,
+            genel,
             conm1,
             conm2,
             cmass2,
@@ -112,6 +114,7 @@ pub struct Deck {
     pub celas1: Table<Celas1>,
     pub celas2: Table<Celas2>,
     pub cbush: Table<Cbush>,
+    pub genel: Table<Genel>,
     pub conm1: Table<Conm1>,
     pub conm2: Table<Conm2>,
     pub cmass2: Table<Cmass2>,
@@ -273,6 +276,7 @@ impl Deck {
             "CELAS1" => put!(celas1, Celas1),
             "CELAS2" => put!(celas2, Celas2),
             "CBUSH" => put!(cbush, Cbush),
+            "GENEL" => put!(genel, Genel),
             "CONM1" => put!(conm1, Conm1),
             "CONM2" => put!(conm2, Conm2),
             "CMASS2" => put!(cmass2, Cmass2),

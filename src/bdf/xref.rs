@@ -237,6 +237,7 @@ fn sort_tables(d: &mut Deck) {
     d.celas1.sort_by_key(|e| e.eid);
     d.celas2.sort_by_key(|e| e.eid);
     d.cbush.sort_by_key(|e| e.eid);
+    d.genel.sort_by_key(|e| e.eid);
     d.conm1.sort_by_key(|e| e.eid);
     d.conm2.sort_by_key(|e| e.eid);
     d.cmass2.sort_by_key(|e| e.eid);
@@ -311,7 +312,7 @@ fn check_duplicates(d: &Deck, diags: &mut Vec<Diagnostic>) {
 /// that NASTRAN runs (the corpus's bwb and plate_wing_2mode) reuse shell ids for RBE2s and
 /// CONM2s.
 fn element_ids(d: &Deck) -> Vec<IdColumn<'_>> {
-    use super::cards::{line::*, shell::*, spring::*};
+    use super::cards::{general::*, line::*, shell::*, spring::*};
     ids!(
         d.cquad4, "CQUAD4", |e: &Cquad4| e.eid;
         d.ctria3, "CTRIA3", |e: &Ctria3| e.eid;
@@ -323,6 +324,7 @@ fn element_ids(d: &Deck) -> Vec<IdColumn<'_>> {
         d.celas1, "CELAS1", |e: &Celas1| e.eid;
         d.celas2, "CELAS2", |e: &Celas2| e.eid;
         d.cbush, "CBUSH", |e: &Cbush| e.eid;
+        d.genel, "GENEL", |e: &Genel| e.eid;
     )
 }
 
@@ -645,6 +647,11 @@ fn check_references(d: &Deck, diags: &mut Vec<Diagnostic>) {
         }
         if let Some(cid) = e.cid {
             coord!("CBUSH", e.eid, loc, cid);
+        }
+    }
+    for (e, loc) in d.genel.iter() {
+        for end in e.ui.iter().chain(&e.ud) {
+            point!("GENEL", e.eid, loc, end.grid, end.component);
         }
     }
     for (e, loc) in d.conm1.iter() {

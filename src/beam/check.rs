@@ -178,9 +178,22 @@ fn mass_is_sound(mass: f64, cg_offset: &[f64; 3], inertia: &[[f64; 3]; 3]) -> bo
     mass.is_finite() && mass >= 0.0 && finite(cg_offset) && finite(inertia.as_flattened())
 }
 
-/// Springs finite and symmetric, with no negative diagonal term.
+/// Springs finite and symmetric, with no negative diagonal term; a `held` constraint's
+/// components 1 to 6, each once, at least one.
 fn springs_are_sound(model: &BeamModel) -> Result<(), String> {
     for c in &model.constraints {
+        if let fem2beam_converters::beam_model::Constraint::Held { node, components } = c {
+            let mut seen = [false; 6];
+            let sound = !components.is_empty()
+                && components.iter().all(|&k| {
+                    (1..=6).contains(&k) && !std::mem::replace(&mut seen[k as usize - 1], true)
+                });
+            if !sound {
+                return Err(format!(
+                    "held node {node}: the components {components:?} must be 1 to 6 (translations, then rotations), each once"
+                ));
+            }
+        }
         if let fem2beam_converters::beam_model::Constraint::Spring {
             node, stiffness, ..
         } = c

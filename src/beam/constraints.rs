@@ -28,6 +28,13 @@ pub fn describe(c: &Constraint) -> String {
     match c.parts() {
         (n, None, 0) => format!("spring at node {n}"),
         (n, Some(t), 0) => format!("spring from node {t} to node {n}"),
+        (n, None, _) if matches!(c, Constraint::Held { .. }) => {
+            let code: String = (1..=6u8)
+                .filter(|&k| c.held()[k as usize - 1])
+                .map(|k| char::from(b'0' + k))
+                .collect();
+            format!("node {n} held in {code}")
+        }
         (n, None, 6) => format!("clamped node {n}"),
         (n, None, _) => format!("pinned node {n}"),
         (n, Some(t), 6) if matches!(c, Constraint::Rigid { .. }) => {
@@ -70,7 +77,7 @@ pub fn constraint_rows(
     let mut labels = Vec::new();
     let mut owner = Vec::new();
     for (ci, c) in model.constraints.iter().enumerate() {
-        let (node, to, count) = c.parts();
+        let (node, to, _) = c.parts();
         let name = describe(c);
         let rigid = matches!(c, Constraint::Rigid { .. });
         // A spring between two nodes acts through a lever too (see [`lever_map`]).
@@ -101,7 +108,8 @@ pub fn constraint_rows(
         // Row k ties component k of q_node + A q_to (A = -I for a tie of collocated nodes,
         // the lever's map for a rigid link).
         let a = lever_map(&lever);
-        for (k, comp) in COMPONENT.iter().enumerate().take(count) {
+        let held = c.held();
+        for (k, comp) in COMPONENT.iter().enumerate().filter(|(k, _)| held[*k]) {
             let mut row = vec![(6 * i + k, 1.0)];
             if let Some(j) = j {
                 row.extend(

@@ -27,7 +27,9 @@ macro_rules! say_inline {
 mod aero;
 mod beam;
 mod check;
+mod export;
 mod flutter;
+mod import;
 mod options;
 mod reduce;
 mod run;
@@ -70,11 +72,17 @@ pub enum Command {
     Aero(aero::AeroArgs),
     /// Solve an AVL geometry file with fem2beam's vortex lattice (laid out as AVL's).
     Vlm(vlm::VlmArgs),
+    /// Write a beam-model file in another tool's format: a NASTRAN stick deck (SOL 103).
+    Export(export::ExportArgs),
+    /// Read a stick deck (NASTRAN CBAR/CBEAM chains with their masses) as a beam-model file.
+    Import(import::ImportArgs),
 }
 
 pub fn run(cli: Cli) -> Result<ExitCode, String> {
     match cli.command {
         Command::Check(a) => check::run(a),
+        Command::Export(a) => export::run(a),
+        Command::Import(a) => import::run(a),
         Command::Solve(a) => solve::run(a),
         Command::Reduce(a) => reduce::run(a),
         Command::Validate(a) => validate::run(a),

@@ -383,11 +383,33 @@ pub fn cbeam_axes(
     })
 }
 
-/// Every element's stiffness matrix (basic frame).
-pub fn element_matrices(deck: &Deck, frames: &GridFrames) -> Result<Vec<ElementMatrix>, FemError> {
+/// A CBAR's or CBEAM's stiffness at its grids (basic), with its card and id.
+pub struct LineStiffness {
+    pub card: &'static str,
+    pub eid: u32,
+    /// GA's and GB's indices in the deck's grid table.
+    pub ga: usize,
+    pub gb: usize,
+    /// 12 x 12 over GA's and GB's six components.
+    pub k: ElementMatrix,
+}
+
+impl LineStiffness {
+    fn of(card: &'static str, eid: u32, k: ElementMatrix) -> Self {
+        LineStiffness {
+            card,
+            eid,
+            ga: k.grids[0],
+            gb: k.grids[1],
+            k,
+        }
+    }
+}
+
+/// Every CBAR's and CBEAM's stiffness, in that order.
+pub fn line_elements(deck: &Deck, frames: &GridFrames) -> Result<Vec<LineStiffness>, FemError> {
     let l = Lookup { deck };
     let mut out = Vec::new();
-    out.extend(shell::shell_matrices(deck)?);
     let bar_or = deck.baror.as_ref().and_then(|b| b.orientation);
     let bar_offt = deck.baror.as_ref().and_then(|b| b.offt.clone());
     for e in &deck.cbar.items {
@@ -405,7 +427,11 @@ pub fn element_matrices(deck: &Deck, frames: &GridFrames) -> Result<Vec<ElementM
             wa: e.wa,
             wb: e.wb,
         };
-        out.push(line_element(&l, frames, "CBAR", pid, &ends)?);
+        out.push(LineStiffness::of(
+            "CBAR",
+            e.eid,
+            line_element(&l, frames, "CBAR", pid, &ends)?,
+        ));
     }
     for e in &deck.cbeam.items {
         if e.sa.is_some() || e.sb.is_some() {
@@ -416,8 +442,21 @@ pub fn element_matrices(deck: &Deck, frames: &GridFrames) -> Result<Vec<ElementM
             ));
         }
         let (pid, ends) = cbeam_ends(deck, e);
-        out.push(line_element(&l, frames, "CBEAM", pid, &ends)?);
+        out.push(LineStiffness::of(
+            "CBEAM",
+            e.eid,
+            line_element(&l, frames, "CBEAM", pid, &ends)?,
+        ));
     }
+    Ok(out)
+}
+
+/// Every element's stiffness matrix (basic frame).
+pub fn element_matrices(deck: &Deck, frames: &GridFrames) -> Result<Vec<ElementMatrix>, FemError> {
+    let l = Lookup { deck };
+    let mut out = Vec::new();
+    out.extend(shell::shell_matrices(deck)?);
+    out.extend(line_elements(deck, frames)?.into_iter().map(|l| l.k));
     for e in &deck.crod.items {
         let i = deck.prod.find(e.pid, |p| p.pid).ok_or_else(|| {
             FemError::card("CROD", e.eid, format!("PROD {} is not in the deck", e.pid))
@@ -626,5 +665,6 @@ pub fn stiffness(deck: &Deck, frames: &GridFrames) -> Result<Triplets, FemError>
         .collect();
     let mut t = parts.concat();
     t.extend(scalar);
+    super::elements::general::general_elements(deck, &mut t)?;
     Ok(t)
 }

@@ -6,6 +6,7 @@ pub mod constraint;
 pub mod coord;
 pub mod dynamic;
 pub mod fields;
+pub mod general;
 pub mod grid;
 pub mod line;
 pub mod load;

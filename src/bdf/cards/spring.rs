@@ -10,7 +10,7 @@ pub struct ScalarEnd {
     pub component: u8,
 }
 
-fn scalar_end(f: &Fields, g: usize, c: usize) -> CardResult<Option<ScalarEnd>> {
+pub(super) fn scalar_end(f: &Fields, g: usize, c: usize) -> CardResult<Option<ScalarEnd>> {
     let Some(grid) = f.id_opt(g, "Gi")? else {
         return Ok(None);
     };

@@ -1,7 +1,9 @@
 //! Element stiffness matrices in the basic frame, one file per element family. Each gives
-//! its grids and a dense matrix over their six components (basic), grid by grid.
+//! its grids and a dense matrix over their six components (basic), grid by grid; the general
+//! element (GENEL), whose components are its grids' own, goes to g-set triplets instead.
 
 pub mod bar;
+pub mod general;
 pub mod rod;
 pub mod shear_panel;
 pub mod shell;

@@ -1,0 +1,135 @@
+//! `fem2beam export MODEL --to nastran [--out FILE] [--elements beam|general] [--modes N]
+//! [--wtmass W]`: a beam-model file as a NASTRAN stick deck for SOL 103 (see
+//! `fem2beam::stick::deck_out`). Prints what it wrote and what the deck does not hold.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Args, ValueEnum};
+
+use fem2beam::stick::deck_out::{as_written, stick_deck, ElementForm, StickOptions};
+use fem2beam_converters::BeamModel;
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum Format {
+    /// A NASTRAN bulk-data stick deck (SOL 103).
+    Nastran,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum Elements {
+    /// CBEAM/PBEAM; what PBEAM cannot hold is dropped and listed.
+    Beam,
+    /// GENEL: the beam solver's element exactly.
+    General,
+}
+
+#[derive(Args, Debug)]
+pub struct ExportArgs {
+    /// The beam-model file (JSON).
+    pub model: PathBuf,
+    /// The format to write.
+    #[arg(long = "to", value_enum)]
+    pub to: Format,
+    /// The file to write (default: the model's name with .bdf).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// How the beam elements are written.
+    #[arg(long, value_enum, default_value = "beam")]
+    pub elements: Elements,
+    /// EIGRL's number of modes.
+    #[arg(long, default_value_t = 10, value_parser = super::options::at_least_one)]
+    pub modes: usize,
+    /// PARAM WTMASS for the deck, where the model's masses are weights (as the deck it came
+    /// from had them).
+    #[arg(long, value_parser = super::options::mass_factor)]
+    pub wtmass: Option<f64>,
+}
+
+pub fn run(a: ExportArgs) -> Result<ExitCode, String> {
+    let text = std::fs::read_to_string(&a.model)
+        .map_err(|e| format!("cannot read {}: {e}", a.model.display()))?;
+    let model = match BeamModel::from_json(&text).map_err(|e| e.to_string()) {
+        Ok(m) => m,
+        Err(e) => {
+            say!("error: {}: {e}", a.model.display());
+            return Ok(ExitCode::from(1));
+        }
+    };
+    let Format::Nastran = a.to;
+    let options = StickOptions {
+        elements: match a.elements {
+            Elements::Beam => ElementForm::Beam,
+            Elements::General => ElementForm::General,
+        },
+        modes: a.modes,
+        wtmass: a.wtmass,
+    };
+    let deck = match stick_deck(&model, &options) {
+        Ok(d) => d,
+        Err(e) => {
+            say!("error: {}: {e}", a.model.display());
+            return Ok(ExitCode::from(1));
+        }
+    };
+    let out = a.out.unwrap_or_else(|| a.model.with_extension("bdf"));
+    fem2beam::report::atomic::write_atomic(&out, deck.text.as_bytes())
+        .map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+    let counts: Vec<String> = deck
+        .counts
+        .iter()
+        .map(|(card, n)| format!("{n} {card}"))
+        .collect();
+    say!("wrote {} ({})", out.display(), counts.join(", "));
+    for n in &deck.notes {
+        say!("note: {n}");
+    }
+    if let Some(line) = what_it_costs(&model, &options) {
+        say!("{line}");
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Where the deck drops or lumps something: how far the model it holds moves the beam
+/// model's frequencies (both by the beam solver), as a line to print.
+fn what_it_costs(model: &BeamModel, o: &StickOptions) -> Option<String> {
+    let written = as_written(model, o.elements);
+    if &written == model {
+        return None;
+    }
+    let hz = |m: &BeamModel| {
+        fem2beam::beam::modal::modes(m, o.wtmass.unwrap_or(1.0), o.modes)
+            .map(|(_, modes)| modes.iter().map(|m| m.frequency_hz).collect::<Vec<f64>>())
+    };
+    let (want, got) = match (hz(model), hz(&written)) {
+        (Ok(a), Ok(b)) => (a, b),
+        (Err(e), _) | (_, Err(e)) => {
+            return Some(format!(
+                "note: the frequencies the deck gives could not be compared with the model's: {e}"
+            ))
+        }
+    };
+    let top = want.iter().cloned().fold(0.0, f64::max);
+    let (k, worst) = want
+        .iter()
+        .zip(&got)
+        .enumerate()
+        // Rigid-body modes (0 Hz) have no relative error.
+        .filter(|(_, (w, _))| **w > 1e-6 * top)
+        .map(|(k, (w, g))| (k + 1, (g - w) / w))
+        .fold(
+            (0, 0.0f64),
+            |a, b| if b.1.abs() > a.1.abs() { b } else { a },
+        );
+    if worst.abs() < 1e-5 {
+        return Some(format!(
+            "the deck's first {} frequencies (of the model as written, by the beam solver) are the beam model's within 0.001%",
+            want.len()
+        ));
+    }
+    Some(format!(
+        "the deck's first {} frequencies (of the model as written, by the beam solver) differ from the beam model's by up to {:+.3}% (mode {k})",
+        want.len(),
+        100.0 * worst
+    ))
+}
