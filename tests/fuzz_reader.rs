@@ -21,7 +21,7 @@ const NAMES: &[&str] = &[
     "PELAS", "PBUSH", "PSHEAR", "MAT1", "MAT2", "MAT8", "RBE2", "RBE3", "RBAR", "MPC", "SPC",
     "SPC1", "SPCADD", "FORCE", "MOMENT", "LOAD", "PLOAD4", "GRAV", "EIGRL", "EIGR", "PARAM",
     "SUPORT", "SUPORT1", "CORD2R", "CORD2C", "CORD1R", "GRDSET", "BAROR", "CSHEAR", "INCLUDE",
-    "ENDDATA", "CAERO1", "SPOINT", "SLOAD",
+    "ENDDATA", "CAERO1", "SPOINT", "SLOAD", "GENEL",
 ];
 
 fn field_value() -> impl Strategy<Value = String> {
@@ -34,6 +34,10 @@ fn field_value() -> impl Strategy<Value = String> {
         Just("THRU".to_string()),
         Just("YES".to_string()),
         Just("UM".to_string()),
+        Just("UD".to_string()),
+        Just("K".to_string()),
+        Just("Z".to_string()),
+        Just("S".to_string()),
         Just("+".to_string()),
         "[A-Z0-9.+*-]{1,8}",
         "[ -~]{0,10}",
@@ -143,6 +147,11 @@ fn generated_decks_never_panic() {
             // find nothing, but must not panic).
             for d in &r.diagnostics.items {
                 let _ = d.render(&r.files);
+            }
+            // A deck that reads is read as a stick (`import`) without a panic: an error or a
+            // model that passes the beam check.
+            if r.is_usable() {
+                let _ = fem2beam::stick::deck_in::beam_model_of(&r.deck, "fuzz.bdf", "");
             }
             Ok(())
         },

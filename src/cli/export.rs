@@ -14,6 +14,8 @@ use fem2beam_converters::BeamModel;
 pub enum Format {
     /// A NASTRAN bulk-data stick deck (SOL 103).
     Nastran,
+    /// A VTK XML unstructured grid (.vtu) for ParaView: the beam and its modes.
+    Vtk,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -31,13 +33,13 @@ pub struct ExportArgs {
     /// The format to write.
     #[arg(long = "to", value_enum)]
     pub to: Format,
-    /// The file to write (default: the model's name with .bdf).
+    /// The file to write (default: the model's name with .bdf or .vtu).
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// How the beam elements are written.
     #[arg(long, value_enum, default_value = "beam")]
     pub elements: Elements,
-    /// EIGRL's number of modes.
+    /// Modes: EIGRL's number (nastran), the mode shapes written (vtk).
     #[arg(long, default_value_t = 10, value_parser = super::options::at_least_one)]
     pub modes: usize,
     /// PARAM WTMASS for the deck, where the model's masses are weights (as the deck it came
@@ -56,7 +58,9 @@ pub fn run(a: ExportArgs) -> Result<ExitCode, String> {
             return Ok(ExitCode::from(1));
         }
     };
-    let Format::Nastran = a.to;
+    if let Format::Vtk = a.to {
+        return vtk(&a, &model);
+    }
     let options = StickOptions {
         elements: match a.elements {
             Elements::Beam => ElementForm::Beam,
@@ -132,4 +136,49 @@ fn what_it_costs(model: &BeamModel, o: &StickOptions) -> Option<String> {
         want.len(),
         100.0 * worst
     ))
+}
+
+/// The beam and its first modes (by the beam solver, masses times `--wtmass`) as a `.vtu`.
+fn vtk(a: &ExportArgs, model: &BeamModel) -> Result<ExitCode, String> {
+    use fem2beam_converters::vtk::{beam_vtu, node_order, NodeField};
+    if let Err(e) = fem2beam::beam::check::check_model(model) {
+        say!("error: {}: {e}", a.model.display());
+        return Ok(ExitCode::from(1));
+    }
+    let (ids, modes) = match fem2beam::beam::modal::modes(model, a.wtmass.unwrap_or(1.0), a.modes) {
+        Ok(m) => m,
+        Err(e) => {
+            say!("error: {}: the modes: {e}", a.model.display());
+            return Ok(ExitCode::from(1));
+        }
+    };
+    let order = node_order(model);
+    let fields: Vec<NodeField> = modes
+        .iter()
+        .enumerate()
+        .map(|(k, m)| NodeField {
+            name: format!("mode {} ({:.4} Hz)", k + 1, m.frequency_hz),
+            values: order
+                .iter()
+                .map(|id| {
+                    let i = ids.iter().position(|x| x == id).unwrap_or(0);
+                    std::array::from_fn(|c| m.shape[6 * i + c])
+                })
+                .collect(),
+        })
+        .collect();
+    let text = beam_vtu(model, &fields).map_err(|e| format!("{}: {e}", a.model.display()))?;
+    let out = a
+        .out
+        .clone()
+        .unwrap_or_else(|| a.model.with_extension("vtu"));
+    fem2beam::report::atomic::write_atomic(&out, text.as_bytes())
+        .map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+    say!(
+        "wrote {} ({} points, {} mode shapes as point vectors: Warp By Vector on 'mode k translation' shows each)",
+        out.display(),
+        order.len(),
+        fields.len()
+    );
+    Ok(ExitCode::SUCCESS)
 }
