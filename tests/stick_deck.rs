@@ -609,6 +609,21 @@ fn our_samples_beams_survive_the_round_trip() {
                     }
                 }
             }
+            // Read back (`import`), the PBEAM deck is the model as written again.
+            let deck = stick_deck(&m, &options(ElementForm::Beam)).unwrap();
+            let path = dir.path().join("stick.bdf");
+            std::fs::write(&path, &deck.text).unwrap();
+            let r = read_deck(&path, &ReadOptions::default());
+            let back = fem2beam::stick::deck_in::beam_model_of(&r.deck, "stick.bdf", "")
+                .unwrap_or_else(|e| panic!("{set}: {e}"));
+            let (got, want) = (
+                beam_hz(&back.model, 6),
+                beam_hz(&as_written(&m, ElementForm::Beam), 6),
+            );
+            assert!(
+                worst(&got, &want) < 1e-6,
+                "{set} read back: {got:?} against {want:?}"
+            );
             if !uncoupled && set == "beam_10-4.json" {
                 let (a, b) = (
                     beam_hz(&m, 6),

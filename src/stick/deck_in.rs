@@ -66,7 +66,11 @@ pub fn beam_model_of(deck: &Deck, source: &str, units: &str) -> Result<StickMode
     let pos = |g: usize| deck.frames.grid_basic[g];
     let id = |g: usize| deck.grids.items[g].id;
     let held = held_components(deck)?;
-    let members = chains(&lines, &held, &id)?;
+    let ties: Vec<(usize, usize)> = rigid_ties(deck)?
+        .iter()
+        .filter_map(|&(a, b)| Some((deck.grid_index(a)?, deck.grid_index(b)?)))
+        .collect();
+    let members = chains(&lines, &ties, &held, &id)?;
     let mut notes = Vec::new();
     let mut out = Vec::new();
     let mut exact = 0usize;
@@ -149,6 +153,7 @@ struct Chain {
 /// nearest held grid.
 fn chains(
     lines: &[LineStiffness],
+    ties: &[(usize, usize)],
     held: &BTreeMap<usize, [bool; 6]>,
     id: &dyn Fn(usize) -> u32,
 ) -> Result<Vec<Chain>, String> {
@@ -164,7 +169,13 @@ fn chains(
             lines[l].ga
         }
     };
-    // Depth from the held grids (or the first element's first grid) along the elements.
+    // Depth from the held grids (or the first element's first grid) along the elements and
+    // the rigid elements (a winglet tied to its wing's tip by an RBE2).
+    let mut tied: HashMap<usize, Vec<usize>> = HashMap::new();
+    for &(a, b) in ties {
+        tied.entry(a).or_default().push(b);
+        tied.entry(b).or_default().push(a);
+    }
     let mut depth: HashMap<usize, usize> = HashMap::new();
     let mut queue: VecDeque<usize> = held
         .keys()
@@ -178,8 +189,8 @@ fn chains(
         depth.insert(g, 0);
     }
     while let Some(g) = queue.pop_front() {
-        for &l in &at[&g] {
-            let o = other(l, g);
+        let along = at.get(&g).into_iter().flatten().map(|&l| other(l, g));
+        for o in along.chain(tied.get(&g).into_iter().flatten().copied()) {
             if !depth.contains_key(&o) {
                 depth.insert(o, depth[&g] + 1);
                 queue.push_back(o);
@@ -188,7 +199,7 @@ fn chains(
     }
     if let Some(l) = lines.iter().find(|l| !depth.contains_key(&l.ga)) {
         return Err(format!(
-            "the line elements fall apart: grid {} is not connected to grid {} through them; each piece needs its own hold, which a stick deck read here does not have yet",
+            "the stick falls apart: grid {} is not connected to grid {} through line or rigid elements; each piece needs its own hold, which a stick deck read here does not have yet",
             id(l.ga),
             id(lines[0].ga)
         ));
