@@ -50,6 +50,36 @@ fn reals(v: impl IntoIterator<Item = f64>) -> Vec<String> {
     v.into_iter().map(|x| format!("{x:e}")).collect()
 }
 
+/// A cell: its member's index, its points, its VTK type and its section's diagonal.
+type Cell = (usize, Vec<usize>, u8, [f64; 4]);
+
+/// Each element a line, each one-node member a vertex.
+fn cells(model: &BeamModel, ids: &[u32]) -> Result<Vec<Cell>, String> {
+    let at = |id: u32| ids.iter().position(|&x| x == id);
+    let mut out = Vec::new();
+    for (mi, m) in model.members.iter().enumerate() {
+        for e in &m.elements {
+            let (Some(a), Some(b)) = (at(e.nodes[0]), at(e.nodes[1])) else {
+                return Err(format!(
+                    "member {}: an element names a node it does not have",
+                    m.name
+                ));
+            };
+            let k = &e.stiffness;
+            out.push((mi, vec![a, b], 3, [k[0][0], k[1][1], k[2][2], k[3][3]]));
+        }
+        if m.elements.is_empty() {
+            out.extend(
+                m.nodes
+                    .iter()
+                    .filter_map(|n| at(n.id))
+                    .map(|p| (mi, vec![p], 1, [0.0; 4])),
+            );
+        }
+    }
+    Ok(out)
+}
+
 /// The `.vtu` text; `fields` must each hold one value per node of [`node_order`].
 pub fn beam_vtu(model: &BeamModel, fields: &[NodeField]) -> Result<String, String> {
     let ids = node_order(model);
@@ -63,34 +93,7 @@ pub fn beam_vtu(model: &BeamModel, fields: &[NodeField]) -> Result<String, Strin
             ));
         }
     }
-    let at = |id: u32| ids.iter().position(|&x| x == id);
-    let node = |id: u32| model.node(id).expect("a listed node");
-    // Cells: (member index, point indices, VTK type, section diagonal).
-    let mut cells: Vec<(usize, Vec<usize>, u8, [f64; 4])> = Vec::new();
-    for (mi, m) in model.members.iter().enumerate() {
-        for e in &m.elements {
-            let (a, b) = (at(e.nodes[0]), at(e.nodes[1]));
-            let (Some(a), Some(b)) = (a, b) else {
-                return Err(format!(
-                    "member {}: an element names a node it does not have",
-                    m.name
-                ));
-            };
-            let k = &e.stiffness;
-            cells.push((mi, vec![a, b], 3, [k[0][0], k[1][1], k[2][2], k[3][3]]));
-        }
-        if m.elements.is_empty() {
-            for n in &m.nodes {
-                cells.push((mi, vec![at(n.id).expect("listed")], 1, [0.0; 4]));
-            }
-        }
-    }
-    let mut mass = vec![0.0; ids.len()];
-    for i in model.members.iter().flat_map(|m| &m.inertia) {
-        if let Some(k) = at(i.node) {
-            mass[k] += i.mass;
-        }
-    }
+    let cells = cells(model, &ids)?;
     let mut out = String::from("<?xml version=\"1.0\"?>\n");
     out.push_str(&format!(
         "<!-- fem2beam beam model of {} ({}); members: {} -->\n",
@@ -110,6 +113,7 @@ pub fn beam_vtu(model: &BeamModel, fields: &[NodeField]) -> Result<String, Strin
         ids.len(),
         cells.len()
     ));
+    let node = |id: u32| model.node(id).expect("a listed node");
     let points: Vec<f64> = ids.iter().flat_map(|&id| node(id).position).collect();
     array(&mut out, "Float64", "position", 3, &reals(points));
     out.push_str("      </Points>\n      <Cells>\n");
@@ -130,53 +134,17 @@ pub fn beam_vtu(model: &BeamModel, fields: &[NodeField]) -> Result<String, Strin
     let types: Vec<String> = cells.iter().map(|c| c.2.to_string()).collect();
     array(&mut out, "UInt8", "types", 1, &types);
     out.push_str("      </Cells>\n      <PointData>\n");
-    array(&mut out, "Float64", "lumped mass", 1, &reals(mass));
-    array(
-        &mut out,
-        "Int64",
-        "node id",
-        1,
-        &ids.iter().map(|i| i.to_string()).collect::<Vec<_>>(),
-    );
-    for (k, axis) in ["e1", "e2", "e3"].iter().enumerate() {
-        let v: Vec<f64> = ids.iter().flat_map(|&id| node(id).frame[k]).collect();
-        array(&mut out, "Float64", axis, 3, &reals(v));
-    }
-    for f in fields {
-        let t: Vec<f64> = f.values.iter().flat_map(|v| v[..3].to_vec()).collect();
-        let r: Vec<f64> = f.values.iter().flat_map(|v| v[3..].to_vec()).collect();
-        array(
-            &mut out,
-            "Float64",
-            &format!("{} translation", f.name),
-            3,
-            &reals(t),
-        );
-        array(
-            &mut out,
-            "Float64",
-            &format!("{} rotation", f.name),
-            3,
-            &reals(r),
-        );
-    }
+    point_data(&mut out, model, &ids, fields);
     out.push_str("      </PointData>\n      <CellData>\n");
-    array(
-        &mut out,
-        "Int64",
-        "member",
-        1,
-        &cells.iter().map(|c| c.0.to_string()).collect::<Vec<_>>(),
-    );
-    for (k, name) in [
+    let member: Vec<String> = cells.iter().map(|c| c.0.to_string()).collect();
+    array(&mut out, "Int64", "member", 1, &member);
+    let names = [
         "EA (k11)",
         "GJ (k22)",
         "EI out of plane (k33)",
         "EI in plane (k44)",
-    ]
-    .iter()
-    .enumerate()
-    {
+    ];
+    for (k, name) in names.iter().enumerate() {
         array(
             &mut out,
             "Float64",
@@ -187,4 +155,41 @@ pub fn beam_vtu(model: &BeamModel, fields: &[NodeField]) -> Result<String, Strin
     }
     out.push_str("      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
     Ok(out)
+}
+
+/// Per point: the lumped mass, the node id, the frame's axes and each field's translations
+/// and rotations.
+fn point_data(out: &mut String, model: &BeamModel, ids: &[u32], fields: &[NodeField]) {
+    let node = |id: u32| model.node(id).expect("a listed node");
+    let mut mass = vec![0.0; ids.len()];
+    for i in model.members.iter().flat_map(|m| &m.inertia) {
+        if let Some(k) = ids.iter().position(|&x| x == i.node) {
+            mass[k] += i.mass;
+        }
+    }
+    array(out, "Float64", "lumped mass", 1, &reals(mass));
+    let id_text: Vec<String> = ids.iter().map(|i| i.to_string()).collect();
+    array(out, "Int64", "node id", 1, &id_text);
+    for (k, axis) in ["e1", "e2", "e3"].iter().enumerate() {
+        let v: Vec<f64> = ids.iter().flat_map(|&id| node(id).frame[k]).collect();
+        array(out, "Float64", axis, 3, &reals(v));
+    }
+    for f in fields {
+        let t: Vec<f64> = f.values.iter().flat_map(|v| v[..3].to_vec()).collect();
+        let r: Vec<f64> = f.values.iter().flat_map(|v| v[3..].to_vec()).collect();
+        array(
+            out,
+            "Float64",
+            &format!("{} translation", f.name),
+            3,
+            &reals(t),
+        );
+        array(
+            out,
+            "Float64",
+            &format!("{} rotation", f.name),
+            3,
+            &reals(r),
+        );
+    }
 }

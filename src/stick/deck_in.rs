@@ -294,7 +294,8 @@ fn element(
         stiffness: std::array::from_fn(|i| std::array::from_fn(|j| k4[(i, j)])),
         asymmetry: 0.0,
         shear: flexible.then_some(sum.shear),
-        shear_centre: Some(sum.shear_centre).filter(|c| c[0] != 0.0 || c[1] != 0.0),
+        // A shear centre within round-off of the line is on it.
+        shear_centre: Some(sum.shear_centre).filter(|c| c[0].hypot(c[1]) > 1e-12 * length),
         stiffness_6x6: None,
         flexibility_6x6: None,
         inertia: vec![],

@@ -194,18 +194,79 @@ fn combined(parts: &Parts) -> (f64, Vector3<f64>, Matrix3<f64>) {
     (m, cg, j)
 }
 
+/// The deck being written: its bulk data, the next element id, what it holds and what its
+/// reader must know.
+struct Writer<'a> {
+    bulk: String,
+    eid: u32,
+    counts: BTreeMap<&'static str, usize>,
+    notes: Vec<String>,
+    /// Each node once (a node two members share is one GRID).
+    nodes: BTreeMap<u32, &'a Node>,
+}
+
+impl Writer<'_> {
+    fn pos(&self, id: u32) -> Vector3<f64> {
+        Vector3::from(self.nodes[&id].position)
+    }
+    fn next(&mut self, card: &'static str) -> u32 {
+        *self.counts.entry(card).or_default() += 1;
+        self.eid += 1;
+        self.eid
+    }
+}
+
 /// Writes `model` as a stick deck; the model must pass the beam check.
 pub fn stick_deck(model: &BeamModel, o: &StickOptions) -> Result<StickDeck, String> {
     crate::beam::check::check_model(model)?;
-    let mut text = String::new();
-    let mut notes = Vec::new();
-    let mut counts: BTreeMap<&'static str, usize> = BTreeMap::new();
+    let mut w = Writer {
+        bulk: String::new(),
+        eid: 0,
+        counts: BTreeMap::new(),
+        notes: Vec::new(),
+        nodes: BTreeMap::new(),
+    };
+    for n in model.members.iter().flat_map(|m| &m.nodes) {
+        w.nodes.entry(n.id).or_insert(n);
+    }
+    write_card(
+        &mut w.bulk,
+        "EIGRL",
+        &[Out::id(1), Out::Blank, Out::Blank, Out::Int(o.modes as i64)],
+        FieldFormat::Small,
+    );
+    if let Some(x) = o.wtmass {
+        let f = [Out::text("WTMASS"), Out::Real(x)];
+        write_card(&mut w.bulk, "PARAM", &f, FieldFormat::Small);
+    }
+    for n in w.nodes.values() {
+        let mut f = vec![Out::id(n.id), Out::Blank];
+        f.extend(reals(&n.position));
+        write_card(&mut w.bulk, "GRID", &f, FieldFormat::Large);
+    }
+    let dropped = elements(&mut w, model, o.elements)?;
+    masses(&mut w, model)?;
+    constraints(&mut w, model)?;
+    let mut text = header(model, o);
+    if !dropped.is_empty() {
+        text.push_str("$ What PBEAM cannot hold, dropped from these elements:\n");
+        for l in &dropped {
+            text.push_str(&format!("$   {l}\n"));
+        }
+    }
+    text.push_str(&w.bulk);
+    text.push_str("ENDDATA\n");
+    Ok(StickDeck {
+        text,
+        notes: w.notes,
+        counts: w.counts,
+    })
+}
+
+/// The comment block and the executive and case control, up to BEGIN BULK.
+fn header(model: &BeamModel, o: &StickOptions) -> String {
     let p = &model.header.provenance;
-    let spc = model
-        .constraints
-        .iter()
-        .any(|c| matches!(c.parts(), (_, None, n) if n > 0));
-    text.push_str(&format!(
+    let mut text = format!(
         "$ fem2beam stick deck of {} (beam-model format {}.{}, fem2beam {}), written by fem2beam {}\n$ units: {}\n",
         p.deck,
         model.header.version.0,
@@ -213,7 +274,7 @@ pub fn stick_deck(model: &BeamModel, o: &StickOptions) -> Result<StickDeck, Stri
         p.fem2beam_version,
         env!("CARGO_PKG_VERSION"),
         p.units
-    ));
+    );
     text.push_str(match o.elements {
         ElementForm::Beam => "$ elements: CBEAM/PBEAM on MAT1 1 (E = G = 1: A is EA, I1 and I2 are EI, J is GJ, K1 A and K2 A\n$ the shear stiffnesses); each CBEAM's offsets put its line on the shear centre\n",
         ElementForm::General => "$ elements: GENEL, the beam solver's element exactly (K of end b over end a held, S rigid)\n",
@@ -221,76 +282,39 @@ pub fn stick_deck(model: &BeamModel, o: &StickOptions) -> Result<StickDeck, Stri
     text.push_str("SOL 103\nCEND\n");
     text.push_str(&format!("TITLE = fem2beam stick model of {}\n", p.deck));
     text.push_str("ECHO = NONE\nMETHOD = 1\n");
+    let spc = model
+        .constraints
+        .iter()
+        .any(|c| matches!(c.parts(), (_, None, n) if n > 0));
     if spc {
         text.push_str("SPC = 1\n");
     }
     text.push_str("DISPLACEMENT = ALL\nBEGIN BULK\n");
-    let mut bulk = String::new();
-    write_card(
-        &mut bulk,
-        "EIGRL",
-        &[Out::id(1), Out::Blank, Out::Blank, Out::Int(o.modes as i64)],
-        FieldFormat::Small,
-    );
-    if let Some(w) = o.wtmass {
-        write_card(
-            &mut bulk,
-            "PARAM",
-            &[Out::text("WTMASS"), Out::Real(w)],
-            FieldFormat::Small,
-        );
-    }
-    // Nodes: a node two members share is one GRID.
-    let mut nodes: BTreeMap<u32, &Node> = BTreeMap::new();
-    for n in model.members.iter().flat_map(|m| &m.nodes) {
-        nodes.entry(n.id).or_insert(n);
-    }
-    for n in nodes.values() {
-        let mut f = vec![Out::id(n.id), Out::Blank];
-        f.extend(reals(&n.position));
-        write_card(&mut bulk, "GRID", &f, FieldFormat::Large);
-    }
-    let pos = |id: u32| Vector3::from(nodes[&id].position);
-    let mut mass: BTreeMap<u32, Parts> = BTreeMap::new();
-    let mut eid = 0u32;
-    let mut dropped_lines = Vec::new();
-    // Every mass as the beam solver's point masses (element slices split by the lever rule).
-    let ids: Vec<u32> = nodes.keys().copied().collect();
-    let index = |id: u32| {
-        ids.binary_search(&id)
-            .map_err(|_| format!("node {id} is not in the model"))
-    };
-    for p in crate::beam::inertia::point_masses(model, &index, None)? {
-        let id = ids[p.node];
-        mass.entry(id)
-            .or_default()
-            .push((p.mass, pos(id) + p.offset, p.inertia));
-    }
-    let slices: usize = model
-        .members
-        .iter()
-        .flat_map(|m| &m.elements)
-        .map(|e| e.inertia.len())
-        .sum();
+    text
+}
+
+/// Every beam element, as a GENEL or a CBEAM/PBEAM (MAT1 1 after them); returns a line per
+/// element whose PBEAM drops something.
+fn elements(w: &mut Writer, model: &BeamModel, form: ElementForm) -> Result<Vec<String>, String> {
+    let mut dropped = Vec::new();
+    let mut count = 0;
     for m in &model.members {
         for e in &m.elements {
-            eid += 1;
-            let a = nodes[&e.nodes[0]];
-            let f = frame_of(a);
-            let (xa, xb) = (pos(e.nodes[0]), pos(e.nodes[1]));
-            let chord = (xb - xa).norm();
-            let off = (xb - xa).cross(&f.row(0).transpose()).norm() / chord;
+            count += 1;
+            let f = frame_of(w.nodes[&e.nodes[0]]);
+            let ab = w.pos(e.nodes[1]) - w.pos(e.nodes[0]);
+            let off = ab.cross(&f.row(0).transpose()).norm() / ab.norm();
             if off > 1e-6 {
-                notes.push(format!(
+                w.notes.push(format!(
                     "member {}: element {}-{} runs {:.3} degrees off its first node's e1, which the beam solver takes as its axis{}",
                     m.name,
                     e.nodes[0],
                     e.nodes[1],
                     off.asin().to_degrees(),
-                    if o.elements == ElementForm::Beam { "; the CBEAM follows the chord" } else { "; the GENEL keeps the solver's axis" }
+                    if form == ElementForm::Beam { "; the CBEAM follows the chord" } else { "; the GENEL keeps the solver's axis" }
                 ));
             }
-            match o.elements {
+            match form {
                 ElementForm::General => {
                     let k =
                         flexibility_stiffness(&Section::of(e), e.length, &f).ok_or_else(|| {
@@ -306,68 +330,92 @@ pub fn stick_deck(model: &BeamModel, o: &StickOptions) -> Result<StickDeck, Stri
                         .try_inverse()
                         .ok_or("an element's end stiffness is singular")?
                         * kba;
-                    genel(&mut bulk, eid, e.nodes[1], &kbb, Some((e.nodes[0], s)));
-                    *counts.entry("GENEL").or_default() += 1;
+                    let eid = w.next("GENEL");
+                    genel(&mut w.bulk, eid, e.nodes[1], &kbb, Some((e.nodes[0], s)));
                 }
                 ElementForm::Beam => {
+                    let eid = w.next("CBEAM");
                     let b = beam_property(e);
                     if !b.dropped.is_empty() {
-                        dropped_lines.push(format!(
-                            "member {} element {} ({}-{}): {}",
+                        dropped.push(format!(
+                            "member {} element {eid} ({}-{}): {}",
                             m.name,
-                            eid,
                             e.nodes[0],
                             e.nodes[1],
                             b.dropped.join("; ")
                         ));
                     }
-                    let w = f.transpose() * Vector3::new(0.0, b.sc[0], b.sc[1]);
-                    let mut c = vec![Out::id(eid), Out::id(eid), Out::id(e.nodes[0])];
-                    c.push(Out::id(e.nodes[1]));
-                    c.extend(reals(&[f[(1, 0)], f[(1, 1)], f[(1, 2)]]));
-                    c.extend([Out::Blank, Out::Blank, Out::Blank]);
-                    if w.norm() > 0.0 {
-                        c.extend(reals(w.as_slice()));
-                        c.extend(reals(w.as_slice()));
-                    }
-                    write_card(&mut bulk, "CBEAM", &c, FieldFormat::Large);
-                    let end = [b.a, b.i1, b.i2, b.i12, b.j, 0.0];
-                    let mut pb = vec![Out::id(eid), Out::id(1)];
-                    pb.extend(reals(&end));
-                    pb.extend(reals(&[0.0; 8]));
-                    pb.extend([Out::text("NO"), Out::Real(1.0)]);
-                    pb.extend(reals(&end));
-                    pb.extend(reals(&[0.0; 8]));
-                    pb.extend(reals(&[b.k[0], b.k[1], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]));
-                    pb.extend(reals(&[0.0; 4]));
-                    pb.extend(reals(&[b.na[0], b.na[1], b.na[0], b.na[1]]));
-                    write_card(&mut bulk, "PBEAM", &pb, FieldFormat::Large);
-                    *counts.entry("CBEAM").or_default() += 1;
+                    cbeam(&mut w.bulk, eid, e.nodes, &f, &b);
                 }
             }
         }
     }
-    if o.elements == ElementForm::Beam && eid > 0 {
-        write_card(
-            &mut bulk,
-            "MAT1",
-            &[Out::id(1), Out::Real(1.0), Out::Real(1.0)],
-            FieldFormat::Small,
-        );
+    if form == ElementForm::Beam && count > 0 {
+        let f = [Out::id(1), Out::Real(1.0), Out::Real(1.0)];
+        write_card(&mut w.bulk, "MAT1", &f, FieldFormat::Small);
     }
-    if !dropped_lines.is_empty() {
-        notes.push(format!(
-            "{} of {eid} elements carry what PBEAM cannot hold, dropped from their PBEAM and listed in the deck's comment block (the first: {}); `--elements general` writes every element exactly as a GENEL",
-            dropped_lines.len(),
-            dropped_lines[0]
+    if !dropped.is_empty() {
+        w.notes.push(format!(
+            "{} of {count} elements carry what PBEAM cannot hold, dropped from their PBEAM and listed in the deck's comment block (the first: {}); `--elements general` writes every element exactly as a GENEL",
+            dropped.len(),
+            dropped[0]
         ));
-        text.push_str("$ What PBEAM cannot hold, dropped from these elements:\n");
-        for l in &dropped_lines {
-            text.push_str(&format!("$   {l}\n"));
-        }
     }
+    Ok(dropped)
+}
+
+/// A CBEAM along its first node's e2, offset to the shear centre, and its PBEAM (the same
+/// id), uniform: end B repeats end A.
+fn cbeam(bulk: &mut String, eid: u32, nodes: [u32; 2], f: &Matrix3<f64>, b: &BeamProperty) {
+    let w = f.transpose() * Vector3::new(0.0, b.sc[0], b.sc[1]);
+    let mut c = vec![
+        Out::id(eid),
+        Out::id(eid),
+        Out::id(nodes[0]),
+        Out::id(nodes[1]),
+    ];
+    c.extend(reals(&[f[(1, 0)], f[(1, 1)], f[(1, 2)]]));
+    c.extend([Out::Blank, Out::Blank, Out::Blank]);
+    if w.norm() > 0.0 {
+        c.extend(reals(w.as_slice()));
+        c.extend(reals(w.as_slice()));
+    }
+    write_card(bulk, "CBEAM", &c, FieldFormat::Large);
+    let end = [b.a, b.i1, b.i2, b.i12, b.j, 0.0];
+    let mut pb = vec![Out::id(eid), Out::id(1)];
+    pb.extend(reals(&end));
+    pb.extend(reals(&[0.0; 8]));
+    pb.extend([Out::text("NO"), Out::Real(1.0)]);
+    pb.extend(reals(&end));
+    pb.extend(reals(&[0.0; 8]));
+    pb.extend(reals(&[b.k[0], b.k[1], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]));
+    pb.extend(reals(&[0.0; 4]));
+    pb.extend(reals(&[b.na[0], b.na[1], b.na[0], b.na[1]]));
+    write_card(bulk, "PBEAM", &pb, FieldFormat::Large);
+}
+
+/// A CONM2 per node that carries mass: every mass as the beam solver's point masses (element
+/// slices split by the lever rule), combined at the node.
+fn masses(w: &mut Writer, model: &BeamModel) -> Result<(), String> {
+    let ids: Vec<u32> = w.nodes.keys().copied().collect();
+    let index = |id: u32| {
+        ids.binary_search(&id)
+            .map_err(|_| format!("node {id} is not in the model"))
+    };
+    let mut mass: BTreeMap<u32, Parts> = BTreeMap::new();
+    for p in crate::beam::inertia::point_masses(model, &index, None)? {
+        let id = ids[p.node];
+        let cg = w.pos(id) + p.offset;
+        mass.entry(id).or_default().push((p.mass, cg, p.inertia));
+    }
+    let slices: usize = model
+        .members
+        .iter()
+        .flat_map(|m| &m.elements)
+        .map(|e| e.inertia.len())
+        .sum();
     if slices > 0 {
-        notes.push(format!(
+        w.notes.push(format!(
             "{slices} inertia slices along elements lumped to their elements' two nodes by the lever rule, each share at the slice's centre of gravity: the deck's mass, centre of gravity and inertia are the model's, its mass matrix lumped where the beam solver's moves the slices with the element"
         ));
     }
@@ -376,48 +424,48 @@ pub fn stick_deck(model: &BeamModel, o: &StickOptions) -> Result<StickDeck, Stri
         if m == 0.0 {
             continue;
         }
-        let x = cg - pos(*node);
-        eid += 1;
+        let x = cg - w.pos(*node);
+        let eid = w.next("CONM2");
         // QRG CONM2: the products of inertia enter the mass matrix with a minus sign.
         let mut c = vec![Out::id(eid), Out::id(*node), Out::Int(0), Out::Real(m)];
         c.extend(reals(x.as_slice()));
         c.push(Out::Blank);
+        let products = [-j[(1, 0)], -j[(2, 0)], -j[(2, 1)]];
         c.extend(reals(&[
             j[(0, 0)],
-            -j[(1, 0)],
+            products[0],
             j[(1, 1)],
-            -j[(2, 0)],
-            -j[(2, 1)],
+            products[1],
+            products[2],
             j[(2, 2)],
         ]));
-        write_card(&mut bulk, "CONM2", &c, FieldFormat::Large);
-        *counts.entry("CONM2").or_default() += 1;
+        write_card(&mut w.bulk, "CONM2", &c, FieldFormat::Large);
     }
-    // Constraints. A node is the dependent of one rigid element at most (NASTRAN refuses
-    // more), and a dependent node takes no SPC.
+    Ok(())
+}
+
+/// SPC1 for the grounded constraints, RBE2 for the ties, a GENEL for each spring. A node is
+/// the dependent of one rigid element at most (NASTRAN refuses more), and a dependent node
+/// takes no SPC.
+fn constraints(w: &mut Writer, model: &BeamModel) -> Result<(), String> {
     let mut dependent = HashSet::new();
     for c in &model.constraints {
         let (node, to, n) = c.parts();
         match (c, to) {
             (Constraint::Spring { stiffness, .. }, _) => {
-                eid += 1;
                 let k = Matrix6::from_fn(|r, c| stiffness[r][c]);
                 // The spring acts on the node's motion less `to`'s carried to it.
-                let ud = to.map(|t| (t, rigid_map(&(pos(node) - pos(t)))));
-                genel(&mut bulk, eid, node, &k, ud);
-                *counts.entry("GENEL").or_default() += 1;
+                let ud = to.map(|t| (t, rigid_map(&(w.pos(node) - w.pos(t)))));
+                let eid = w.next("GENEL");
+                genel(&mut w.bulk, eid, node, &k, ud);
             }
             (_, None) => {
                 let comps = (1..=6usize)
                     .filter(|&k| c.held()[k - 1])
                     .fold(0i64, |a, k| 10 * a + k as i64);
-                write_card(
-                    &mut bulk,
-                    "SPC1",
-                    &[Out::id(1), Out::Int(comps), Out::id(node)],
-                    FieldFormat::Small,
-                );
-                *counts.entry("SPC1").or_default() += 1;
+                *w.counts.entry("SPC1").or_default() += 1;
+                let f = [Out::id(1), Out::Int(comps), Out::id(node)];
+                write_card(&mut w.bulk, "SPC1", &f, FieldFormat::Small);
             }
             (_, Some(t)) => {
                 if !dependent.insert(node) {
@@ -425,15 +473,10 @@ pub fn stick_deck(model: &BeamModel, o: &StickOptions) -> Result<StickDeck, Stri
                         "node {node} is tied by more than one constraint; NASTRAN takes a grid as the dependent of one rigid element only: tie it once"
                     ));
                 }
-                eid += 1;
+                let eid = w.next("RBE2");
                 let comps = if n == 6 { 123456 } else { 123 };
-                write_card(
-                    &mut bulk,
-                    "RBE2",
-                    &[Out::id(eid), Out::id(t), Out::Int(comps), Out::id(node)],
-                    FieldFormat::Small,
-                );
-                *counts.entry("RBE2").or_default() += 1;
+                let f = [Out::id(eid), Out::id(t), Out::Int(comps), Out::id(node)];
+                write_card(&mut w.bulk, "RBE2", &f, FieldFormat::Small);
             }
         }
     }
@@ -446,13 +489,7 @@ pub fn stick_deck(model: &BeamModel, o: &StickOptions) -> Result<StickDeck, Stri
             }
         }
     }
-    text.push_str(&bulk);
-    text.push_str("ENDDATA\n");
-    Ok(StickDeck {
-        text,
-        notes,
-        counts,
-    })
+    Ok(())
 }
 
 /// The beam model a stick deck holds: `model` with what the deck drops dropped (in the beam
