@@ -63,6 +63,24 @@ pub fn lattice(
     chord_spacing: Spacing,
     mirror: bool,
 ) -> Result<Lattice, String> {
+    Lattice::new(&surfaces(
+        members,
+        axes,
+        chord_panels,
+        chord_spacing,
+        mirror,
+    )?)
+}
+
+/// The lattice's surfaces, one per member, cut streamwise through its nodes as AVL's
+/// sections (what [`lattice`] solves, and what an AVL file of the model holds).
+pub fn surfaces(
+    members: &[MemberSections],
+    axes: &LatticeAxes,
+    chord_panels: usize,
+    chord_spacing: Spacing,
+    mirror: bool,
+) -> Result<Vec<Surface>, String> {
     let mut surfaces = Vec::new();
     for m in members {
         let (mut leading, mut trailing) = (Vec::new(), Vec::new());
@@ -151,7 +169,7 @@ pub fn lattice(
             camber,
         });
     }
-    Lattice::new(&surfaces)
+    Ok(surfaces)
 }
 
 /// The point of a polyline (an edge of the planform) that lies streamwise of `p`: where

@@ -7,6 +7,7 @@
 pub mod aero_file;
 pub mod airfoil;
 pub mod avl_file;
+pub mod avl_out;
 pub mod beam_lattice;
 pub mod correction;
 pub mod distribution;

@@ -16,6 +16,8 @@ pub enum Format {
     Nastran,
     /// A VTK XML unstructured grid (.vtu) for ParaView: the beam and its modes.
     Vtk,
+    /// An AVL geometry file of the lifting members an aero file names (needs --aero).
+    Avl,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -33,7 +35,7 @@ pub struct ExportArgs {
     /// The format to write.
     #[arg(long = "to", value_enum)]
     pub to: Format,
-    /// The file to write (default: the model's name with .bdf or .vtu).
+    /// The file to write (default: the model's name with .bdf, .vtu or .avl).
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// How the beam elements are written.
@@ -46,6 +48,18 @@ pub struct ExportArgs {
     /// from had them).
     #[arg(long, value_parser = super::options::mass_factor)]
     pub wtmass: Option<f64>,
+    /// avl: the aero file whose surfaces are written.
+    #[arg(long)]
+    pub aero: Option<PathBuf>,
+    /// avl: the model is a half model, mirrored about y = 0 (YDUPLICATE 0).
+    #[arg(long)]
+    pub mirror: bool,
+    /// avl: chordwise panels per surface (cosine spaced).
+    #[arg(long, default_value_t = 8, value_parser = super::options::at_least_one)]
+    pub chord_panels: usize,
+    /// avl: spanwise panels between two nodes.
+    #[arg(long, default_value_t = 4, value_parser = super::options::at_least_one)]
+    pub span_panels: usize,
 }
 
 pub fn run(a: ExportArgs) -> Result<ExitCode, String> {
@@ -58,8 +72,10 @@ pub fn run(a: ExportArgs) -> Result<ExitCode, String> {
             return Ok(ExitCode::from(1));
         }
     };
-    if let Format::Vtk = a.to {
-        return vtk(&a, &model);
+    match a.to {
+        Format::Vtk => return vtk(&a, &model),
+        Format::Avl => return avl(&a, &model),
+        Format::Nastran => {}
     }
     let options = StickOptions {
         elements: match a.elements {
@@ -179,6 +195,47 @@ fn vtk(a: &ExportArgs, model: &BeamModel) -> Result<ExitCode, String> {
         out.display(),
         order.len(),
         fields.len()
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The lifting members as an AVL file: the lattice fem2beam solves for them.
+fn avl(a: &ExportArgs, model: &BeamModel) -> Result<ExitCode, String> {
+    use fem2beam::aero::avl_out::{avl_file, AvlOptions};
+    let Some(aero) = &a.aero else {
+        say!("error: --to avl needs --aero FILE, the aero file whose surfaces to write");
+        return Ok(ExitCode::from(2));
+    };
+    let written = fem2beam::beam::check::check_model(model)
+        .and_then(|_| fem2beam::aero::aero_file::AeroFile::read(aero))
+        .and_then(|file| {
+            let o = AvlOptions {
+                chord_panels: a.chord_panels,
+                span_panels: a.span_panels,
+                mirror: a.mirror,
+            };
+            avl_file(model, &file, &o)
+        });
+    let file = match written {
+        Ok(f) => f,
+        Err(e) => {
+            say!("error: {}: {e}", a.model.display());
+            return Ok(ExitCode::from(1));
+        }
+    };
+    let out = a
+        .out
+        .clone()
+        .unwrap_or_else(|| a.model.with_extension("avl"));
+    fem2beam::report::atomic::write_atomic(&out, file.text.as_bytes())
+        .map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+    say!(
+        "wrote {} ({} surfaces; Sref {:.6e}, Cref {:.6e}, Bref {:.6e}; flat sections: the aero file's lift slopes and zero-lift angles are not AVL's to hold)",
+        out.display(),
+        file.surfaces.len(),
+        file.reference.area,
+        file.reference.chord,
+        file.reference.span
     );
     Ok(ExitCode::SUCCESS)
 }
