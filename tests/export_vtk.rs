@@ -99,3 +99,81 @@ fn the_vtu_reads_back_with_its_points_cells_and_modes() {
     let total: f64 = mass.iter().sum();
     assert!((total - model.total_mass()).abs() < 1e-12 * total);
 }
+
+/// `fem2beam solve DECK --vtk FILE`: swept_wing's built-up mesh read back by vtkio: a point
+/// per GRID, a quad per CQUAD4, a line per bar, a vertex per CONM2 and a line per rigid
+/// element's dependent grid, with the modes' translations as point vectors (their largest
+/// component the solver's own, grid for grid).
+#[test]
+fn the_built_up_mesh_reads_back_with_its_modes() {
+    use fem2beam::bdf::{read_deck, ReadOptions};
+    let dir = tempfile::tempdir().unwrap();
+    let deck = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/nastran_samples/swept_wing/swept_wing.bdf"
+    );
+    let vtu = dir.path().join("mesh.vtu");
+    let (code, said) = common::fem2beam_says(&[
+        "solve",
+        deck,
+        "--modes",
+        "3",
+        "--vtk",
+        vtu.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{said}");
+    let r = read_deck(std::path::Path::new(deck), &ReadOptions::default());
+    let d = &r.deck;
+    let vtk = Vtk::import(&vtu).expect("vtkio reads the file");
+    let DataSet::UnstructuredGrid { pieces, .. } = vtk.data else {
+        panic!("not an unstructured grid");
+    };
+    let Piece::Inline(piece) = &pieces[0] else {
+        panic!("not an inline piece");
+    };
+    let points: Vec<f64> = piece.points.clone().cast_into().unwrap();
+    assert_eq!(points.len(), 3 * d.grids.len());
+    let count = |t: CellType| piece.cells.types.iter().filter(|&&x| x == t).count();
+    assert_eq!(count(CellType::Quad), d.cquad4.len() + d.cshear.len());
+    assert_eq!(count(CellType::Triangle), d.ctria3.len());
+    assert_eq!(
+        count(CellType::Vertex),
+        d.conm2.len() + d.cbush.items.iter().filter(|e| e.gb.is_none()).count()
+    );
+    let rigid: usize = d.rbe2.items.iter().map(|e| e.gm.len()).sum::<usize>()
+        + d.rbar.len()
+        + d.rbe3
+            .items
+            .iter()
+            .flat_map(|e| &e.groups)
+            .map(|g| g.grids.len())
+            .sum::<usize>();
+    let lines = d.cbar.len()
+        + d.cbeam.len()
+        + d.crod.len()
+        + d.conrod.len()
+        + d.cbush.items.iter().filter(|e| e.gb.is_some()).count();
+    assert_eq!(count(CellType::Line), lines + rigid);
+    let a = fem2beam::fem::solve::assemble(d, 1).unwrap();
+    let modes = fem2beam::fem::solve::modes(&a, 3).unwrap();
+    for (k, m) in modes.modes.iter().enumerate() {
+        let name = format!("mode {} ({:.4} Hz) translation", k + 1, m.frequency_hz);
+        let t: Vec<f64> = piece
+            .data
+            .point
+            .iter()
+            .find_map(|x| match x {
+                Attribute::DataArray(a) if a.name == name => {
+                    Some(a.data.clone().cast_into().unwrap())
+                }
+                _ => None,
+            })
+            .unwrap_or_else(|| panic!("no {name}"));
+        let shape = &modes.shapes_g[k];
+        let g = (0..d.grids.len())
+            .max_by(|&i, &j| shape[6 * i + 2].abs().total_cmp(&shape[6 * j + 2].abs()))
+            .unwrap();
+        assert!(a.frames.cd[g].is_none(), "grid {g} in basic");
+        assert!((t[3 * g + 2] - shape[6 * g + 2]).abs() <= 1e-12 * shape[6 * g + 2].abs());
+    }
+}

@@ -57,6 +57,10 @@ pub struct SolveArgs {
     /// Write displacement and mode tables as CSV files into this folder.
     #[arg(long)]
     pub csv: Option<PathBuf>,
+    /// Write the mesh and its modes (--modes, the deck's METHOD, or 10) as a VTK XML
+    /// unstructured grid (.vtu) for ParaView.
+    #[arg(long)]
+    pub vtk: Option<PathBuf>,
 }
 
 /// At most this many modes are extracted for a band with no ND (EIGRL V1, V2 alone).
@@ -165,7 +169,7 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
         bar.step(&format!("subcase {sc}: assemble"));
         let wants_static = deck.case.selection(sc, "LOAD").is_some();
         let method_sid = deck.case.selection(sc, "METHOD");
-        let wants_modes = a.modes.is_some() || method_sid.is_some();
+        let wants_modes = a.modes.is_some() || method_sid.is_some() || a.vtk.is_some();
         if !wants_static && !wants_modes {
             continue;
         }
@@ -262,6 +266,9 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
                 }
                 Err(e) => say!("warning: no Sturm check: {e}"),
             }
+            if let Some(path) = &a.vtk {
+                write_vtk(deck, &asm, Some(&sol), path)?;
+            }
             sturm = sol.sturm.clone().ok();
             let values: Vec<[f64; 2]> = sol
                 .modes
@@ -320,4 +327,28 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The mesh (with the modes where given) as a `.vtu`.
+fn write_vtk(
+    deck: &Deck,
+    asm: &fem2beam::fem::solve::Assembled,
+    modes: Option<&fem2beam::fem::solve::ModalSolution>,
+    path: &std::path::Path,
+) -> Result<(), String> {
+    let grid = fem2beam::fem::mesh_vtk::mesh_grid(deck, &asm.frames, modes);
+    let text = grid.to_vtu()?;
+    write_atomic(path, text.as_bytes())
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    say!(
+        "wrote {} ({} points, {} cells{})",
+        path.display(),
+        grid.points.len(),
+        grid.cells.len(),
+        modes.map_or(String::new(), |m| format!(
+            ", {} mode shapes",
+            m.modes.len()
+        ))
+    );
+    Ok(())
 }

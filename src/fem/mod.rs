@@ -17,6 +17,7 @@ pub mod laminate;
 pub mod loads;
 pub mod mass;
 pub mod mass_properties;
+pub mod mesh_vtk;
 pub mod modal;
 pub mod rigid;
 pub mod round_off;
