@@ -5,8 +5,21 @@
 mod common;
 
 use fem2beam_converters::BeamModel;
+use vtkio::model::UnstructuredGridPiece;
 use vtkio::model::{Attribute, CellType, DataSet, Piece, VertexNumbers};
 use vtkio::Vtk;
+
+/// The one inline piece of a `.vtu`, as vtkio reads it.
+fn read_back(vtu: &std::path::Path) -> UnstructuredGridPiece {
+    let vtk = Vtk::import(vtu).expect("vtkio reads the file");
+    let DataSet::UnstructuredGrid { mut pieces, .. } = vtk.data else {
+        panic!("not an unstructured grid");
+    };
+    match pieces.remove(0) {
+        Piece::Inline(p) => *p,
+        _ => panic!("not an inline piece"),
+    }
+}
 
 #[test]
 fn the_vtu_reads_back_with_its_points_cells_and_modes() {
@@ -35,13 +48,7 @@ fn the_vtu_reads_back_with_its_points_cells_and_modes() {
     let model = BeamModel::from_json(&std::fs::read_to_string(&json).unwrap()).unwrap();
     let (ids, modes) = fem2beam::beam::modal::modes(&model, 1.0, 4).unwrap();
 
-    let vtk = Vtk::import(&vtu).expect("vtkio reads the file");
-    let DataSet::UnstructuredGrid { pieces, .. } = vtk.data else {
-        panic!("not an unstructured grid");
-    };
-    let Piece::Inline(piece) = &pieces[0] else {
-        panic!("not an inline piece");
-    };
+    let piece = read_back(&vtu);
     let points: Vec<f64> = piece.points.clone().cast_into().unwrap();
     let nodes = &model.members[0].nodes;
     assert_eq!(points.len(), 3 * nodes.len());
@@ -124,13 +131,7 @@ fn the_built_up_mesh_reads_back_with_its_modes() {
     assert_eq!(code, Some(0), "{said}");
     let r = read_deck(std::path::Path::new(deck), &ReadOptions::default());
     let d = &r.deck;
-    let vtk = Vtk::import(&vtu).expect("vtkio reads the file");
-    let DataSet::UnstructuredGrid { pieces, .. } = vtk.data else {
-        panic!("not an unstructured grid");
-    };
-    let Piece::Inline(piece) = &pieces[0] else {
-        panic!("not an inline piece");
-    };
+    let piece = read_back(&vtu);
     let points: Vec<f64> = piece.points.clone().cast_into().unwrap();
     assert_eq!(points.len(), 3 * d.grids.len());
     let count = |t: CellType| piece.cells.types.iter().filter(|&&x| x == t).count();

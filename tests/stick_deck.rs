@@ -634,3 +634,36 @@ fn our_samples_beams_survive_the_round_trip() {
         }
     }
 }
+
+/// A stick deck whose masses are weights (PARAM WTMASS) is read with its masses as it gives
+/// them, and the import says which factor the beam commands need; coupled mass (COUPMASS)
+/// is lumped, and said so.
+#[test]
+fn import_names_the_decks_mass_factors() {
+    let deck = "SOL 103\nCEND\nBEGIN BULK\nPARAM,WTMASS,0.00259\nPARAM,COUPMASS,1\nGRID,1,,0.,0.,0.\nGRID,2,,0.,10.,0.\nGRID,3,,0.,20.,0.\nMAT1,1,1.e7,,0.3,0.1\nPBAR,1,1,1.,0.1,0.2,0.05\nCBAR,1,1,1,2,0.,0.,1.\nCBAR,2,1,2,3,0.,0.,1.\nCONM2,9,3,,5.\nSPC1,1,123456,1\nENDDATA\n";
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("weights.bdf");
+    std::fs::write(&path, deck.replace("CEND\n", "CEND\nSPC = 1\n")).unwrap();
+    let r = read_deck(&path, &ReadOptions::default());
+    assert!(r.is_usable());
+    let read = fem2beam::stick::deck_in::beam_model_of(&r.deck, "weights.bdf", "lbf, in").unwrap();
+    assert!(
+        read.notes
+            .iter()
+            .any(|n| n.contains("give `--wtmass 0.00259`")),
+        "{:?}",
+        read.notes
+    );
+    assert!(
+        read.notes.iter().any(|n| n.contains("COUPMASS")),
+        "{:?}",
+        read.notes
+    );
+    // The bars' own mass (rho A L = 0.1 x 1 x 20) lumped at their grids, and the CONM2.
+    assert!(
+        (read.model.total_mass() - 7.0).abs() < 1e-12,
+        "{}",
+        read.model.total_mass()
+    );
+    assert_eq!(read.model.constraints, [Constraint::Clamped { node: 1 }]);
+}

@@ -413,12 +413,31 @@ fn lump_masses(
     id: &dyn Fn(usize) -> u32,
     notes: &mut Vec<String>,
 ) -> Result<(), String> {
-    let lumped = crate::fem::mass::lumped_mass(deck).map_err(|e| e.located(deck).to_string())?;
+    // Lumped whatever PARAM COUPMASS says: a beam model's inertia sits at its nodes.
+    let lumped = crate::fem::mass::lumped_only(deck).map_err(|e| e.located(deck).to_string())?;
     if !lumped.couplings.is_empty() || !lumped.scalar.is_empty() {
         return Err(
             "the deck's mass couples grids (CMASS2 between grids, or on scalar points), which a beam model's lumped inertia does not hold"
                 .into(),
         );
+    }
+    let coupled = deck
+        .param("COUPMASS")
+        .and_then(crate::bdf::cards::param::Param::real)
+        .is_some_and(|v| v > 0.0);
+    if coupled {
+        notes.push(
+            "the deck asks for coupled mass (PARAM COUPMASS); the beam model lumps every mass at its grid, so its modes differ from the deck's by that".into(),
+        );
+    }
+    if let Some(w) = deck
+        .param("WTMASS")
+        .and_then(crate::bdf::cards::param::Param::real)
+        .filter(|&w| w != 1.0)
+    {
+        notes.push(format!(
+            "the deck's PARAM WTMASS is {w}: the masses are written as the deck gives them, so give `--wtmass {w}` to `beam`, `flutter`, `trim` and `export` (as for a reduced model)"
+        ));
     }
     let up: HashMap<u32, u32> = rigid_ties(deck)?.into_iter().map(|(i, d)| (d, i)).collect();
     let node_at = |g: u32| -> Option<(usize, usize)> {
