@@ -274,6 +274,16 @@ fn what_pbeam_cannot_hold_is_listed_and_genel_holds_it() {
     assert!(beam
         .text
         .contains("$   member winglet element 5 (6-7): its whole 6x6 section"));
+    // Read back (`import`), the GENEL deck is the model again: each GENEL between two
+    // nodes an element (the body's spring across its lever one too), masses and ties as
+    // written.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("general.bdf");
+    std::fs::write(&path, &general.text).unwrap();
+    let r = read_deck(&path, &ReadOptions::default());
+    let back = fem2beam::stick::deck_in::beam_model_of(&r.deck, "general.bdf", "").unwrap();
+    let again = beam_hz(&back.model, 8);
+    assert!(worst(&again, &want) < 1e-6, "{again:?} against {want:?}");
     let dropped = deck_hz(&beam.text, 8);
     assert!(
         worst(&dropped, &want) > 1e-3,
@@ -548,7 +558,8 @@ fn deck_statics(text: &str, node: u32, scale: &[f64; 6]) -> Vec<[f64; 6]> {
 /// deck is the model, within 1e-6. The PBEAM deck is the model as written (`as_written`:
 /// the twist couplings dropped), within 1e-6; on box_beam, whose sections have none, that
 /// is the model itself, and on swept_wing (k23 up to 1.4e-2 of its diagonals) it moves the
-/// sixth frequency of the 10-4 set by +0.13%, as `export` says.
+/// sixth frequency of the 10-4 set by +0.13%, as `export` says. Imported again, each deck
+/// is the model as written, within 1e-6.
 #[test]
 fn our_samples_beams_survive_the_round_trip() {
     for (recipe, sets, uncoupled) in [
@@ -609,21 +620,20 @@ fn our_samples_beams_survive_the_round_trip() {
                     }
                 }
             }
-            // Read back (`import`), the PBEAM deck is the model as written again.
-            let deck = stick_deck(&m, &options(ElementForm::Beam)).unwrap();
-            let path = dir.path().join("stick.bdf");
-            std::fs::write(&path, &deck.text).unwrap();
-            let r = read_deck(&path, &ReadOptions::default());
-            let back = fem2beam::stick::deck_in::beam_model_of(&r.deck, "stick.bdf", "")
-                .unwrap_or_else(|e| panic!("{set}: {e}"));
-            let (got, want) = (
-                beam_hz(&back.model, 6),
-                beam_hz(&as_written(&m, ElementForm::Beam), 6),
-            );
-            assert!(
-                worst(&got, &want) < 1e-6,
-                "{set} read back: {got:?} against {want:?}"
-            );
+            // Read back (`import`), each deck is the model as written again.
+            for form in [ElementForm::Beam, ElementForm::General] {
+                let deck = stick_deck(&m, &options(form)).unwrap();
+                let path = dir.path().join("stick.bdf");
+                std::fs::write(&path, &deck.text).unwrap();
+                let r = read_deck(&path, &ReadOptions::default());
+                let back = fem2beam::stick::deck_in::beam_model_of(&r.deck, "stick.bdf", "")
+                    .unwrap_or_else(|e| panic!("{set}: {e}"));
+                let (got, want) = (beam_hz(&back.model, 6), beam_hz(&as_written(&m, form), 6));
+                assert!(
+                    worst(&got, &want) < 1e-6,
+                    "{set} {form:?} read back: {got:?} against {want:?}"
+                );
+            }
             if !uncoupled && set == "beam_10-4.json" {
                 let (a, b) = (
                     beam_hz(&m, 6),

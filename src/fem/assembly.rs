@@ -395,7 +395,8 @@ pub struct LineStiffness {
 }
 
 impl LineStiffness {
-    fn of(card: &'static str, eid: u32, k: ElementMatrix) -> Self {
+    /// The element `eid` of `card` whose stiffness over its two grids is `k`.
+    pub fn of(card: &'static str, eid: u32, k: ElementMatrix) -> Self {
         LineStiffness {
             card,
             eid,

@@ -43,7 +43,6 @@ pub fn beam_model_of(deck: &Deck, source: &str, units: &str) -> Result<StickMode
         ("CELAS1", deck.celas1.len()),
         ("CELAS2", deck.celas2.len()),
         ("CBUSH", deck.cbush.len()),
-        ("GENEL", deck.genel.len()),
         ("RBE3", deck.rbe3.len()),
         ("MPC", deck.mpc.len()),
     ];
@@ -59,7 +58,9 @@ pub fn beam_model_of(deck: &Deck, source: &str, units: &str) -> Result<StickMode
         ));
     }
     let frames = GridFrames::new(deck);
-    let lines = line_elements(deck, &frames).map_err(|e| e.located(deck).to_string())?;
+    let mut lines = line_elements(deck, &frames).map_err(|e| e.located(deck).to_string())?;
+    let (general, springs) = general_elements(deck)?;
+    lines.extend(general);
     if lines.is_empty() {
         return Err("the deck has no CBAR or CBEAM element".into());
     }
@@ -115,7 +116,8 @@ pub fn beam_model_of(deck: &Deck, source: &str, units: &str) -> Result<StickMode
             "{exact} element(s) carry the flexibility the deck gives them between their grids (`flexibility_6x6`: offsets, a neutral axis or a taper no uniform section along the grid line has), beside their nearest uniform section"
         ));
     }
-    let constraints = constraints(deck, &out, &held, &id)?;
+    let mut constraints = constraints(deck, &out, &held, &id)?;
+    constraints.extend(springs);
     lump_masses(deck, &mut out, &id, &mut notes)?;
     let model = BeamModel {
         header: Header::new(Provenance {
@@ -129,6 +131,67 @@ pub fn beam_model_of(deck: &Deck, source: &str, units: &str) -> Result<StickMode
     };
     crate::beam::check::check_model(&model)?;
     Ok(StickModel { model, notes })
+}
+
+/// The GENELs as fem2beam's stick decks write them: over one grid's six basic components
+/// with no UD, a grounded spring; over grid b's six with grid a's six as UD and S their
+/// rigid map, an element between them (a spring across a lever is one too: the same
+/// stiffness). Anything else is refused.
+fn general_elements(deck: &Deck) -> Result<(Vec<LineStiffness>, Vec<Constraint>), String> {
+    use crate::fem::elements::general::genel_stiffness;
+    let (mut lines, mut springs) = (Vec::new(), Vec::new());
+    for e in &deck.genel.items {
+        let name = format!("GENEL {}", e.eid);
+        let six = |ends: &[crate::bdf::cards::spring::ScalarEnd]| -> Option<u32> {
+            let g = ends.first()?.grid;
+            let all = ends.len() == 6
+                && ends
+                    .iter()
+                    .enumerate()
+                    .all(|(k, x)| x.grid == g && x.component as usize == k + 1);
+            all.then_some(g)
+        };
+        let basic = |g: u32| {
+            deck.grid_index(g)
+                .filter(|&i| deck.grids.items[i].cd.is_none_or(|cd| cd == 0))
+                .ok_or(format!(
+                    "{name}: grid {g} is not in basic (CD): a beam model's components are"
+                ))
+        };
+        let k = genel_stiffness(e).map_err(|m| format!("{name}: {m}"))?;
+        match (six(&e.ui), six(&e.ud), e.ud.is_empty()) {
+            (Some(g), _, true) => {
+                basic(g)?;
+                springs.push(Constraint::Spring {
+                    node: g,
+                    to: None,
+                    stiffness: Box::new(std::array::from_fn(|r| std::array::from_fn(|c| k[(r, c)]))),
+                });
+            }
+            (Some(b), Some(a), false) => {
+                let (ia, ib) = (basic(a)?, basic(b)?);
+                if (deck.frames.grid_basic[ia] - deck.frames.grid_basic[ib]).norm() == 0.0 {
+                    return Err(format!(
+                        "{name}: its grids {a} and {b} stand at one place; a spring between two nodes at one place is not read yet"
+                    ));
+                }
+                // Over (a, b), as a line element's stiffness is.
+                let order = |i: usize| if i < 6 { 6 + i } else { i - 6 };
+                let k12 = nalgebra::DMatrix::from_fn(12, 12, |r, c| k[(order(r), order(c))]);
+                lines.push(LineStiffness::of(
+                    "GENEL",
+                    e.eid,
+                    crate::fem::elements::ElementMatrix { grids: vec![ia, ib], k: k12 },
+                ));
+            }
+            _ => {
+                return Err(format!(
+                    "{name}: a stick deck's GENEL is over one grid's six components (a grounded spring) or, with UD, over another's six (an element): this one is neither"
+                ))
+            }
+        }
+    }
+    Ok((lines, springs))
 }
 
 /// Rows e1, e2, e3 with e3 the basic Z normal to e1 (basic -X where e1 runs along Z).
