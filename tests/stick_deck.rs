@@ -514,6 +514,19 @@ fn bah_stick_read_as_a_beam_model_has_nastrans_frequencies() {
         hz[0].abs() < 1e-3 && hz[1].abs() < 1e-3,
         "rigid-body modes {hz:?}"
     );
+    assert!(read
+        .notes
+        .iter()
+        .any(|n| n.contains("give the forward direction")));
+    // Facing its leading edge (+X), e2 is +X and the frequencies the same; along the span,
+    // refused.
+    let facing = |f: [f64; 3]| {
+        fem2beam::stick::deck_in::beam_model_facing(&r.deck, "bah", "", Some(f.into()))
+    };
+    let faced = facing([1.0, 0.0, 0.0]).unwrap();
+    assert_eq!(faced.model.members[0].nodes[0].frame[1], [1.0, 0.0, 0.0]);
+    assert!(worst(&beam_hz(&faced.model, 8)[2..], &hz[2..]) < 1e-9);
+    assert!(facing([0.0, 1.0, 0.0]).is_err_and(|e| e.contains("runs along the elements")));
     let f06 = [2.454016, 3.753996, 8.702604, 9.002153, 14.50673, 22.15915];
     for (got, want) in hz[2..].iter().zip(f06) {
         assert!((got - want).abs() < 1e-5 * want, "{hz:?} against {f06:?}");

@@ -206,9 +206,11 @@ fn avl(a: &ExportArgs, model: &BeamModel) -> Result<ExitCode, String> {
         say!("error: --to avl needs --aero FILE, the aero file whose surfaces to write");
         return Ok(ExitCode::from(2));
     };
+    let mut controls = 0;
     let written = fem2beam::beam::check::check_model(model)
         .and_then(|_| fem2beam::aero::aero_file::AeroFile::read(aero))
         .and_then(|file| {
+            controls = file.control.len();
             let o = AvlOptions {
                 chord_panels: a.chord_panels,
                 span_panels: a.span_panels,
@@ -230,12 +232,17 @@ fn avl(a: &ExportArgs, model: &BeamModel) -> Result<ExitCode, String> {
     fem2beam::report::atomic::write_atomic(&out, file.text.as_bytes())
         .map_err(|e| format!("cannot write {}: {e}", out.display()))?;
     say!(
-        "wrote {} ({} surfaces; Sref {:.6e}, Cref {:.6e}, Bref {:.6e}; flat sections: the aero file's lift slopes and zero-lift angles are not AVL's to hold)",
+        "wrote {} ({} surfaces; Sref {:.6e}, Cref {:.6e}, Bref {:.6e}; flat sections: the aero file's lift slopes, zero-lift angles, moments and cd0 stay with its strips{})",
         out.display(),
         file.surfaces.len(),
         file.reference.area,
         file.reference.chord,
-        file.reference.span
+        file.reference.span,
+        if controls > 0 {
+            format!(", and its {controls} control surface(s) are not written (no CONTROL)")
+        } else {
+            String::new()
+        }
     );
     Ok(ExitCode::SUCCESS)
 }

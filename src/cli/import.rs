@@ -8,7 +8,7 @@ use std::process::ExitCode;
 use clap::{Args, ValueEnum};
 
 use fem2beam::bdf::{read_deck, ReadOptions};
-use fem2beam::stick::deck_in::beam_model_of;
+use fem2beam::stick::deck_in::beam_model_facing;
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum Format {
@@ -29,10 +29,20 @@ pub struct ImportArgs {
     /// The deck's units, as the beam model states them (fem2beam converts none).
     #[arg(long, default_value = "the deck's (not stated)")]
     pub units: String,
+    /// The leading edge's direction, basic X,Y,Z: each node's e2 (as an aero file reads it).
+    #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
+    pub forward: Option<String>,
 }
 
 pub fn run(a: ImportArgs) -> Result<ExitCode, String> {
     let Format::Nastran = a.from;
+    let forward = match a.forward.as_deref().map(direction).transpose() {
+        Ok(f) => f,
+        Err(e) => {
+            say!("error: --forward {e}");
+            return Ok(ExitCode::from(2));
+        }
+    };
     let r = read_deck(&a.deck, &ReadOptions::default());
     for d in r.diagnostics.errors() {
         say!("{}", d.render(&r.files));
@@ -44,7 +54,7 @@ pub fn run(a: ImportArgs) -> Result<ExitCode, String> {
         );
         return Ok(ExitCode::from(1));
     }
-    let read = match beam_model_of(&r.deck, &a.deck.display().to_string(), &a.units) {
+    let read = match beam_model_facing(&r.deck, &a.deck.display().to_string(), &a.units, forward) {
         Ok(m) => m,
         Err(e) => {
             say!("error: {}: {e}", a.deck.display());
@@ -68,4 +78,19 @@ pub fn run(a: ImportArgs) -> Result<ExitCode, String> {
         say!("note: {n}");
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// Three finite numbers, not all zero.
+fn direction(s: &str) -> Result<nalgebra::Vector3<f64>, String> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|x| x.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| format!("{s}: expected X,Y,Z"))?;
+    match v[..] {
+        [x, y, z] if v.iter().all(|c| c.is_finite()) && v.iter().any(|&c| c != 0.0) => {
+            Ok(nalgebra::Vector3::new(x, y, z))
+        }
+        _ => Err(format!("{s}: expected three finite numbers, not all zero")),
+    }
 }

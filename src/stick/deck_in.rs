@@ -32,8 +32,21 @@ pub struct StickModel {
 }
 
 /// Grids of no line element that carry nothing are left out; a structural element of
-/// another kind is refused, as is anything the beam model cannot hold.
+/// another kind is refused, as is anything the beam model cannot hold. The node frames'
+/// e2 is basic Z x e1 ([`beam_model_facing`] takes the leading edge's direction).
 pub fn beam_model_of(deck: &Deck, source: &str, units: &str) -> Result<StickModel, String> {
+    beam_model_facing(deck, source, units, None)
+}
+
+/// [`beam_model_of`] with each node's e2 along `forward` (basic) normal to e1, toward the
+/// leading edge as an aero file reads it, and e3 = e1 x e2. Without it e3 is basic Z normal
+/// to e1 (basic -X where e1 runs along Z) and e2 = e3 x e1, and a note says so.
+pub fn beam_model_facing(
+    deck: &Deck,
+    source: &str,
+    units: &str,
+    forward: Option<Vector3<f64>>,
+) -> Result<StickModel, String> {
     let others = [
         ("CQUAD4", deck.cquad4.len()),
         ("CTRIA3", deck.ctria3.len()),
@@ -93,7 +106,10 @@ pub fn beam_model_of(deck: &Deck, source: &str, units: &str) -> Result<StickMode
             nodes.push(Node {
                 id: id(g),
                 position: pos(g).into(),
-                frame: frame_along(&e1),
+                frame: frame_along(&e1, forward.as_ref()).ok_or(format!(
+                    "the forward direction runs along the elements at grid {}: give one across the span",
+                    id(g)
+                ))?,
                 station,
             });
         }
@@ -110,6 +126,11 @@ pub fn beam_model_of(deck: &Deck, source: &str, units: &str) -> Result<StickMode
             elements,
             inertia: Vec::new(),
         });
+    }
+    if forward.is_none() {
+        notes.push(
+            "node frames: e1 along the elements, e3 basic Z normal to them (basic -X for an element along Z) and e2 = e3 x e1, which need not point to the leading edge: an aero file reads e2 as toward it, so give the forward direction (`--forward X,Y,Z`) before flying the model".into(),
+        );
     }
     if exact > 0 {
         notes.push(format!(
@@ -194,16 +215,27 @@ fn general_elements(deck: &Deck) -> Result<(Vec<LineStiffness>, Vec<Constraint>)
     Ok((lines, springs))
 }
 
-/// Rows e1, e2, e3 with e3 the basic Z normal to e1 (basic -X where e1 runs along Z).
-fn frame_along(e1: &Vector3<f64>) -> [[f64; 3]; 3] {
+/// Rows e1, e2, e3: e2 along `forward` normal to e1 where given (None where it runs along
+/// e1), else e3 the basic Z normal to e1 (basic -X where e1 runs along Z).
+fn frame_along(e1: &Vector3<f64>, forward: Option<&Vector3<f64>>) -> Option<[[f64; 3]; 3]> {
+    let rows = |e2: Vector3<f64>, e3: Vector3<f64>| {
+        [e1.as_slice(), e2.as_slice(), e3.as_slice()].map(|v| [v[0], v[1], v[2]])
+    };
+    if let Some(f) = forward {
+        let e2 = f - e1 * f.dot(e1);
+        if e2.norm() <= 1e-6 * f.norm() {
+            return None;
+        }
+        let e2 = e2.normalize();
+        return Some(rows(e2, e1.cross(&e2)));
+    }
     let up = if e1.z.abs() > 0.99 {
         -Vector3::x()
     } else {
         Vector3::z()
     };
     let e3 = (up - e1 * up.dot(e1)).normalize();
-    let e2 = e3.cross(e1);
-    [e1.as_slice(), e2.as_slice(), e3.as_slice()].map(|v| [v[0], v[1], v[2]])
+    Some(rows(e3.cross(e1), e3))
 }
 
 /// A member's elements in order: from `start`, each (line element, the grid it reaches).
