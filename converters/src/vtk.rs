@@ -175,7 +175,7 @@ pub struct NodeField {
 }
 
 impl NodeField {
-    /// The field as two point vectors, "<name> translation" and "<name> rotation".
+    /// The field as two point vectors, "`name` translation" and "`name` rotation".
     pub fn arrays(&self) -> [DataArray; 2] {
         let part = |r: std::ops::Range<usize>| {
             self.values
