@@ -75,7 +75,7 @@ pub fn beam_model_facing(
     let (general, springs) = general_elements(deck)?;
     lines.extend(general);
     if lines.is_empty() {
-        return Err("the deck has no CBAR or CBEAM element".into());
+        return Err("the deck has no CBAR, CBEAM or GENEL element".into());
     }
     let pos = |g: usize| deck.frames.grid_basic[g];
     let id = |g: usize| deck.grids.items[g].id;
@@ -115,8 +115,8 @@ pub fn beam_model_facing(
         }
         let mut elements = Vec::new();
         for (i, &(li, to)) in chain.steps.iter().enumerate() {
-            let forward = lines[li].gb == to;
-            let (e, flexible) = element(&lines[li], forward, &nodes[i], &nodes[i + 1])?;
+            let ga_first = lines[li].gb == to;
+            let (e, flexible) = element(&lines[li], ga_first, &nodes[i], &nodes[i + 1])?;
             exact += usize::from(flexible);
             elements.push(e);
         }
@@ -346,14 +346,14 @@ fn chains(
 /// true where that section does not reproduce it and the flexibility is carried.
 fn element(
     l: &LineStiffness,
-    forward: bool,
+    ga_first: bool,
     a: &Node,
     b: &Node,
 ) -> Result<(Element, bool), String> {
     let name = format!("{} {}", l.card, l.eid);
     let r = Matrix3::from_fn(|i, j| a.frame[i][j]);
     // The far end's block of the deck's stiffness (grids GA, GB), in a's local components.
-    let ib = if forward { 6 } else { 0 };
+    let ib = if ga_first { 6 } else { 0 };
     let block = |p: usize, q: usize| {
         let mut m = Matrix6::zeros();
         for s in 0..2 {
