@@ -690,3 +690,22 @@ fn import_names_the_decks_mass_factors() {
     );
     assert_eq!(read.model.constraints, [Constraint::Clamped { node: 1 }]);
 }
+
+/// A section whose bending block about its neutral axis is not positive definite (an
+/// extension-bending coupling past what any body has) is refused by the PBEAM writer, named,
+/// rather than written as a negative I.
+#[test]
+fn a_section_no_body_has_is_not_written_as_pbeam() {
+    let mut m = model(false, false);
+    let k = &mut m.members[0].elements[1].stiffness;
+    let c = 1.01 * (k[0][0] * k[2][2]).sqrt();
+    k[0][2] = c;
+    k[2][0] = c;
+    let err = stick_deck(&m, &options(ElementForm::Beam)).unwrap_err();
+    assert!(
+        err.contains(
+            "element 2-3: its bending stiffness about the neutral axis is not positive definite"
+        ),
+        "{err}"
+    );
+}

@@ -168,18 +168,26 @@ fn vtk(a: &ExportArgs, model: &BeamModel) -> Result<ExitCode, String> {
             return Ok(ExitCode::from(1));
         }
     };
-    let order = node_order(model);
+    // Each point's place in the modes' shapes (the solver's node order).
+    let slots: Option<Vec<usize>> = node_order(model)
+        .iter()
+        .map(|id| ids.iter().position(|x| x == id))
+        .collect();
+    let Some(slots) = slots else {
+        say!(
+            "error: {}: a node is not among the modes' nodes",
+            a.model.display()
+        );
+        return Ok(ExitCode::from(1));
+    };
     let fields: Vec<NodeField> = modes
         .iter()
         .enumerate()
         .map(|(k, m)| NodeField {
             name: format!("mode {} ({:.4} Hz)", k + 1, m.frequency_hz),
-            values: order
+            values: slots
                 .iter()
-                .map(|id| {
-                    let i = ids.iter().position(|x| x == id).unwrap_or(0);
-                    std::array::from_fn(|c| m.shape[6 * i + c])
-                })
+                .map(|&i| std::array::from_fn(|c| m.shape[6 * i + c]))
                 .collect(),
         })
         .collect();
@@ -193,7 +201,7 @@ fn vtk(a: &ExportArgs, model: &BeamModel) -> Result<ExitCode, String> {
     say!(
         "wrote {} ({} points, {} mode shapes as point vectors: Warp By Vector on 'mode k translation' shows each)",
         out.display(),
-        order.len(),
+        slots.len(),
         fields.len()
     );
     Ok(ExitCode::SUCCESS)

@@ -336,6 +336,14 @@ fn elements(w: &mut Writer, model: &BeamModel, form: ElementForm) -> Result<Vec<
                 ElementForm::Beam => {
                     let eid = w.next("CBEAM");
                     let b = beam_property(e);
+                    // About the neutral axis the bending block must stay positive definite,
+                    // or PBEAM would hold a section no body has.
+                    if !(b.i1 > 0.0 && b.i2 > 0.0 && b.i1 * b.i2 > b.i12 * b.i12) {
+                        return Err(format!(
+                            "member {}: element {}-{}: its bending stiffness about the neutral axis is not positive definite (I1 {:.4e}, I2 {:.4e}, I12 {:.4e}), which PBEAM cannot hold: check the section, or write it with `--elements general`",
+                            m.name, e.nodes[0], e.nodes[1], b.i1, b.i2, b.i12
+                        ));
+                    }
                     if !b.dropped.is_empty() {
                         dropped.push(format!(
                             "member {} element {eid} ({}-{}): {}",
