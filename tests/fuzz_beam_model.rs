@@ -93,6 +93,16 @@ fn exercise(text: &str) {
         ..nonlinear::Options::default()
     };
     let _ = nonlinear::solve(&m, &[load], &opts);
+    // The SHARPy writer refuses the rigid link and the spring; without them it writes.
+    let _ = fem2beam::stick::sharpy_fem::sharpy_structure(&m);
+    let mut free = m;
+    free.constraints.retain(|c| {
+        matches!(
+            c,
+            Constraint::Clamped { .. } | Constraint::ClampedRelative { .. }
+        )
+    });
+    let _ = fem2beam::stick::sharpy_fem::sharpy_structure(&free);
 }
 
 fn replacement() -> impl Strategy<Value = String> {

@@ -7,6 +7,7 @@
 use serde::{Deserialize, Serialize};
 
 pub mod beam_model;
+pub mod sharpy;
 pub mod vtk;
 
 pub use beam_model::BeamModel;

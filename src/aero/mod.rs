@@ -16,6 +16,7 @@ pub mod polar;
 pub mod recipe;
 pub mod section;
 pub mod section_cut;
+pub mod sharpy_aero;
 pub mod strip;
 pub mod strips;
 pub mod vlm;

@@ -1,6 +1,8 @@
-//! `fem2beam export MODEL --to nastran [--out FILE] [--elements beam|general] [--modes N]
-//! [--wtmass W]`: a beam-model file as a NASTRAN stick deck for SOL 103 (see
-//! `fem2beam::stick::deck_out`). Prints what it wrote and what the deck does not hold.
+//! `fem2beam export MODEL --to nastran|vtk|avl|sharpy [--out FILE] ...`: a beam-model file
+//! as a NASTRAN stick deck for SOL 103 (see `fem2beam::stick::deck_out`), a VTK grid with
+//! its modes, an AVL geometry file of the lifting members (`fem2beam::aero::avl_out`) or
+//! SHARPy's case inputs (`fem2beam::stick::sharpy_fem`, `fem2beam::aero::sharpy_aero`).
+//! Prints what it wrote and what the file does not hold.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -18,6 +20,10 @@ pub enum Format {
     Vtk,
     /// An AVL geometry file of the lifting members an aero file names (needs --aero).
     Avl,
+    /// SHARPy's case inputs as one JSON (the FEM file's datasets, and the aerodynamics
+    /// file's with --aero), with the Python script that writes them as CASE.fem.h5 and
+    /// CASE.aero.h5.
+    Sharpy,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -35,7 +41,7 @@ pub struct ExportArgs {
     /// The format to write.
     #[arg(long = "to", value_enum)]
     pub to: Format,
-    /// The file to write (default: the model's name with .bdf, .vtu or .avl).
+    /// The file to write (default: the model's name with .bdf, .vtu, .avl or .sharpy.json).
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// How the beam elements are written.
@@ -48,13 +54,13 @@ pub struct ExportArgs {
     /// from had them).
     #[arg(long, value_parser = super::options::mass_factor)]
     pub wtmass: Option<f64>,
-    /// avl: the aero file whose surfaces are written.
+    /// avl, sharpy: the aero file whose surfaces are written.
     #[arg(long)]
     pub aero: Option<PathBuf>,
     /// avl: the model is a half model, mirrored about y = 0 (YDUPLICATE 0).
     #[arg(long)]
     pub mirror: bool,
-    /// avl: chordwise panels per surface (cosine spaced).
+    /// avl: chordwise panels per surface (cosine spaced); sharpy: surface_m (uniform).
     #[arg(long, default_value_t = 8, value_parser = super::options::at_least_one)]
     pub chord_panels: usize,
     /// avl: spanwise panels between two nodes.
@@ -75,6 +81,7 @@ pub fn run(a: ExportArgs) -> Result<ExitCode, String> {
     match a.to {
         Format::Vtk => return vtk(&a, &model),
         Format::Avl => return avl(&a, &model),
+        Format::Sharpy => return sharpy(&a, &model),
         Format::Nastran => {}
     }
     let options = StickOptions {
@@ -104,29 +111,36 @@ pub fn run(a: ExportArgs) -> Result<ExitCode, String> {
     for n in &deck.notes {
         say!("note: {n}");
     }
-    if let Some(line) = what_it_costs(&model, &options) {
-        say!("{line}");
+    let written = as_written(&model, options.elements);
+    if written != model {
+        say!(
+            "{}",
+            what_it_costs(&model, &written, "deck", options.wtmass, options.modes)
+        );
     }
     Ok(ExitCode::SUCCESS)
 }
 
-/// Where the deck drops or lumps something: how far the model it holds moves the beam
-/// model's frequencies (both by the beam solver), as a line to print.
-fn what_it_costs(model: &BeamModel, o: &StickOptions) -> Option<String> {
-    let written = as_written(model, o.elements);
-    if &written == model {
-        return None;
-    }
+/// Where a written file drops, lumps or spreads something: how far the model it holds
+/// (`written`) moves the beam model's frequencies (both by the beam solver), as a line to
+/// print.
+fn what_it_costs(
+    model: &BeamModel,
+    written: &BeamModel,
+    what: &str,
+    wtmass: Option<f64>,
+    modes: usize,
+) -> String {
     let hz = |m: &BeamModel| {
-        fem2beam::beam::modal::modes(m, o.wtmass.unwrap_or(1.0), o.modes)
+        fem2beam::beam::modal::modes(m, wtmass.unwrap_or(1.0), modes)
             .map(|(_, modes)| modes.iter().map(|m| m.frequency_hz).collect::<Vec<f64>>())
     };
-    let (want, got) = match (hz(model), hz(&written)) {
+    let (want, got) = match (hz(model), hz(written)) {
         (Ok(a), Ok(b)) => (a, b),
         (Err(e), _) | (_, Err(e)) => {
-            return Some(format!(
-                "note: the frequencies the deck gives could not be compared with the model's: {e}"
-            ))
+            return format!(
+                "note: the frequencies the {what} gives could not be compared with the model's: {e}"
+            )
         }
     };
     let top = want.iter().cloned().fold(0.0, f64::max);
@@ -142,16 +156,16 @@ fn what_it_costs(model: &BeamModel, o: &StickOptions) -> Option<String> {
             |a, b| if b.1.abs() > a.1.abs() { b } else { a },
         );
     if worst.abs() < 1e-5 {
-        return Some(format!(
-            "the deck's first {} frequencies (of the model as written, by the beam solver) are the beam model's within 0.001%",
+        return format!(
+            "the {what}'s first {} frequencies (of the model as written, by the beam solver) are the beam model's within 0.001%",
             want.len()
-        ));
+        );
     }
-    Some(format!(
-        "the deck's first {} frequencies (of the model as written, by the beam solver) differ from the beam model's by up to {:+.3}% (mode {k})",
+    format!(
+        "the {what}'s first {} frequencies (of the model as written, by the beam solver) differ from the beam model's by up to {:+.3}% (mode {k})",
         want.len(),
         100.0 * worst
-    ))
+    )
 }
 
 /// The beam and its first modes (by the beam solver, masses times `--wtmass`) as a `.vtu`.
@@ -252,5 +266,89 @@ fn avl(a: &ExportArgs, model: &BeamModel) -> Result<ExitCode, String> {
             String::new()
         }
     );
+    Ok(ExitCode::SUCCESS)
+}
+
+/// SHARPy's case as one JSON, the script that makes its HDF5 files beside it, and what the
+/// case costs: the frequencies of the model read back from it against the model's.
+fn sharpy(a: &ExportArgs, model: &BeamModel) -> Result<ExitCode, String> {
+    use fem2beam::stick::sharpy_fem::{model_of_case, sharpy_structure};
+    use fem2beam_converters::sharpy::{SharpyCase, FORMAT, H5_SCRIPT};
+    let fail = |e: String| {
+        say!("error: {}: {e}", a.model.display());
+        Ok(ExitCode::from(1))
+    };
+    let structure = match sharpy_structure(model) {
+        Ok(s) => s,
+        Err(e) => return fail(e.to_string()),
+    };
+    let mut notes = structure.notes.clone();
+    let aero = match &a.aero {
+        None => None,
+        Some(path) => {
+            let made = fem2beam::aero::aero_file::AeroFile::read(path).and_then(|file| {
+                fem2beam::aero::sharpy_aero::sharpy_aero(model, &file, &structure, a.chord_panels)
+            });
+            match made {
+                Ok((aero, more)) => {
+                    notes.extend(more);
+                    Some(aero)
+                }
+                Err(e) => return fail(e),
+            }
+        }
+    };
+    let out = a.out.clone().unwrap_or_else(|| {
+        let stem = a.model.file_stem().unwrap_or_default().to_string_lossy();
+        a.model.with_file_name(format!("{stem}.sharpy.json"))
+    });
+    let name = out.file_name().unwrap_or_default().to_string_lossy();
+    let case_name = name
+        .strip_suffix(".json")
+        .unwrap_or(&name)
+        .trim_end_matches(".sharpy")
+        .to_string();
+    let case = SharpyCase {
+        format: FORMAT.into(),
+        case: case_name.clone(),
+        fem2beam: structure.origin.clone(),
+        fem: structure.fem.clone(),
+        aero,
+    };
+    let back = match model_of_case(&case) {
+        Ok(m) => m,
+        Err(e) => return fail(format!("the case does not read back: {e}")),
+    };
+    let script = out.with_file_name("fem2beam_sharpy_h5.py");
+    fem2beam::report::atomic::write_atomic(&out, case.to_json().as_bytes())
+        .map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+    fem2beam::report::atomic::write_atomic(&script, H5_SCRIPT.as_bytes())
+        .map_err(|e| format!("cannot write {}: {e}", script.display()))?;
+    say!(
+        "wrote {} ({} elements of three nodes, {} nodes, {} lumped masses{}) and {}",
+        out.display(),
+        case.fem.num_elem,
+        case.fem.num_node,
+        case.fem.lumped_mass.len(),
+        case.aero.as_ref().map_or(String::new(), |a| format!(
+            ", {} lifting surfaces",
+            a.surface_m.len()
+        )),
+        script.display()
+    );
+    say!(
+        "python3 {} {} writes {case_name}.fem.h5{} beside it (needs numpy and h5py)",
+        script.display(),
+        out.display(),
+        if case.aero.is_some() {
+            format!(" and {case_name}.aero.h5")
+        } else {
+            String::new()
+        }
+    );
+    for n in &notes {
+        say!("note: {n}");
+    }
+    say!("{}", what_it_costs(model, &back, "case", a.wtmass, a.modes));
     Ok(ExitCode::SUCCESS)
 }

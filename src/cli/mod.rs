@@ -72,7 +72,8 @@ pub enum Command {
     Aero(aero::AeroArgs),
     /// Solve an AVL geometry file with fem2beam's vortex lattice (laid out as AVL's).
     Vlm(vlm::VlmArgs),
-    /// Write a beam-model file in another tool's format: a NASTRAN stick deck (SOL 103).
+    /// Write a beam-model file in another tool's format: a NASTRAN stick deck (SOL 103),
+    /// VTK, AVL or SHARPy.
     Export(export::ExportArgs),
     /// Read a stick deck (NASTRAN CBAR/CBEAM chains with their masses) as a beam-model file.
     Import(import::ImportArgs),
