@@ -43,6 +43,20 @@ fn the_avl_file_is_the_lattice_fem2beam_solves() {
         (refs[0] / (refs[1] * refs[2]) - 1.0).abs() < 1e-12,
         "Sref = Cref Bref"
     );
+    // Bref: both halves' span across the stream, to the outermost section (the winglet's
+    // tip leading edge); the sections' y below are the file's own.
+    let sections: Vec<f64> = data
+        .windows(2)
+        .filter(|w| w[0] == "SECTION")
+        .map(|w| w[1].split(' ').nth(1).unwrap().parse().unwrap())
+        .collect();
+    let widest = sections.iter().fold(0.0f64, |a, y| a.max(y.abs()));
+    assert!(
+        (refs[2] - 2.0 * widest).abs() < 1e-9 * widest,
+        "Bref {} against {}",
+        refs[2],
+        2.0 * widest
+    );
     assert_eq!(text.matches("\nSURFACE\n").count(), 2);
     assert_eq!(text.matches("\nYDUPLICATE\n0.0\n").count(), 2);
 

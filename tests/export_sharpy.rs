@@ -707,6 +707,7 @@ fn dump_the_cases_sharpy_solves() {
         let mut case = case_of(&m);
         case.case = format!("two_wings_{n}");
         std::fs::write(format!("{dir}/two_wings_{n}.json"), case.to_json()).unwrap();
+        std::fs::write(format!("{dir}/two_wings_{n}_model.json"), m.to_json()).unwrap();
         println!("{n}: {:?} {:?}", hz(&m), fingerprints(&case));
     }
 }

@@ -91,14 +91,16 @@ pub fn avl_file(model: &BeamModel, aero: &AeroFile, o: &AvlOptions) -> Result<Av
     );
     let surfaces = surfaces(&members, &axes, o.chord_panels, Spacing::Cosine, o.mirror)?;
     // Reference: the planform's area (both halves of a mirrored one), its span across the
-    // stream, and their ratio for the chord; the moment about the lattice's origin.
+    // stream between its outermost sections (the strips' own leading edges stand half a
+    // strip inside them), and their ratio for the chord; the moment about the lattice's
+    // origin.
     let lattice = Lattice::new(&surfaces)?;
     let area: f64 = lattice.strips.iter().map(|s| s.chord * s.width).sum();
-    let (lo, hi) = lattice
-        .strips
+    let (lo, hi) = surfaces
         .iter()
+        .flat_map(|s| &s.sections)
         .fold((f64::INFINITY, f64::NEG_INFINITY), |a, s| {
-            (a.0.min(s.leading_edge.y), a.1.max(s.leading_edge.y))
+            (a.0.min(s.leading_edge[1]), a.1.max(s.leading_edge[1]))
         });
     let span = if o.mirror {
         2.0 * hi.abs().max(lo.abs())
