@@ -453,15 +453,9 @@ fn our_samples_survive_and_the_unholdable_is_named() {
     );
 }
 
-/// SHARPy's strip of each element node (aerogrid.py's generate_strip, re-derived: the chord
-/// along the material y from -a c to (1 - a) c, turned about x by the twist, then about z
-/// so that its first point faces the stream) is the aero file's section: leading edge `axis`
-/// chords ahead of the node along e2, pitched nose up by the twist, on both wings.
-#[test]
-fn sharpys_strips_are_the_aero_files_sections() {
-    let m = model(true);
-    let aero = AeroFile::parse(
-        r#"
+/// Both wings' aero file: a 0.5 chord with the beam at 35%, twisted from 4 degrees nose up at
+/// the root to 2 degrees nose down at the tip.
+const TWISTED: &str = r#"
 [body]
 forward = [-1.0, 0.0, 0.0]
 up = [0.0, 0.0, 1.0]
@@ -475,10 +469,16 @@ member = "left"
 chord = 0.5
 axis = 0.35
 twist = [[0.0, 4.0], [3.6, -2.0]]
-"#,
-        "test",
-    )
-    .unwrap();
+"#;
+
+/// SHARPy's strip of each element node (aerogrid.py's generate_strip, re-derived: the chord
+/// along the material y from -a c to (1 - a) c, turned about x by the twist, then about z
+/// so that its first point faces the stream) is the aero file's section: leading edge `axis`
+/// chords ahead of the node along e2, pitched nose up by the twist, on both wings.
+#[test]
+fn sharpys_strips_are_the_aero_files_sections() {
+    let m = model(true);
+    let aero = AeroFile::parse(TWISTED, "test").unwrap();
     let s = sharpy_structure(&m).unwrap();
     let (a, _) = sharpy_aero(&m, &aero, &s, 6).unwrap();
     let stream = Vector3::new(1.0, 0.0, 0.0);
@@ -694,6 +694,72 @@ fn sharpy_finds_the_models_frequencies() {
         );
     }
 }
+
+/// SHARPy's steady UVLM on the case with its aerodynamics file: SHARPy 2.4 (BeamLoader,
+/// AerogridLoader with its aligned grid and a straight horseshoe wake, StaticUvlm, rho 1.225,
+/// 10 m/s along x), run on 2026-12-24 on the two wings of 24 elements each with [`TWISTED`]
+/// and 8 uniform chordwise panels: total force 24.4935042 N up and 0.225588763 N along the
+/// stream, CL 0.111082 and CDi 0.0010231 on Sref 3.6. fem2beam's lattice of the same model
+/// and aero file (its AVL export, 8 cosine panels along the chord and 2 between nodes, as
+/// SHARPy's two per element) gives both within 0.3%: the twist's sign and the beam's place
+/// along the chord reach SHARPy as the aero file means them (a twist of the wrong sense would
+/// give the opposite lift).
+#[test]
+fn sharpys_uvlm_lifts_as_our_lattice() {
+    use fem2beam::aero::avl_out::{avl_file, AvlOptions};
+    use fem2beam::aero::vlm::{self, Flight, Lattice};
+    const SHARPY_CL: f64 = 0.111_081_651_914_456_97;
+    const SHARPY_CDI: f64 = 0.001_023_078_289_252_932_3;
+    let m = model_of(24, true);
+    let aero = AeroFile::parse(TWISTED, "test").unwrap();
+    let s = sharpy_structure(&m).unwrap();
+    let (a, _) = sharpy_aero(&m, &aero, &s, 8).unwrap();
+    // The case SHARPy solved (its aero datasets' fingerprint).
+    let got = [
+        fingerprint(a.chord.iter().flatten().cloned()),
+        fingerprint(a.twist.iter().flatten().cloned()),
+        fingerprint(a.elastic_axis.iter().flatten().cloned()),
+    ];
+    for (g, w) in got.iter().zip(AERO_FINGERPRINT) {
+        assert!(
+            close(*g, w, 1e-9),
+            "the aero case is not the one SHARPy solved: {g:e} against {w:e}"
+        );
+    }
+    let o = AvlOptions {
+        chord_panels: 8,
+        span_panels: 2,
+        mirror: false,
+    };
+    let file = avl_file(&m, &aero, &o).unwrap();
+    let flight = Flight {
+        alpha_deg: 0.0,
+        beta_deg: 0.0,
+    };
+    let ours = vlm::solve(
+        &Lattice::new(&file.surfaces).unwrap(),
+        &file.reference,
+        &flight,
+    )
+    .unwrap();
+    assert!((file.reference.area - 3.6).abs() < 1e-12);
+    assert!(
+        ((ours.cl - SHARPY_CL) / SHARPY_CL).abs() < 3e-3,
+        "CL {} against SHARPy's {SHARPY_CL}",
+        ours.cl
+    );
+    assert!(
+        ((ours.cdi - SHARPY_CDI) / SHARPY_CDI).abs() < 3e-3,
+        "CDi {} against SHARPy's {SHARPY_CDI}",
+        ours.cdi
+    );
+}
+
+const AERO_FINGERPRINT: [f64; 3] = [
+    72.164_237_159_807_91,
+    -0.009_827_024_383_348_107,
+    50.514_966_011_865_55,
+];
 
 /// Not a check: writes the cases SHARPy was run on into the folder FEM2BEAM_SHARPY_DUMP
 /// names (the two wings of 12 and 24 elements each) and prints their beam solver
