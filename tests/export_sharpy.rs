@@ -443,6 +443,10 @@ fn our_samples_survive_and_the_unholdable_is_named() {
         .unwrap_err()
         .to_string()
         .contains("2 clamped nodes"));
+    // A clamp on a node the model does not have (the fuzzer's find): an error, not a panic.
+    let mut m = model(true);
+    m.constraints[0] = Constraint::Clamped { node: 5555 };
+    assert!(sharpy_structure(&m).is_err());
     // A file whose arrays disagree with its counts is not read.
     let mut case = case_of(&model(true));
     case.fem.beam_number.pop();

@@ -427,14 +427,18 @@ impl Layout<'_> {
 pub fn sharpy_structure(model: &BeamModel) -> Result<SharpyStructure, SharpyError> {
     crate::beam::check::check_model(model).map_err(SharpyError::Model)?;
     let merged = merged_nodes(model)?;
-    let clamps: Vec<u32> = model
+    let clamps = model
         .constraints
         .iter()
         .filter_map(|c| match *c {
-            Constraint::Clamped { node } => Some(merged[&node]),
+            Constraint::Clamped { node } => Some(merged.get(&node).copied().ok_or_else(|| {
+                SharpyError::Geometry(format!(
+                    "a clamp names node {node}, which is not in the model"
+                ))
+            })),
             _ => None,
         })
-        .collect();
+        .collect::<Result<Vec<u32>, _>>()?;
     if clamps.len() > 1 {
         return Err(SharpyError::Clamps(clamps.len()));
     }
@@ -510,7 +514,9 @@ fn lump(
             let f = rows(&n.frame);
             let cg = Vector3::from(n.position) + f.transpose() * Vector3::from(i.cg_offset);
             let j = f.transpose() * rows(&i.inertia) * f;
-            let at = index[&merged[&i.node]];
+            let Some(&at) = merged.get(&i.node).and_then(|r| index.get(r)) else {
+                continue;
+            };
             match lumps.iter_mut().find(|(k, _)| *k == at) {
                 Some((_, l)) => l.add(i.mass, cg, j),
                 None => {
