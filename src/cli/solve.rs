@@ -113,6 +113,24 @@ fn csv_table(deck: &Deck, u: &[f64]) -> String {
     s
 }
 
+/// How a step stops the command: an error it has said (exit status 1), or one to report.
+enum Halt {
+    Said,
+    Error(String),
+}
+
+impl From<String> for Halt {
+    fn from(e: String) -> Self {
+        Halt::Error(e)
+    }
+}
+
+/// Says a solver's error and stops with status 1.
+fn said(e: impl std::fmt::Display) -> Halt {
+    say!("error: {e}");
+    Halt::Said
+}
+
 pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
     let r = read_deck(&a.deck, &ReadOptions::default());
     for d in r.diagnostics.items.iter() {
@@ -121,36 +139,17 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
     if !r.is_usable() {
         return Ok(ExitCode::from(1));
     }
-    let deck = &r.deck;
-    let fail = |e: fem2beam::fem::FemError| -> Result<ExitCode, String> {
-        say!("error: {e}");
-        Ok(ExitCode::from(1))
-    };
-    let mut out = json!({ "schema": "fem2beam-solve/1", "units": "as in the deck" });
-    match lumped_mass(deck) {
-        Ok(m) if grid_point_weight(deck, &m).total() == 0.0 => {
-            say!("mass 0 at the grids: no centre of gravity");
-            out["mass"] = json!({ "total": 0.0, "cg": null, "wtmass": deck.wtmass() });
-        }
-        Ok(m) => {
-            let mp = grid_point_weight(deck, &m);
-            if let Some(why) = super::non_finite("mass properties", &mp) {
-                say!("error: {why}");
-                return Ok(ExitCode::from(1));
-            }
-            say!(
-                "mass {:.6e} (input units; x WTMASS {} for mass units), CG ({:.6}, {:.6}, {:.6})",
-                mp.total(),
-                mp.wtmass,
-                mp.cg[0],
-                mp.cg[1],
-                mp.cg[2]
-            );
-            out["mass"] = json!({ "total": mp.total(), "cg": mp.cg, "inertia_cg": mp.inertia_cg,
-                "reference_point": mp.reference_point, "inertia_reference": mp.inertia_reference, "wtmass": mp.wtmass });
-        }
-        Err(e) => say!("mass properties: {e}"),
+    match solve(&r.deck, &a) {
+        Ok(()) => Ok(ExitCode::SUCCESS),
+        Err(Halt::Said) => Ok(ExitCode::from(1)),
+        Err(Halt::Error(e)) => Err(e),
     }
+}
+
+/// The deck's mass properties, its subcases' statics and its modes, said and written.
+fn solve(deck: &Deck, a: &SolveArgs) -> Result<(), Halt> {
+    let mut out = json!({ "schema": "fem2beam-solve/1", "units": "as in the deck" });
+    out["mass"] = mass_properties(deck)?;
     let cases: Vec<u32> = deck
         .case
         .cases()
@@ -158,7 +157,7 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
         .filter(|c| a.subcase.is_none_or(|s| s == *c))
         .collect();
     if cases.is_empty() {
-        return Err(format!("no subcase {} in the deck", a.subcase.unwrap_or(0)));
+        return Err(format!("no subcase {} in the deck", a.subcase.unwrap_or(0)).into());
     }
     let mut subcases = Vec::new();
     let mut autospc: Vec<String> = Vec::new();
@@ -173,10 +172,7 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
         if !wants_static && !wants_modes {
             continue;
         }
-        let asm = match assemble(deck, sc) {
-            Ok(x) => x,
-            Err(e) => return fail(e),
-        };
+        let asm = assemble(deck, sc).map_err(said)?;
         for &d in &asm.reduction.autospc {
             let n = dof_name(deck, d);
             if !autospc.contains(&n) {
@@ -185,120 +181,10 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
         }
         bar.step(&format!("subcase {sc}: solve"));
         if wants_static {
-            let s = match statics::solve(deck, &asm, &[sc]) {
-                Ok(mut s) => s.remove(0),
-                Err(e) => return fail(e),
-            };
-            // Over the grids' translations (scalar points follow them in the g-set).
-            let peak = s.u[..6 * deck.grids.len()]
-                .chunks(6)
-                .map(|v| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt())
-                .fold(0.0, f64::max);
-            let ratio = s.max_ratio.map_or(String::new(), |(r, d)| {
-                format!("; max ratio {r:.2e} at {}", dof_name(deck, d))
-            });
-            say!(
-                "subcase {sc}: LOAD {}, peak translation {peak:.6e}; applied {:?}; reactions {:?}; residual {:.2e}; epsilon {:.2e}{ratio}; load balance {:.2e}{}",
-                s.load_set,
-                s.applied.map(|v| format!("{v:.6e}")),
-                s.spc_resultant.map(|v| format!("{v:.6e}")),
-                s.residual,
-                s.epsilon,
-                s.imbalance,
-                if s.grounded.is_empty() {
-                    String::new()
-                } else {
-                    format!(
-                        " (elements to ground resist {}: they carry what the reactions do not)",
-                        s.grounded.join(", ")
-                    )
-                }
-            );
-            if let Some(w) = &s.warning {
-                say!("warning: subcase {sc}: {w}");
-            }
-            if let Some(dir) = &a.csv {
-                std::fs::create_dir_all(dir)
-                    .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-                let path = dir.join(format!("subcase_{sc}_displacements.csv"));
-                write_atomic(&path, csv_table(deck, &s.u).as_bytes())
-                    .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-            }
-            let mut case = json!({ "id": sc, "load_set": s.load_set, "displacements": displacement_rows(deck, &s.u),
-                "applied_load": s.applied, "spc_force": s.spc_resultant,
-                "residual": s.residual, "epsilon": s.epsilon, "load_balance": s.imbalance,
-                "max_ratio": s.max_ratio.map(|(r, _)| r),
-                "max_ratio_at": s.max_ratio.map(|(_, d)| dof_name(deck, d)),
-                "grounded": s.grounded });
-            if !deck.scalar_points.is_empty() {
-                case["scalar_points"] = json!(scalar_rows(deck, &s.u));
-            }
-            subcases.push(case);
+            subcases.push(static_case(deck, &asm, sc, a)?);
         }
         if wants_modes && all_modes.is_empty() {
-            let (n, v1, v2) = method_sid.map_or((10, None, None), |m| method(deck, m));
-            let n = a.modes.unwrap_or(n);
-            let free = asm.reduction.n_f();
-            if n > free {
-                say!("note: subcase {sc}: {n} modes asked for, but the model has {free} free degrees of freedom: {free} modes");
-            }
-            let sol = match modes(&asm, n.min(asm.reduction.n_f())) {
-                Ok(s) => s,
-                Err(e) => return fail(e),
-            };
-            if let (Some(v2), Some(last)) = (v2, sol.modes.last()) {
-                if sol.modes.len() == n && last.frequency_hz < v2 {
-                    say!("warning: {n} modes found, all below V2 = {v2} Hz: the band may hold more (use --modes)");
-                }
-            }
-            match &sol.sturm {
-                Ok(c) if c.complete() => say!(
-                    "Sturm check: {} eigenvalue(s) below {:.6e}, as many modes found",
-                    c.below,
-                    c.shift
-                ),
-                Ok(c) => {
-                    say!(
-                    "warning: Sturm check: {} eigenvalue(s) below {:.6e} but {} mode(s) found: \
-                     a mode was missed",
-                    c.below, c.shift, c.found
-                )
-                }
-                Err(e) => say!("warning: no Sturm check: {e}"),
-            }
-            if let Some(path) = &a.vtk {
-                write_vtk(deck, &asm, Some(&sol), path)?;
-            }
-            sturm = sol.sturm.clone().ok();
-            let values: Vec<[f64; 2]> = sol
-                .modes
-                .iter()
-                .map(|m| [m.eigenvalue, m.frequency_hz])
-                .collect();
-            if let Some(why) = super::non_finite("modes", &values) {
-                say!("error: {why}");
-                return Ok(ExitCode::from(1));
-            }
-            let mut csv = String::from("mode,eigenvalue,frequency_hz,generalized_mass\n");
-            for (k, m) in sol.modes.iter().enumerate() {
-                if v1.is_some_and(|f| m.frequency_hz < f) || v2.is_some_and(|f| m.frequency_hz > f)
-                {
-                    continue;
-                }
-                say!(
-                    "mode {:3}: eigenvalue {:.6e}, {:.6} Hz",
-                    k + 1,
-                    m.eigenvalue,
-                    m.frequency_hz
-                );
-                let _ = writeln!(csv, "{},{:e},{:e},1.0", k + 1, m.eigenvalue, m.frequency_hz);
-                all_modes.push(json!({ "mode": k + 1, "eigenvalue": m.eigenvalue, "frequency_hz": m.frequency_hz, "generalized_mass": 1.0 }));
-            }
-            if let Some(dir) = &a.csv {
-                std::fs::create_dir_all(dir)
-                    .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-                write_atomic(&dir.join("modes.csv"), csv.as_bytes()).map_err(|e| e.to_string())?;
-            }
+            sturm = modal_case(deck, &asm, sc, method_sid, a, &mut all_modes)?;
         }
     }
     if !autospc.is_empty() {
@@ -326,7 +212,164 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
         write_atomic(path, text.as_bytes())
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
-    Ok(ExitCode::SUCCESS)
+    Ok(())
+}
+
+/// The grids' mass, centre of gravity and inertia (GPWG), said, as the JSON's `mass`.
+fn mass_properties(deck: &Deck) -> Result<serde_json::Value, Halt> {
+    match lumped_mass(deck) {
+        Ok(m) if grid_point_weight(deck, &m).total() == 0.0 => {
+            say!("mass 0 at the grids: no centre of gravity");
+            Ok(json!({ "total": 0.0, "cg": null, "wtmass": deck.wtmass() }))
+        }
+        Ok(m) => {
+            let mp = grid_point_weight(deck, &m);
+            if let Some(why) = super::non_finite("mass properties", &mp) {
+                return Err(said(why));
+            }
+            say!(
+                "mass {:.6e} (input units; x WTMASS {} for mass units), CG ({:.6}, {:.6}, {:.6})",
+                mp.total(),
+                mp.wtmass,
+                mp.cg[0],
+                mp.cg[1],
+                mp.cg[2]
+            );
+            Ok(
+                json!({ "total": mp.total(), "cg": mp.cg, "inertia_cg": mp.inertia_cg,
+                "reference_point": mp.reference_point, "inertia_reference": mp.inertia_reference, "wtmass": mp.wtmass }),
+            )
+        }
+        Err(e) => {
+            say!("mass properties: {e}");
+            Ok(serde_json::Value::Null)
+        }
+    }
+}
+
+/// Subcase `sc`'s statics: said, its displacements written as CSV where asked, and its JSON.
+fn static_case(
+    deck: &Deck,
+    asm: &fem2beam::fem::solve::Assembled,
+    sc: u32,
+    a: &SolveArgs,
+) -> Result<serde_json::Value, Halt> {
+    let s = statics::solve(deck, asm, &[sc]).map_err(said)?.remove(0);
+    // Over the grids' translations (scalar points follow them in the g-set).
+    let peak = s.u[..6 * deck.grids.len()]
+        .chunks(6)
+        .map(|v| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt())
+        .fold(0.0, f64::max);
+    let ratio = s.max_ratio.map_or(String::new(), |(r, d)| {
+        format!("; max ratio {r:.2e} at {}", dof_name(deck, d))
+    });
+    say!(
+        "subcase {sc}: LOAD {}, peak translation {peak:.6e}; applied {:?}; reactions {:?}; residual {:.2e}; epsilon {:.2e}{ratio}; load balance {:.2e}{}",
+        s.load_set,
+        s.applied.map(|v| format!("{v:.6e}")),
+        s.spc_resultant.map(|v| format!("{v:.6e}")),
+        s.residual,
+        s.epsilon,
+        s.imbalance,
+        if s.grounded.is_empty() {
+            String::new()
+        } else {
+            format!(
+                " (elements to ground resist {}: they carry what the reactions do not)",
+                s.grounded.join(", ")
+            )
+        }
+    );
+    if let Some(w) = &s.warning {
+        say!("warning: subcase {sc}: {w}");
+    }
+    if let Some(dir) = &a.csv {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        let path = dir.join(format!("subcase_{sc}_displacements.csv"));
+        write_atomic(&path, csv_table(deck, &s.u).as_bytes())
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    }
+    let mut case = json!({ "id": sc, "load_set": s.load_set, "displacements": displacement_rows(deck, &s.u),
+        "applied_load": s.applied, "spc_force": s.spc_resultant,
+        "residual": s.residual, "epsilon": s.epsilon, "load_balance": s.imbalance,
+        "max_ratio": s.max_ratio.map(|(r, _)| r),
+        "max_ratio_at": s.max_ratio.map(|(_, d)| dof_name(deck, d)),
+        "grounded": s.grounded });
+    if !deck.scalar_points.is_empty() {
+        case["scalar_points"] = json!(scalar_rows(deck, &s.u));
+    }
+    Ok(case)
+}
+
+/// Subcase `sc`'s modes (EIGRL's band and count, or --modes): said with the Sturm check,
+/// the mesh with its shapes written as VTK and the table as CSV where asked, each mode in
+/// the band pushed to `all_modes`. Returns the Sturm count.
+fn modal_case(
+    deck: &Deck,
+    asm: &fem2beam::fem::solve::Assembled,
+    sc: u32,
+    method_sid: Option<u32>,
+    a: &SolveArgs,
+    all_modes: &mut Vec<serde_json::Value>,
+) -> Result<Option<fem2beam::fem::sturm::SturmCheck>, Halt> {
+    let (n, v1, v2) = method_sid.map_or((10, None, None), |m| method(deck, m));
+    let n = a.modes.unwrap_or(n);
+    let free = asm.reduction.n_f();
+    if n > free {
+        say!("note: subcase {sc}: {n} modes asked for, but the model has {free} free degrees of freedom: {free} modes");
+    }
+    let sol = modes(asm, n.min(free)).map_err(said)?;
+    if let (Some(v2), Some(last)) = (v2, sol.modes.last()) {
+        if sol.modes.len() == n && last.frequency_hz < v2 {
+            say!("warning: {n} modes found, all below V2 = {v2} Hz: the band may hold more (use --modes)");
+        }
+    }
+    match &sol.sturm {
+        Ok(c) if c.complete() => say!(
+            "Sturm check: {} eigenvalue(s) below {:.6e}, as many modes found",
+            c.below,
+            c.shift
+        ),
+        Ok(c) => say!(
+            "warning: Sturm check: {} eigenvalue(s) below {:.6e} but {} mode(s) found: a mode was missed",
+            c.below,
+            c.shift,
+            c.found
+        ),
+        Err(e) => say!("warning: no Sturm check: {e}"),
+    }
+    if let Some(path) = &a.vtk {
+        write_vtk(deck, asm, Some(&sol), path)?;
+    }
+    let values: Vec<[f64; 2]> = sol
+        .modes
+        .iter()
+        .map(|m| [m.eigenvalue, m.frequency_hz])
+        .collect();
+    if let Some(why) = super::non_finite("modes", &values) {
+        return Err(said(why));
+    }
+    let mut csv = String::from("mode,eigenvalue,frequency_hz,generalized_mass\n");
+    for (k, m) in sol.modes.iter().enumerate() {
+        if v1.is_some_and(|f| m.frequency_hz < f) || v2.is_some_and(|f| m.frequency_hz > f) {
+            continue;
+        }
+        say!(
+            "mode {:3}: eigenvalue {:.6e}, {:.6} Hz",
+            k + 1,
+            m.eigenvalue,
+            m.frequency_hz
+        );
+        let _ = writeln!(csv, "{},{:e},{:e},1.0", k + 1, m.eigenvalue, m.frequency_hz);
+        all_modes.push(json!({ "mode": k + 1, "eigenvalue": m.eigenvalue, "frequency_hz": m.frequency_hz, "generalized_mass": 1.0 }));
+    }
+    if let Some(dir) = &a.csv {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        write_atomic(&dir.join("modes.csv"), csv.as_bytes()).map_err(|e| e.to_string())?;
+    }
+    Ok(sol.sturm.ok())
 }
 
 /// The mesh (with the modes where given) as a `.vtu`.
