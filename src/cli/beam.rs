@@ -98,83 +98,15 @@ pub fn run(a: BeamArgs) -> Result<ExitCode, String> {
         Ok(ExitCode::from(1))
     };
     if !loads.is_empty() {
-        let statics_json = if a.nonlinear {
-            let nodal: Vec<NodalLoad> = loads
-                .iter()
-                .map(|(n, v)| NodalLoad {
-                    node: *n,
-                    force: [v[0], v[1], v[2]],
-                    moment: [v[3], v[4], v[5]],
-                    follower: a.follower,
-                })
-                .collect();
-            let opts = Options {
-                steps: a.steps,
-                ..Options::default()
-            };
-            let d = match nonlinear::solve(&model, &nodal, &opts) {
-                Ok(d) => d,
-                Err(e) => return fail(e),
-            };
-            if let Some(m) = super::non_finite("nonlinear statics: displacements", &d.displacements)
-                .or_else(|| super::non_finite("nonlinear statics: rotations", &d.rotations))
-            {
-                return fail(m);
-            }
-            say!("nonlinear statics: {} Newton iterations", d.iterations);
-            let nodes: Vec<serde_json::Value> = d
-                .ids
-                .iter()
-                .enumerate()
-                .map(|(i, id)| {
-                    let r = nalgebra::Matrix3::from_fn(|p, q| d.rotations[i][p][q]);
-                    let rv = nalgebra::Rotation3::from_matrix_unchecked(r).scaled_axis();
-                    say!(
-                        "  node {id:>6}: t ({:+.6e}, {:+.6e}, {:+.6e})  r ({:+.6e}, {:+.6e}, {:+.6e})",
-                        d.displacements[i][0], d.displacements[i][1], d.displacements[i][2], rv.x, rv.y, rv.z
-                    );
-                    json!({ "node": id, "t": d.displacements[i], "r": [rv.x, rv.y, rv.z] })
-                })
-                .collect();
-            json!({ "nonlinear": true, "follower": a.follower, "nodes": nodes })
+        let statics = if a.nonlinear {
+            nonlinear_statics(&model, &loads, &a)
         } else {
-            let s = match statics::solve(&model, &loads) {
-                Ok(s) => s,
-                Err(e) => return fail(e),
-            };
-            if let Some(m) = super::non_finite("linear statics: displacements", &s.displacements)
-                .or_else(|| super::non_finite("linear statics: reactions", &s.reactions))
-            {
-                return fail(m);
-            }
-            say!("linear statics:");
-            let nodes: Vec<serde_json::Value> = s
-                .displacements
-                .iter()
-                .map(|(id, u)| {
-                    say!(
-                        "  node {id:>6}: t ({:+.6e}, {:+.6e}, {:+.6e})  r ({:+.6e}, {:+.6e}, {:+.6e})",
-                        u[0], u[1], u[2], u[3], u[4], u[5]
-                    );
-                    json!({ "node": id, "t": [u[0], u[1], u[2]], "r": [u[3], u[4], u[5]] })
-                })
-                .collect();
-            for r in &s.reactions {
-                let l = r.load;
-                say!(
-                    "  reaction, {}: ({:+.6e}, {:+.6e}, {:+.6e}, {:+.6e}, {:+.6e}, {:+.6e})",
-                    r.constraint,
-                    l[0],
-                    l[1],
-                    l[2],
-                    l[3],
-                    l[4],
-                    l[5]
-                );
-            }
-            json!({ "nonlinear": false, "follower": false, "nodes": nodes, "reactions": s.reactions })
+            linear_statics(&model, &loads)
         };
-        out["statics"] = statics_json;
+        match statics {
+            Ok(v) => out["statics"] = v,
+            Err(e) => return fail(e),
+        }
     }
     if let Some(n) = a.modes {
         let (_, found) = match modal::modes(&model, a.wtmass, n) {
@@ -199,6 +131,99 @@ pub fn run(a: BeamArgs) -> Result<ExitCode, String> {
         super::write_json(path, &out)?;
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// Nonlinear statics under the loads (followers where asked): said, and as the JSON's
+/// `statics`.
+fn nonlinear_statics(
+    model: &BeamModel,
+    loads: &[(u32, [f64; 6])],
+    a: &BeamArgs,
+) -> Result<serde_json::Value, String> {
+    let nodal: Vec<NodalLoad> = loads
+        .iter()
+        .map(|(n, v)| NodalLoad {
+            node: *n,
+            force: [v[0], v[1], v[2]],
+            moment: [v[3], v[4], v[5]],
+            follower: a.follower,
+        })
+        .collect();
+    let opts = Options {
+        steps: a.steps,
+        ..Options::default()
+    };
+    let d = nonlinear::solve(model, &nodal, &opts)?;
+    if let Some(m) = super::non_finite("nonlinear statics: displacements", &d.displacements)
+        .or_else(|| super::non_finite("nonlinear statics: rotations", &d.rotations))
+    {
+        return Err(m);
+    }
+    say!("nonlinear statics: {} Newton iterations", d.iterations);
+    let nodes: Vec<serde_json::Value> = d
+        .ids
+        .iter()
+        .enumerate()
+        .map(|(i, id)| {
+            let r = nalgebra::Matrix3::from_fn(|p, q| d.rotations[i][p][q]);
+            let rv = nalgebra::Rotation3::from_matrix_unchecked(r).scaled_axis();
+            say!(
+                "  node {id:>6}: t ({:+.6e}, {:+.6e}, {:+.6e})  r ({:+.6e}, {:+.6e}, {:+.6e})",
+                d.displacements[i][0],
+                d.displacements[i][1],
+                d.displacements[i][2],
+                rv.x,
+                rv.y,
+                rv.z
+            );
+            json!({ "node": id, "t": d.displacements[i], "r": [rv.x, rv.y, rv.z] })
+        })
+        .collect();
+    Ok(json!({ "nonlinear": true, "follower": a.follower, "nodes": nodes }))
+}
+
+/// Linear statics under the loads with the reactions: said, and as the JSON's `statics`.
+fn linear_statics(
+    model: &BeamModel,
+    loads: &[(u32, [f64; 6])],
+) -> Result<serde_json::Value, String> {
+    let s = statics::solve(model, loads)?;
+    if let Some(m) = super::non_finite("linear statics: displacements", &s.displacements)
+        .or_else(|| super::non_finite("linear statics: reactions", &s.reactions))
+    {
+        return Err(m);
+    }
+    say!("linear statics:");
+    let nodes: Vec<serde_json::Value> = s
+        .displacements
+        .iter()
+        .map(|(id, u)| {
+            say!(
+                "  node {id:>6}: t ({:+.6e}, {:+.6e}, {:+.6e})  r ({:+.6e}, {:+.6e}, {:+.6e})",
+                u[0],
+                u[1],
+                u[2],
+                u[3],
+                u[4],
+                u[5]
+            );
+            json!({ "node": id, "t": [u[0], u[1], u[2]], "r": [u[3], u[4], u[5]] })
+        })
+        .collect();
+    for r in &s.reactions {
+        let l = r.load;
+        say!(
+            "  reaction, {}: ({:+.6e}, {:+.6e}, {:+.6e}, {:+.6e}, {:+.6e}, {:+.6e})",
+            r.constraint,
+            l[0],
+            l[1],
+            l[2],
+            l[3],
+            l[4],
+            l[5]
+        );
+    }
+    Ok(json!({ "nonlinear": false, "follower": false, "nodes": nodes, "reactions": s.reactions }))
 }
 
 #[cfg(test)]

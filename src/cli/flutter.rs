@@ -166,13 +166,7 @@ pub fn run(a: FlutterArgs) -> Result<ExitCode, String> {
         Err(super::FlightInput::Unreadable(e)) => return Err(e),
         Err(super::FlightInput::Invalid(e)) => return fail(e),
     };
-    let wake = if a.theodorsen {
-        Wake::Theodorsen
-    } else if a.quasi_steady || a.inflow == 0 {
-        Wake::QuasiSteady
-    } else {
-        Wake::Peters(a.inflow)
-    };
+    let wake = wake_of(&a);
     let about = AboutTrim {
         model: &model,
         aero: &aero,
@@ -241,39 +235,7 @@ pub fn run(a: FlutterArgs) -> Result<ExitCode, String> {
     let md = table(&s, &characters, wake, units);
     say_inline!("{md}");
     if let Some(dir) = &a.out {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-        let series = |f: &dyn Fn(&fem2beam::aeroelastic::flutter::Root) -> f64| -> Vec<Series> {
-            s.branches
-                .iter()
-                .map(|b| Series {
-                    name: format!("mode {} ({:.2} Hz)", b.mode, b.vacuum_frequency_hz),
-                    points: b.roots.iter().map(|r| (r.speed, f(r))).collect(),
-                })
-                .collect()
-        };
-        // g of a real root is +-1e9; the plot shows the damping ratio's range instead.
-        let vg = line_plot(
-            "V-g",
-            "speed",
-            "damping g",
-            &series(&|r| r.damping_g.clamp(-2.0, 2.0)),
-        );
-        let vf = line_plot(
-            "V-f",
-            "speed",
-            "frequency (Hz)",
-            &series(&|r| r.frequency_hz),
-        );
-        for (name, body) in [
-            ("flutter.md", md.as_str()),
-            ("vg.svg", &vg),
-            ("vf.svg", &vf),
-        ] {
-            let p = dir.join(name);
-            write_atomic(&p, body.as_bytes())
-                .map_err(|e| format!("cannot write {}: {e}", p.display()))?;
-        }
+        write_plots(dir, &md, &s)?;
     }
     if let Some(path) = &a.json {
         let out = json!({
@@ -292,6 +254,54 @@ pub fn run(a: FlutterArgs) -> Result<ExitCode, String> {
         super::write_json(path, &out)?;
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The wake the options ask for.
+fn wake_of(a: &FlutterArgs) -> Wake {
+    if a.theodorsen {
+        Wake::Theodorsen
+    } else if a.quasi_steady || a.inflow == 0 {
+        Wake::QuasiSteady
+    } else {
+        Wake::Peters(a.inflow)
+    }
+}
+
+/// The table and the V-g and V-f plots into `dir`.
+fn write_plots(
+    dir: &std::path::Path,
+    md: &str,
+    s: &fem2beam::aeroelastic::flutter::Sweep,
+) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let series = |f: &dyn Fn(&fem2beam::aeroelastic::flutter::Root) -> f64| -> Vec<Series> {
+        s.branches
+            .iter()
+            .map(|b| Series {
+                name: format!("mode {} ({:.2} Hz)", b.mode, b.vacuum_frequency_hz),
+                points: b.roots.iter().map(|r| (r.speed, f(r))).collect(),
+            })
+            .collect()
+    };
+    // g of a real root is +-1e9; the plot shows the damping ratio's range instead.
+    let vg = line_plot(
+        "V-g",
+        "speed",
+        "damping g",
+        &series(&|r| r.damping_g.clamp(-2.0, 2.0)),
+    );
+    let vf = line_plot(
+        "V-f",
+        "speed",
+        "frequency (Hz)",
+        &series(&|r| r.frequency_hz),
+    );
+    for (name, body) in [("flutter.md", md), ("vg.svg", &vg), ("vf.svg", &vf)] {
+        let p = dir.join(name);
+        write_atomic(&p, body.as_bytes())
+            .map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+    }
+    Ok(())
 }
 
 #[cfg(test)]

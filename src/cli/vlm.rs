@@ -84,64 +84,12 @@ pub fn run(a: VlmArgs) -> Result<ExitCode, String> {
     );
     say!("| alpha (deg) | CLtot | CDind (near field) | CDff (Trefftz) | CYtot | Cmtot | e | CLa (/rad) |");
     say!("|---:|---:|---:|---:|---:|---:|---:|---:|");
-    let aspect = r.span * r.span / r.area;
     let mut cases = Vec::new();
     for &alpha in &alphas {
-        let at = |alpha_deg: f64| {
-            solve(
-                &lattice,
-                r,
-                &Flight {
-                    alpha_deg,
-                    beta_deg: a.beta,
-                },
-            )
-        };
-        let s = match at(alpha) {
-            Ok(s) => s,
-            Err(e) => return fail(format!("{}: alpha {alpha}: {e}", a.file.display())),
-        };
-        // CL_alpha by a central difference of half a degree: the lattice is linear in the
-        // stream, so this is its slope to the difference's truncation (1e-5 relative).
-        let (lo, hi) = match (at(alpha - 0.25), at(alpha + 0.25)) {
-            (Ok(lo), Ok(hi)) => (lo, hi),
-            (Err(e), _) | (_, Err(e)) => return fail(e),
-        };
-        let cla = (hi.cl - lo.cl) / 0.5f64.to_radians();
-        let e = if s.cdi != 0.0 {
-            (s.cl * s.cl + s.cy * s.cy) / (std::f64::consts::PI * aspect * s.cdi)
-        } else {
-            0.0
-        };
-        let totals = [
-            ("CLtot", s.cl),
-            ("CDind", s.cdi_near),
-            ("CDff", s.cdi),
-            ("CYtot", s.cy),
-            ("Cmtot", s.cm),
-            ("e", e),
-            ("CLa", cla),
-        ];
-        if let Some((name, _)) = totals.iter().find(|(_, v)| !v.is_finite()) {
-            return fail(format!(
-                "alpha {alpha}: {name} is not a finite number: nothing is written"
-            ));
+        match alpha_case(&lattice, r, alpha, a.beta, &a.file) {
+            Ok(c) => cases.push(c),
+            Err(e) => return fail(e),
         }
-        say!(
-            "| {alpha} | {:.5} | {:.6} | {:.6} | {:.5} | {:.5} | {:.4} | {:.4} |",
-            s.cl,
-            s.cdi_near,
-            s.cdi,
-            s.cy,
-            s.cm,
-            e,
-            cla
-        );
-        cases.push(
-            json!({ "alpha_deg": alpha, "beta_deg": a.beta, "CLtot": s.cl,
-            "CDind": s.cdi_near, "CDff": s.cdi, "CYtot": s.cy, "Cmtot": s.cm, "e": e,
-            "CLa": cla }),
-        );
     }
     if let Some(path) = &a.json {
         let out = json!({
@@ -158,4 +106,69 @@ pub fn run(a: VlmArgs) -> Result<ExitCode, String> {
         super::write_json(path, &out)?;
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The lattice at `alpha` (and `beta`), degrees: its totals said as a row of AVL's table
+/// and as the JSON's case; CL_alpha by a central difference.
+fn alpha_case(
+    lattice: &fem2beam::aero::vlm::Lattice,
+    r: &fem2beam::aero::vlm::Reference,
+    alpha: f64,
+    beta: f64,
+    file: &std::path::Path,
+) -> Result<serde_json::Value, String> {
+    let aspect = r.span * r.span / r.area;
+    let at = |alpha_deg: f64| {
+        solve(
+            &lattice,
+            r,
+            &Flight {
+                alpha_deg,
+                beta_deg: beta,
+            },
+        )
+    };
+    let s = match at(alpha) {
+        Ok(s) => s,
+        Err(e) => return Err(format!("{}: alpha {alpha}: {e}", file.display())),
+    };
+    // CL_alpha by a central difference of half a degree: the lattice is linear in the
+    // stream, so this is its slope to the difference's truncation (1e-5 relative).
+    let (lo, hi) = match (at(alpha - 0.25), at(alpha + 0.25)) {
+        (Ok(lo), Ok(hi)) => (lo, hi),
+        (Err(e), _) | (_, Err(e)) => return Err(e),
+    };
+    let cla = (hi.cl - lo.cl) / 0.5f64.to_radians();
+    let e = if s.cdi != 0.0 {
+        (s.cl * s.cl + s.cy * s.cy) / (std::f64::consts::PI * aspect * s.cdi)
+    } else {
+        0.0
+    };
+    let totals = [
+        ("CLtot", s.cl),
+        ("CDind", s.cdi_near),
+        ("CDff", s.cdi),
+        ("CYtot", s.cy),
+        ("Cmtot", s.cm),
+        ("e", e),
+        ("CLa", cla),
+    ];
+    if let Some((name, _)) = totals.iter().find(|(_, v)| !v.is_finite()) {
+        return Err(format!(
+            "alpha {alpha}: {name} is not a finite number: nothing is written"
+        ));
+    }
+    say!(
+        "| {alpha} | {:.5} | {:.6} | {:.6} | {:.5} | {:.5} | {:.4} | {:.4} |",
+        s.cl,
+        s.cdi_near,
+        s.cdi,
+        s.cy,
+        s.cm,
+        e,
+        cla
+    );
+    Ok(json!({ "alpha_deg": alpha, "beta_deg": beta, "CLtot": s.cl,
+        "CDind": s.cdi_near, "CDff": s.cdi, "CYtot": s.cy, "Cmtot": s.cm, "e": e,
+        "CLa": cla }))
 }
