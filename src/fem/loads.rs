@@ -116,74 +116,8 @@ pub fn load_vector(
                 p[k] += f * scale;
             }
         }
-        for l in deck.pload4.items.iter().filter(|l| l.sid == set) {
-            let eids: Vec<u32> = match l.target {
-                Pload4Target::Element { eid, .. } => vec![eid],
-                Pload4Target::Range { eid1, eid2 } => (eid1..=eid2).collect(),
-            };
-            for eid in eids {
-                let nodes: Vec<u32> = if let Some(i) = deck.cquad4.find(eid, |e| e.eid) {
-                    deck.cquad4.items[i].nodes.to_vec()
-                } else if let Some(i) = deck.ctria3.find(eid, |e| e.eid) {
-                    deck.ctria3.items[i].nodes.to_vec()
-                } else if matches!(l.target, Pload4Target::Range { .. }) {
-                    continue; // THRU ranges may span ids that are not shells
-                } else {
-                    return Err(FemError::card(
-                        "PLOAD4",
-                        l.sid,
-                        format!("element {eid} is not a CQUAD4 or CTRIA3"),
-                    ));
-                };
-                let g: Vec<usize> = nodes
-                    .iter()
-                    .map(|&n| grid(n, "PLOAD4", l.sid))
-                    .collect::<Result<_, _>>()?;
-                let x: Vec<Vector3<f64>> = g.iter().map(|&k| deck.frames.grid_basic[k]).collect();
-                let dir = match l.n {
-                    None => None,
-                    Some(n) => {
-                        let axes = deck
-                            .frames
-                            .get(l.cid)
-                            .ok_or_else(|| {
-                                FemError::card(
-                                    "PLOAD4",
-                                    l.sid,
-                                    format!("CID {} is not resolved", l.cid),
-                                )
-                            })?
-                            .axes_at(&x[0]);
-                        Some((axes * Vector3::from(n)).normalize())
-                    }
-                };
-                let pr: Vec<f64> = l.p[..g.len()].iter().map(|v| v * scale).collect();
-                for (k, f) in pressure_forces(&x, &pr, dir).into_iter().enumerate() {
-                    add(&mut p, frames, g[k], f, false);
-                }
-            }
-        }
-        for gr in deck.grav.items.iter().filter(|g| g.sid == set) {
-            let axes = deck
-                .frames
-                .get(gr.cid)
-                .ok_or_else(|| {
-                    FemError::card("GRAV", gr.sid, format!("CID {} is not resolved", gr.cid))
-                })?
-                .axes;
-            let a = axes * Vector3::from(gr.n) * (gr.a * scale);
-            // P = M a over the translational DOFs (CD components of a at each grid).
-            let mut acc = vec![0.0; p.len()];
-            for g in 0..deck.grids.len() {
-                let local = frames.axes(g).transpose() * a;
-                for c in 0..3 {
-                    acc[dof(g, 1) + c] = local[c];
-                }
-            }
-            for &(i, j, v) in mass_g {
-                p[i] += v * acc[j];
-            }
-        }
+        pressure_loads(deck, frames, set, scale, &mut p)?;
+        gravity_loads(deck, frames, set, scale, mass_g, &mut p)?;
     }
     // (A PLOAD4's or GRAV's product can overflow as well: none is solved for.)
     if let Some(k) = p.iter().position(|v| !v.is_finite()) {
@@ -193,6 +127,98 @@ pub fn load_vector(
         )));
     }
     Ok(p)
+}
+
+/// PLOAD4 pressures of load set `set` on their shells, times `scale`, into `p`.
+fn pressure_loads(
+    deck: &Deck,
+    frames: &GridFrames,
+    set: u32,
+    scale: f64,
+    p: &mut [f64],
+) -> Result<(), FemError> {
+    let grid = |id: u32, card: &'static str, s: u32| super::grid_of(deck, id, card, s);
+    for l in deck.pload4.items.iter().filter(|l| l.sid == set) {
+        let eids: Vec<u32> = match l.target {
+            Pload4Target::Element { eid, .. } => vec![eid],
+            Pload4Target::Range { eid1, eid2 } => (eid1..=eid2).collect(),
+        };
+        for eid in eids {
+            let nodes: Vec<u32> = if let Some(i) = deck.cquad4.find(eid, |e| e.eid) {
+                deck.cquad4.items[i].nodes.to_vec()
+            } else if let Some(i) = deck.ctria3.find(eid, |e| e.eid) {
+                deck.ctria3.items[i].nodes.to_vec()
+            } else if matches!(l.target, Pload4Target::Range { .. }) {
+                continue; // THRU ranges may span ids that are not shells
+            } else {
+                return Err(FemError::card(
+                    "PLOAD4",
+                    l.sid,
+                    format!("element {eid} is not a CQUAD4 or CTRIA3"),
+                ));
+            };
+            let g: Vec<usize> = nodes
+                .iter()
+                .map(|&n| grid(n, "PLOAD4", l.sid))
+                .collect::<Result<_, _>>()?;
+            let x: Vec<Vector3<f64>> = g.iter().map(|&k| deck.frames.grid_basic[k]).collect();
+            let dir = match l.n {
+                None => None,
+                Some(n) => {
+                    let axes = deck
+                        .frames
+                        .get(l.cid)
+                        .ok_or_else(|| {
+                            FemError::card(
+                                "PLOAD4",
+                                l.sid,
+                                format!("CID {} is not resolved", l.cid),
+                            )
+                        })?
+                        .axes_at(&x[0]);
+                    Some((axes * Vector3::from(n)).normalize())
+                }
+            };
+            let pr: Vec<f64> = l.p[..g.len()].iter().map(|v| v * scale).collect();
+            for (k, f) in pressure_forces(&x, &pr, dir).into_iter().enumerate() {
+                add(p, frames, g[k], f, false);
+            }
+        }
+    }
+    Ok(())
+}
+
+/// GRAV accelerations of load set `set`, times `scale`: P = M a over the translations.
+fn gravity_loads(
+    deck: &Deck,
+    frames: &GridFrames,
+    set: u32,
+    scale: f64,
+    mass_g: &super::assembly::Triplets,
+    p: &mut [f64],
+) -> Result<(), FemError> {
+    for gr in deck.grav.items.iter().filter(|g| g.sid == set) {
+        let axes = deck
+            .frames
+            .get(gr.cid)
+            .ok_or_else(|| {
+                FemError::card("GRAV", gr.sid, format!("CID {} is not resolved", gr.cid))
+            })?
+            .axes;
+        let a = axes * Vector3::from(gr.n) * (gr.a * scale);
+        // P = M a over the translational DOFs (CD components of a at each grid).
+        let mut acc = vec![0.0; p.len()];
+        for g in 0..deck.grids.len() {
+            let local = frames.axes(g).transpose() * a;
+            for c in 0..3 {
+                acc[dof(g, 1) + c] = local[c];
+            }
+        }
+        for &(i, j, v) in mass_g {
+            p[i] += v * acc[j];
+        }
+    }
+    Ok(())
 }
 
 trait CardName {
