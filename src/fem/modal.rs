@@ -200,52 +200,7 @@ pub fn sparse_modes(k: &SymSparse, m: &SymSparse, n: usize) -> Result<Vec<Mode>,
     };
     let mut steps = (2 * n + 20).min(size);
     loop {
-        let mut q: Vec<Vec<f64>> = Vec::with_capacity(steps);
-        let mut mq: Vec<Vec<f64>> = Vec::with_capacity(steps);
-        let (mut alpha, mut beta) = (Vec::new(), Vec::new());
-        // Start in the range of the operator, so that massless directions carry no weight.
-        let start: Vec<f64> = (0..size)
-            .map(|i| 1.0 + ((i * 7919) % 101) as f64 / 101.0)
-            .collect();
-        let mut tmp = vec![0.0; size];
-        m.mul(&start, &mut tmp);
-        let mut r = solve(&tmp);
-        let mut mr = vec![0.0; size];
-        m.mul(&r, &mut mr);
-        let mut b = dot(&r, &mr).sqrt();
-        for _ in 0..steps {
-            if b.is_nan() || b <= 0.0 {
-                break;
-            }
-            let qj: Vec<f64> = r.iter().map(|v| v / b).collect();
-            let mqj: Vec<f64> = mr.iter().map(|v| v / b).collect();
-            let mut w = solve(&mqj);
-            let a = dot(&w, &mqj);
-            for (wi, qi) in w.iter_mut().zip(&qj) {
-                *wi -= a * qi;
-            }
-            if let Some(prev) = q.last() {
-                for (wi, pi) in w.iter_mut().zip(prev) {
-                    *wi -= b * pi;
-                }
-            }
-            q.push(qj);
-            mq.push(mqj);
-            // Full reorthogonalisation, twice (Kahan's "twice is enough").
-            for _ in 0..2 {
-                for (qi, mqi) in q.iter().zip(&mq) {
-                    let c = dot(&w, mqi);
-                    for (wk, qk) in w.iter_mut().zip(qi) {
-                        *wk -= c * qk;
-                    }
-                }
-            }
-            alpha.push(a);
-            m.mul(&w, &mut mr);
-            b = dot(&w, &mr).max(0.0).sqrt();
-            beta.push(b);
-            r = w;
-        }
+        let (q, alpha, beta) = lanczos(m, &solve, size, steps);
         let j = alpha.len();
         let mut t = DMatrix::zeros(j, j);
         for i in 0..j {
@@ -275,27 +230,98 @@ pub fn sparse_modes(k: &SymSparse, m: &SymSparse, n: usize) -> Result<Vec<Mode>,
                 if theta <= 0.0 {
                     continue;
                 }
-                let mut x = DVector::zeros(size);
-                for (c, qc) in q.iter().enumerate() {
-                    let y = eig.eigenvectors[(c, i)];
-                    for (xk, qk) in x.iter_mut().zip(qc) {
-                        *xk += y * qk;
-                    }
-                }
-                let mut mx = vec![0.0; size];
-                m.mul(x.as_slice(), &mut mx);
-                let gm = dot(x.as_slice(), &mx);
-                x /= gm.sqrt();
-                let lambda = 1.0 / theta - s;
-                out.push(Mode {
-                    eigenvalue: lambda,
-                    frequency_hz: lambda.max(0.0).sqrt() / (2.0 * std::f64::consts::PI),
-                    shape: x,
-                });
+                out.push(ritz_mode(
+                    m,
+                    &q,
+                    eig.eigenvectors.column(i).as_slice(),
+                    theta,
+                    s,
+                ));
             }
             return Ok(out);
         }
         steps = (steps * 2).min(size);
+    }
+}
+
+/// The Lanczos basis of K + s M's inverse in M's inner product: up to `steps` M-orthonormal
+/// vectors q_j (fewer where the space is exhausted) and the tridiagonal's alpha and beta,
+/// fully reorthogonalised, twice. `solve` applies (K + s M)^-1.
+#[allow(clippy::type_complexity)]
+fn lanczos(
+    m: &SymSparse,
+    solve: &dyn Fn(&[f64]) -> Vec<f64>,
+    size: usize,
+    steps: usize,
+) -> (Vec<Vec<f64>>, Vec<f64>, Vec<f64>) {
+    let mut q: Vec<Vec<f64>> = Vec::with_capacity(steps);
+    let mut mq: Vec<Vec<f64>> = Vec::with_capacity(steps);
+    let (mut alpha, mut beta) = (Vec::new(), Vec::new());
+    // Start in the range of the operator, so that massless directions carry no weight.
+    let start: Vec<f64> = (0..size)
+        .map(|i| 1.0 + ((i * 7919) % 101) as f64 / 101.0)
+        .collect();
+    let mut tmp = vec![0.0; size];
+    m.mul(&start, &mut tmp);
+    let mut r = solve(&tmp);
+    let mut mr = vec![0.0; size];
+    m.mul(&r, &mut mr);
+    let mut b = dot(&r, &mr).sqrt();
+    for _ in 0..steps {
+        if b.is_nan() || b <= 0.0 {
+            break;
+        }
+        let qj: Vec<f64> = r.iter().map(|v| v / b).collect();
+        let mqj: Vec<f64> = mr.iter().map(|v| v / b).collect();
+        let mut w = solve(&mqj);
+        let a = dot(&w, &mqj);
+        for (wi, qi) in w.iter_mut().zip(&qj) {
+            *wi -= a * qi;
+        }
+        if let Some(prev) = q.last() {
+            for (wi, pi) in w.iter_mut().zip(prev) {
+                *wi -= b * pi;
+            }
+        }
+        q.push(qj);
+        mq.push(mqj);
+        // Full reorthogonalisation, twice (Kahan's "twice is enough").
+        for _ in 0..2 {
+            for (qi, mqi) in q.iter().zip(&mq) {
+                let c = dot(&w, mqi);
+                for (wk, qk) in w.iter_mut().zip(qi) {
+                    *wk -= c * qk;
+                }
+            }
+        }
+        alpha.push(a);
+        m.mul(&w, &mut mr);
+        b = dot(&w, &mr).max(0.0).sqrt();
+        beta.push(b);
+        r = w;
+    }
+    (q, alpha, beta)
+}
+
+/// The mode of Ritz value `theta` (of the shifted inverse; eigenvalue 1 / theta - s) and
+/// Ritz vector `y` over the basis `q`, mass-normalised.
+fn ritz_mode(m: &SymSparse, q: &[Vec<f64>], y: &[f64], theta: f64, s: f64) -> Mode {
+    let size = q.first().map_or(0, |v| v.len());
+    let mut x = DVector::zeros(size);
+    for (qc, yc) in q.iter().zip(y) {
+        for (xk, qk) in x.iter_mut().zip(qc) {
+            *xk += yc * qk;
+        }
+    }
+    let mut mx = vec![0.0; size];
+    m.mul(x.as_slice(), &mut mx);
+    let gm = dot(x.as_slice(), &mx);
+    x /= gm.sqrt();
+    let lambda = 1.0 / theta - s;
+    Mode {
+        eigenvalue: lambda,
+        frequency_hz: lambda.max(0.0).sqrt() / (2.0 * std::f64::consts::PI),
+        shape: x,
     }
 }
 
