@@ -374,27 +374,7 @@ pub fn solve(model: &BeamModel, loads: &[NodalLoad], opts: &Options) -> Result<D
         place_on_links(&links, &mut x, &mut r);
     }
     let size = 6 * n;
-    let external = |lambda: f64, r: &[Matrix3<f64>]| {
-        let mut f = DVector::zeros(size);
-        let mut k = DMatrix::zeros(size, size);
-        for &(i, l) in &placed {
-            let (mut force, mut moment) = (Vector3::from(l.force), Vector3::from(l.moment));
-            if l.follower {
-                force = r[i] * force;
-                moment = r[i] * moment;
-                // d(R F)/d(theta) = -skew(R F): the load stiffness of a follower load.
-                let mut kf = k.view_mut((6 * i, 6 * i + 3), (3, 3));
-                kf -= skew(&force) * lambda;
-                let mut km = k.view_mut((6 * i + 3, 6 * i + 3), (3, 3));
-                km -= skew(&moment) * lambda;
-            }
-            for c in 0..3 {
-                f[6 * i + c] += lambda * force[c];
-                f[6 * i + 3 + c] += lambda * moment[c];
-            }
-        }
-        (f, k)
-    };
+    let external = |lambda: f64, r: &[Matrix3<f64>]| external_loads(&placed, lambda, r, size);
     let reference = (allowed_motions(&asm, &links, &r).transpose() * external(1.0, &r).0).norm();
     if reference == 0.0 {
         return Ok(deformed(&asm.ids, &x0, &x, &r, 0));
@@ -413,26 +393,7 @@ pub fn solve(model: &BeamModel, loads: &[NodalLoad], opts: &Options) -> Result<D
         let mut converged = false;
         for _ in 0..opts.max_iterations {
             iterations += 1;
-            let mut fint = DVector::zeros(size);
-            let mut kt = DMatrix::zeros(size, size);
-            // The size of the element forces before they cancel at the nodes.
-            let mut internal = 0.0;
-            for e in &elements {
-                let s = [x[e.a], x[e.b]];
-                let rot = [r[e.a], r[e.b]];
-                let f = e.internal_force(&s, &rot);
-                internal += f.norm();
-                let k = e.tangent(&s, &rot);
-                for (p, gp) in [(0, e.a), (1, e.b)] {
-                    for c in 0..6 {
-                        fint[6 * gp + c] += f[6 * p + c];
-                    }
-                    for (q, gq) in [(0, e.a), (1, e.b)] {
-                        let mut v = kt.view_mut((6 * gp, 6 * gq), (6, 6));
-                        v += k.fixed_view::<6, 6>(6 * p, 6 * q);
-                    }
-                }
-            }
+            let (mut fint, mut kt, internal) = internal_forces(&elements, &x, &r, size);
             add_springs(&springs, (&x, &r), Some(&mut fint), &mut kt);
             let (fext, kext) = external(target, &r);
             let z = allowed_motions(&asm, &links, &r);
@@ -479,6 +440,64 @@ pub fn solve(model: &BeamModel, loads: &[NodalLoad], opts: &Options) -> Result<D
         }
     }
     Ok(deformed(&asm.ids, &x0, &x, &r, iterations))
+}
+
+/// The loads at load factor `lambda` on the nodes' rotations `r` (a follower turns with its
+/// node), and their load stiffness: d(R F)/d(theta) = -skew(R F) for a follower.
+fn external_loads(
+    placed: &[(usize, &NodalLoad)],
+    lambda: f64,
+    r: &[Matrix3<f64>],
+    size: usize,
+) -> (DVector<f64>, DMatrix<f64>) {
+    let mut f = DVector::zeros(size);
+    let mut k = DMatrix::zeros(size, size);
+    for &(i, l) in placed {
+        let (mut force, mut moment) = (Vector3::from(l.force), Vector3::from(l.moment));
+        if l.follower {
+            force = r[i] * force;
+            moment = r[i] * moment;
+            let mut kf = k.view_mut((6 * i, 6 * i + 3), (3, 3));
+            kf -= skew(&force) * lambda;
+            let mut km = k.view_mut((6 * i + 3, 6 * i + 3), (3, 3));
+            km -= skew(&moment) * lambda;
+        }
+        for c in 0..3 {
+            f[6 * i + c] += lambda * force[c];
+            f[6 * i + 3 + c] += lambda * moment[c];
+        }
+    }
+    (f, k)
+}
+
+/// The elements' internal forces and tangent stiffness at positions `x` and rotations `r`,
+/// gathered at the nodes, and the size of the element forces before they cancel there.
+fn internal_forces(
+    elements: &[CoRotational],
+    x: &[Vector3<f64>],
+    r: &[Matrix3<f64>],
+    size: usize,
+) -> (DVector<f64>, DMatrix<f64>, f64) {
+    let mut fint = DVector::zeros(size);
+    let mut kt = DMatrix::zeros(size, size);
+    let mut internal = 0.0;
+    for e in elements {
+        let s = [x[e.a], x[e.b]];
+        let rot = [r[e.a], r[e.b]];
+        let f = e.internal_force(&s, &rot);
+        internal += f.norm();
+        let k = e.tangent(&s, &rot);
+        for (p, gp) in [(0, e.a), (1, e.b)] {
+            for c in 0..6 {
+                fint[6 * gp + c] += f[6 * p + c];
+            }
+            for (q, gq) in [(0, e.a), (1, e.b)] {
+                let mut v = kt.view_mut((6 * gp, 6 * gq), (6, 6));
+                v += k.fixed_view::<6, 6>(6 * p, 6 * q);
+            }
+        }
+    }
+    (fint, kt, internal)
 }
 
 fn deformed(
