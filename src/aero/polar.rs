@@ -159,6 +159,39 @@ pub fn parse_polar(text: &str) -> Result<Polar, String> {
         col(&["CD"], "CD")?,
         col(&["CM", "Cm"], "CM")?,
     );
+    let data = data_rows(&lines, h, &names, delimited)?;
+    if data[ia].len() < 2 {
+        return Err(format!("{}: fewer than two rows of data", h + 1));
+    }
+    if let Some(w) = data[ia].windows(2).position(|w| w[1] <= w[0]) {
+        return Err(format!(
+            "the angles of attack must increase: {} is followed by {} (data row {})",
+            data[ia][w],
+            data[ia][w + 1],
+            w + 2
+        ));
+    }
+    Ok(Polar {
+        airfoil,
+        reynolds,
+        mach,
+        ncrit,
+        alpha_deg: data[ia].clone(),
+        cl: data[il].clone(),
+        cd: data[id].clone(),
+        cm: data[im].clone(),
+        columns: names.into_iter().zip(data).collect(),
+    })
+}
+
+/// The numbers below the header row `h`, by column: every row as many values as the header
+/// names, each a finite number; dashed rule lines and blank lines skipped.
+fn data_rows(
+    lines: &[&str],
+    h: usize,
+    names: &[String],
+    delimited: bool,
+) -> Result<Vec<Vec<f64>>, String> {
     let mut data: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
     for (i, l) in lines.iter().enumerate().skip(h + 1) {
         let t = l.trim();
@@ -200,28 +233,7 @@ pub fn parse_polar(text: &str) -> Result<Polar, String> {
             data[c].push(v);
         }
     }
-    if data[ia].len() < 2 {
-        return Err(format!("{}: fewer than two rows of data", h + 1));
-    }
-    if let Some(w) = data[ia].windows(2).position(|w| w[1] <= w[0]) {
-        return Err(format!(
-            "the angles of attack must increase: {} is followed by {} (data row {})",
-            data[ia][w],
-            data[ia][w + 1],
-            w + 2
-        ));
-    }
-    Ok(Polar {
-        airfoil,
-        reynolds,
-        mach,
-        ncrit,
-        alpha_deg: data[ia].clone(),
-        cl: data[il].clone(),
-        cd: data[id].clone(),
-        cm: data[im].clone(),
-        columns: names.into_iter().zip(data).collect(),
-    })
+    Ok(data)
 }
 
 /// A CSV or TSV row's fields, or a whitespace-separated one's.
