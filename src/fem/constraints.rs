@@ -123,6 +123,38 @@ fn expand(
 /// Names a g-DOF as `grid id, component`.
 pub type DofNamer<'a> = &'a dyn Fn(usize) -> String;
 
+/// The stiffness each independent degree of freedom sees once the dependent ones are
+/// eliminated: the diagonal of T^T K T, each dependent one expanded over its independents.
+fn eliminated_diagonal(
+    n_g: usize,
+    k: &Triplets,
+    is_dependent: &[bool],
+    expansions: &HashMap<usize, Vec<(usize, f64)>>,
+) -> Vec<f64> {
+    let mut diag = vec![0.0; n_g];
+    let single = |g: usize| -> Vec<(usize, f64)> {
+        expansions
+            .get(&g)
+            .cloned()
+            .unwrap_or_else(|| vec![(g, 1.0)])
+    };
+    for &(i, j, v) in k {
+        if is_dependent[i] || is_dependent[j] {
+            let (a, b) = (single(i), single(j));
+            for &(ia, ca) in &a {
+                for &(ib, cb) in &b {
+                    if ia == ib {
+                        diag[ia] += ca * v * cb;
+                    }
+                }
+            }
+        } else if i == j {
+            diag[i] += v;
+        }
+    }
+    diag
+}
+
 /// Builds the reduction. `spc` lists SPC'd g-DOFs with enforced values; `k` is the g-set
 /// stiffness, used to find degrees of freedom nothing stiffens, which are constrained when
 /// `autospc_on` (NASTRAN's PARAM AUTOSPC, YES by default) and left to fail loudly otherwise.
@@ -165,32 +197,11 @@ pub fn build(
         }
         spc_value.insert(d, v);
     }
-    // The stiffness each independent DOF sees after elimination (diagonal of T^T K T).
-    let mut diag = vec![0.0; n_g];
-    let single = |g: usize| -> Vec<(usize, f64)> {
-        expansions
-            .get(&g)
-            .cloned()
-            .unwrap_or_else(|| vec![(g, 1.0)])
-    };
     let mut is_dependent = vec![false; n_g];
     for &d in by_dof.keys() {
         is_dependent[d] = true;
     }
-    for &(i, j, v) in k {
-        if is_dependent[i] || is_dependent[j] {
-            let (a, b) = (single(i), single(j));
-            for &(ia, ca) in &a {
-                for &(ib, cb) in &b {
-                    if ia == ib {
-                        diag[ia] += ca * v * cb;
-                    }
-                }
-            }
-        } else if i == j {
-            diag[i] += v;
-        }
-    }
+    let diag = eliminated_diagonal(n_g, k, &is_dependent, &expansions);
     let max_diag = diag.iter().cloned().fold(0.0, f64::max);
     let mut autospc = Vec::new();
     let mut f_index = vec![u32::MAX; n_g];
