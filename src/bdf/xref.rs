@@ -944,6 +944,11 @@ fn check_elements(d: &Deck, diags: &mut Vec<Diagnostic>) {
         shell("CSHEAR", e.eid, &e.nodes, loc);
     }
     diags.extend(narrow.warning());
+    check_signs(d, diags);
+}
+
+/// A shell with a membrane material and no thickness, a negative density, a negative mass.
+fn check_signs(d: &Deck, diags: &mut Vec<Diagnostic>) {
     for (p, loc) in d.pshell.iter() {
         if p.t == Some(0.0) && p.mid1.is_some() {
             diags.push(
@@ -1149,6 +1154,18 @@ fn resolve_frames(d: &mut Deck, diags: &mut Vec<Diagnostic>) {
             break;
         }
     }
+    report_unresolved(d, (&pending2, &pending1, &pending_grids), grdset_cp, diags);
+    d.frames = frames;
+}
+
+/// The systems and grids left unresolved: a reference to a system not in the deck, or a
+/// cycle (CORD2 through their RIDs, CORD1 through their grids, grids through their CP).
+fn report_unresolved(
+    d: &Deck,
+    (pending2, pending1, pending_grids): (&[usize], &[usize], &[usize]),
+    grdset_cp: u32,
+    diags: &mut Vec<Diagnostic>,
+) {
     let defined: HashSet<u32> = d
         .cord1
         .items
@@ -1156,7 +1173,7 @@ fn resolve_frames(d: &mut Deck, diags: &mut Vec<Diagnostic>) {
         .map(|c| c.cid)
         .chain(d.cord2.items.iter().map(|c| c.cid))
         .collect();
-    for &i in &pending2 {
+    for &i in pending2 {
         let c = &d.cord2.items[i];
         // A RID not in the deck at all is reported by check_references' logic here, else a cycle.
         let msg = if defined.contains(&c.rid) {
@@ -1169,7 +1186,7 @@ fn resolve_frames(d: &mut Deck, diags: &mut Vec<Diagnostic>) {
         };
         diags.push(Diagnostic::error(Some(d.cord2.locs[i]), c.card_name(), msg).with_id(c.cid));
     }
-    for &i in &pending1 {
+    for &i in pending1 {
         let c = &d.cord1.items[i];
         diags.push(
             Diagnostic::error(
@@ -1182,7 +1199,7 @@ fn resolve_frames(d: &mut Deck, diags: &mut Vec<Diagnostic>) {
     }
     // Grids on an undefined CP were reported by check_references; a CP caught in a cycle here.
     let mut by_cp: BTreeMap<u32, Vec<usize>> = BTreeMap::new();
-    for &i in &pending_grids {
+    for &i in pending_grids {
         let cp = d.grids.items[i].cp.unwrap_or(grdset_cp);
         if defined.contains(&cp) {
             by_cp.entry(cp).or_default().push(i);
@@ -1199,5 +1216,4 @@ fn resolve_frames(d: &mut Deck, diags: &mut Vec<Diagnostic>) {
             .with_id(d.grids.items[g].id),
         );
     }
-    d.frames = frames;
 }
