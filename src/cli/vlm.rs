@@ -120,7 +120,7 @@ fn alpha_case(
     let aspect = r.span * r.span / r.area;
     let at = |alpha_deg: f64| {
         solve(
-            &lattice,
+            lattice,
             r,
             &Flight {
                 alpha_deg,

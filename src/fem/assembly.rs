@@ -181,66 +181,75 @@ fn bar_section(l: &Lookup, pid: u32, eid: u32, card: &'static str) -> Result<Bar
         return Ok(sec);
     }
     if let Some(i) = d.pbeam.find(pid, |p| p.pid) {
-        let p = &d.pbeam.items[i];
-        let a = &p.stations[0];
-        let same = |x: f64, y: f64| (x - y).abs() <= 1e-9 * x.abs().max(y.abs());
-        let uniform = p.stations.iter().all(|s| {
-            same(s.a, a.a)
-                && same(s.i1, a.i1)
-                && same(s.i2, a.i2)
-                && same(s.j, a.j)
-                && same(s.i12, a.i12)
-        });
-        // A tapered beam: its stations from end A (x/XB = 0) to end B (1), constants linear
-        // between them.
-        let mut taper = Vec::new();
-        if !uniform {
-            taper = p
-                .stations
-                .iter()
-                .map(|s| [s.x_xb, s.a, s.i1, s.i2, s.j, s.i12])
-                .collect();
-            check_stations("PBEAM", pid, &taper)?;
-            if p.tail[2] != 0.0 || p.tail[3] != 0.0 {
-                return Err(FemError::card(
-                    "PBEAM",
-                    pid,
-                    "the shear relief of a tapered beam (S1, S2) is not supported yet",
-                ));
-            }
-        }
-        if p.stations
-            .iter()
-            .any(|s| s.i12 != 0.0 && s.i1 * s.i2 - s.i12 * s.i12 <= 0.0)
-        {
-            return Err(FemError::card(
-                "PBEAM",
-                pid,
-                "I1 I2 - I12^2 must be positive at every station",
-            ));
-        }
-        let (e, g, _) = l.mat1(p.mid, "PBEAM", pid)?;
-        let k = |v: f64| if v > 0.0 { Some(v) } else { None };
-        return Ok(BarSection {
-            e,
-            g,
-            a: a.a,
-            i1: a.i1,
-            i2: a.i2,
-            i12: a.i12,
-            j: a.j,
-            k1: k(p.tail[0]),
-            k2: k(p.tail[1]),
-            taper,
-            // N1(A), N2(A), N1(B), N2(B).
-            neutral_axis: [[p.tail[12], p.tail[13]], [p.tail[14], p.tail[15]]],
-        });
+        return pbeam_section(l, &d.pbeam.items[i], pid);
     }
     Err(FemError::card(
         card,
         eid,
         format!("property {pid} is not a PBAR, PBARL or PBEAM in the deck"),
     ))
+}
+
+/// A PBEAM's section: end A's constants, the stations where it tapers (linear between
+/// them), K1 and K2 where positive, and the neutral axis at both ends.
+fn pbeam_section(
+    l: &Lookup,
+    p: &crate::bdf::cards::line::Pbeam,
+    pid: u32,
+) -> Result<BarSection, FemError> {
+    let a = &p.stations[0];
+    let same = |x: f64, y: f64| (x - y).abs() <= 1e-9 * x.abs().max(y.abs());
+    let uniform = p.stations.iter().all(|s| {
+        same(s.a, a.a)
+            && same(s.i1, a.i1)
+            && same(s.i2, a.i2)
+            && same(s.j, a.j)
+            && same(s.i12, a.i12)
+    });
+    // A tapered beam: its stations from end A (x/XB = 0) to end B (1), constants linear
+    // between them.
+    let mut taper = Vec::new();
+    if !uniform {
+        taper = p
+            .stations
+            .iter()
+            .map(|s| [s.x_xb, s.a, s.i1, s.i2, s.j, s.i12])
+            .collect();
+        check_stations("PBEAM", pid, &taper)?;
+        if p.tail[2] != 0.0 || p.tail[3] != 0.0 {
+            return Err(FemError::card(
+                "PBEAM",
+                pid,
+                "the shear relief of a tapered beam (S1, S2) is not supported yet",
+            ));
+        }
+    }
+    if p.stations
+        .iter()
+        .any(|s| s.i12 != 0.0 && s.i1 * s.i2 - s.i12 * s.i12 <= 0.0)
+    {
+        return Err(FemError::card(
+            "PBEAM",
+            pid,
+            "I1 I2 - I12^2 must be positive at every station",
+        ));
+    }
+    let (e, g, _) = l.mat1(p.mid, "PBEAM", pid)?;
+    let k = |v: f64| if v > 0.0 { Some(v) } else { None };
+    Ok(BarSection {
+        e,
+        g,
+        a: a.a,
+        i1: a.i1,
+        i2: a.i2,
+        i12: a.i12,
+        j: a.j,
+        k1: k(p.tail[0]),
+        k2: k(p.tail[1]),
+        taper,
+        // N1(A), N2(A), N1(B), N2(B).
+        neutral_axis: [[p.tail[12], p.tail[13]], [p.tail[14], p.tail[15]]],
+    })
 }
 
 /// The orientation vector of a bar in basic: X in GA's CD frame (OFFT 'G', the default) or
