@@ -433,6 +433,134 @@ fn horseshoe(p: &Vector3<f64>, k: &Panel, bound: bool) -> Vector3<f64> {
     }
 }
 
+/// What a panel's horseshoe induces where, in a flight: the lattice, and whether the flight
+/// is symmetric (then each unknown is a panel of the primary half with its image).
+struct Influence<'a> {
+    lattice: &'a Lattice,
+    symmetric: bool,
+}
+
+impl Influence<'_> {
+    /// The core of panel j's vortices seen from a point of panel i (AVL's): none within a
+    /// component.
+    fn core(&self, i: usize, j: usize) -> f64 {
+        let l = self.lattice;
+        let component = |k: usize| l.components[l.strips[l.panels[k].strip].surface];
+        if l.core == [0.0; 2] || component(i) == component(j) {
+            return 0.0;
+        }
+        let (pj, st) = (&l.panels[j], &l.strips[l.panels[j].strip]);
+        let width = ((pj.b.y - pj.a.y).powi(2) + (pj.b.z - pj.a.z).powi(2)).sqrt();
+        (l.core[0] * st.chord).max(l.core[1] * width)
+    }
+
+    /// Panel j's unit horseshoe at `p` (a point of panel i), its bound leg or not.
+    fn induced(&self, p: &Vector3<f64>, i: usize, j: usize, bound: bool) -> Vector3<f64> {
+        match self.core(i, j) {
+            0.0 => horseshoe(p, &self.lattice.panels[j], bound),
+            rc => horseshoe_cored(p, &self.lattice.panels[j], bound, rc),
+        }
+    }
+
+    /// Unknown k's column at `p`: its horseshoe, and in symmetric flight its image's.
+    fn column(&self, p: &Vector3<f64>, i: usize, k: usize) -> Vector3<f64> {
+        let own = self.induced(p, i, k, true);
+        match (self.symmetric, self.lattice.panels[k].twin) {
+            (true, Some(t)) => own + self.induced(p, i, t, true),
+            _ => own,
+        }
+    }
+
+    /// Every panel's circulation: the normal wash cancelled at each unknown's control point
+    /// (the image half's equal to the primary half's in symmetric flight).
+    fn circulations(&self, unknowns: &[usize], v_inf: &Vector3<f64>) -> Result<Vec<f64>, String> {
+        use faer::linalg::solvers::Solve;
+        use rayon::prelude::*;
+        let panels = &self.lattice.panels;
+        let n = unknowns.len();
+        let rows: Vec<Vec<f64>> = unknowns
+            .par_iter()
+            .map(|&i| {
+                let pi = &panels[i];
+                unknowns
+                    .iter()
+                    .map(|&k| self.column(&pi.control, i, k).dot(&pi.normal))
+                    .collect()
+            })
+            .collect();
+        let aic = faer::Mat::<f64>::from_fn(n, n, |i, k| rows[i][k]);
+        let rhs = faer::Mat::<f64>::from_fn(n, 1, |i, _| -v_inf.dot(&panels[unknowns[i]].normal));
+        let par = if n < 500 {
+            faer::Par::Seq
+        } else {
+            faer::Par::rayon(0)
+        };
+        let before = faer::get_global_parallelism();
+        faer::set_global_parallelism(par);
+        let x = aic.partial_piv_lu().solve(&rhs);
+        faer::set_global_parallelism(before);
+        let mut gamma = vec![0.0; panels.len()];
+        for (i, &k) in unknowns.iter().enumerate() {
+            gamma[k] = x[(i, 0)];
+            if let (true, Some(t)) = (self.symmetric, panels[k].twin) {
+                gamma[t] = x[(i, 0)];
+            }
+        }
+        if gamma.iter().any(|g| !g.is_finite()) {
+            return Err(
+                "the lattice's influence matrix is singular (panels on top of each other?)".into(),
+            );
+        }
+        Ok(gamma)
+    }
+
+    /// The induced drag in the Trefftz plane (Katz & Plotkin eq. 12.23): far downstream each
+    /// strip's wake is the segment its rearmost bound leg (panel `rearmost[s]`) projects to on
+    /// the y-z plane, carrying the strip's circulation; D = 1/2 sum gamma (-w . n) l over the
+    /// segments, w the trailing legs' velocity where the strip's control point projects (the
+    /// segment's middle on a uniform lattice, as AVL takes it), l the segment's length in the
+    /// plane and n its normal there (x cross its direction). In symmetric flight the image
+    /// half's share equals the primary half's.
+    fn trefftz_drag(
+        &self,
+        gamma: &[f64],
+        rearmost: &[usize],
+        strip_gamma: &[f64],
+        far: f64,
+    ) -> f64 {
+        use rayon::prelude::*;
+        let panels = &self.lattice.panels;
+        self.lattice
+            .strips
+            .par_iter()
+            .enumerate()
+            .filter(|&(si, _)| !self.symmetric || panels[rearmost[si]].primary)
+            .map(|(si, _)| {
+                let pk = &panels[rearmost[si]];
+                let p = Vector3::new(pk.control.x + far, pk.control.y, pk.control.z);
+                let mut w = Vector3::zeros();
+                // The trailing legs of other components seen through their core, as AVL
+                // 3.40 takes them here too.
+                for (j, g) in gamma.iter().enumerate() {
+                    w += self.induced(&p, rearmost[si], j, false) * *g;
+                }
+                let seg = Vector3::new(0.0, pk.b.y - pk.a.y, pk.b.z - pk.a.z);
+                let length = seg.norm();
+                if length == 0.0 {
+                    return 0.0;
+                }
+                let n = Vector3::x().cross(&seg) / length;
+                let share = 0.5 * strip_gamma[si] * (-w.dot(&n)) * length;
+                if self.symmetric {
+                    2.0 * share
+                } else {
+                    share
+                }
+            })
+            .sum()
+    }
+}
+
 /// Solves the lattice in the flight condition. The influence matrix and the forces are
 /// formed in parallel (rayon), the dense system by faer's partial-pivoting LU. In symmetric
 /// flight (no sideslip) over surfaces all mirrored, only the positive-y half is solved, each
@@ -443,84 +571,28 @@ pub fn solve(
     reference: &Reference,
     flight: &Flight,
 ) -> Result<Solution, String> {
-    use faer::linalg::solvers::Solve;
     use rayon::prelude::*;
     let (a, b) = (flight.alpha_deg.to_radians(), flight.beta_deg.to_radians());
     let v_inf = Vector3::new(a.cos() * b.cos(), -b.sin(), a.sin() * b.cos());
     let panels = &lattice.panels;
     let symmetric = b == 0.0 && panels.iter().all(|p| p.twin.is_some());
+    let inf = Influence { lattice, symmetric };
     // The unknowns: every panel, or the primary half; each column the unit horseshoe with,
     // in symmetric flight, its image.
     let unknowns: Vec<usize> = (0..panels.len())
         .filter(|&k| !symmetric || panels[k].primary)
         .collect();
-    // The core of panel j's vortices seen from a point of panel i (AVL's): none within a
-    // component.
-    let component = |k: usize| lattice.components[lattice.strips[panels[k].strip].surface];
-    let core = |i: usize, j: usize| {
-        if lattice.core == [0.0; 2] || component(i) == component(j) {
-            return 0.0;
-        }
-        let (pj, st) = (&panels[j], &lattice.strips[panels[j].strip]);
-        let width = ((pj.b.y - pj.a.y).powi(2) + (pj.b.z - pj.a.z).powi(2)).sqrt();
-        (lattice.core[0] * st.chord).max(lattice.core[1] * width)
-    };
-    let induced = |p: &Vector3<f64>, i: usize, j: usize, bound: bool| match core(i, j) {
-        0.0 => horseshoe(p, &panels[j], bound),
-        rc => horseshoe_cored(p, &panels[j], bound, rc),
-    };
-    let column = |p: &Vector3<f64>, i: usize, k: usize, bound: bool| {
-        let own = induced(p, i, k, bound);
-        match (symmetric, panels[k].twin) {
-            (true, Some(t)) => own + induced(p, i, t, true),
-            _ => own,
-        }
-    };
-    let n = unknowns.len();
-    let rows: Vec<Vec<f64>> = unknowns
-        .par_iter()
-        .map(|&i| {
-            let pi = &panels[i];
-            unknowns
-                .iter()
-                .map(|&k| column(&pi.control, i, k, true).dot(&pi.normal))
-                .collect()
-        })
-        .collect();
-    let aic = faer::Mat::<f64>::from_fn(n, n, |i, k| rows[i][k]);
-    let rhs = faer::Mat::<f64>::from_fn(n, 1, |i, _| -v_inf.dot(&panels[unknowns[i]].normal));
-    let par = if n < 500 {
-        faer::Par::Seq
-    } else {
-        faer::Par::rayon(0)
-    };
-    let before = faer::get_global_parallelism();
-    faer::set_global_parallelism(par);
-    let x = aic.partial_piv_lu().solve(&rhs);
-    faer::set_global_parallelism(before);
-    let mut gamma = vec![0.0; panels.len()];
-    for (i, &k) in unknowns.iter().enumerate() {
-        gamma[k] = x[(i, 0)];
-        if let (true, Some(t)) = (symmetric, panels[k].twin) {
-            gamma[t] = x[(i, 0)];
-        }
-    }
-    if gamma.iter().any(|g| !g.is_finite()) {
-        return Err(
-            "the lattice's influence matrix is singular (panels on top of each other?)".into(),
-        );
-    }
+    let gamma = inf.circulations(&unknowns, &v_inf)?;
     // Kutta-Joukowski on each bound leg, with the total velocity at its midpoint; in
     // symmetric flight the image half's forces are the mirror of the primary half's.
     let velocity_at = |p: &Vector3<f64>, skip: usize| {
         let mut v = v_inf;
         for (j, g) in gamma.iter().enumerate() {
-            v += induced(p, skip, j, j != skip) * *g;
+            v += inf.induced(p, skip, j, j != skip) * *g;
         }
         v
     };
-    let solved: Vec<usize> = unknowns.clone();
-    let leg_forces: Vec<(usize, Vector3<f64>)> = solved
+    let leg_forces: Vec<(usize, Vector3<f64>)> = unknowns
         .par_iter()
         .map(|&k| {
             let pk = &panels[k];
@@ -558,42 +630,8 @@ pub fn solve(
     let cy = force.y / q_s;
     let cm = moment.y / (q_s * reference.chord);
     let cdi_near = force.dot(&v_inf) / q_s;
-    // Trefftz plane (Katz & Plotkin eq. 12.23): far downstream each strip's wake is the
-    // segment its rearmost bound leg projects to on the y-z plane, carrying the strip's
-    // circulation; D = 1/2 sum gamma (-w . n) l over the segments, w the trailing legs'
-    // velocity where the strip's control point projects (the segment's middle on a
-    // uniform lattice, as AVL takes it), l the segment's length in the plane and n its
-    // normal there (x cross its direction). In symmetric flight the image half's share
-    // equals the primary half's.
     let far = 1e6 * reference.span.max(reference.chord);
-    let drag: f64 = lattice
-        .strips
-        .par_iter()
-        .enumerate()
-        .filter(|&(si, _)| !symmetric || panels[strip_panel[si]].primary)
-        .map(|(si, _)| {
-            let pk = &panels[strip_panel[si]];
-            let p = Vector3::new(pk.control.x + far, pk.control.y, pk.control.z);
-            let mut w = Vector3::zeros();
-            // The trailing legs of other components seen through their core, as AVL 3.40
-            // takes them here too.
-            for (j, g) in gamma.iter().enumerate() {
-                w += induced(&p, strip_panel[si], j, false) * *g;
-            }
-            let seg = Vector3::new(0.0, pk.b.y - pk.a.y, pk.b.z - pk.a.z);
-            let length = seg.norm();
-            if length == 0.0 {
-                return 0.0;
-            }
-            let n = Vector3::x().cross(&seg) / length;
-            let share = 0.5 * strip_gamma[si] * (-w.dot(&n)) * length;
-            if symmetric {
-                2.0 * share
-            } else {
-                share
-            }
-        })
-        .sum();
+    let drag = inf.trefftz_drag(&gamma, &strip_panel, &strip_gamma, far);
     let strip_cl = lattice
         .strips
         .iter()
