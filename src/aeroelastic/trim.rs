@@ -582,6 +582,88 @@ impl<'a> Plant<'a> {
 /// The most a Newton step turns the angle of attack or the deflection (radians).
 const MAX_ANGLE_STEP: f64 = 0.05;
 
+/// Damped Newton on the enforced balances over the free unknowns, from `x`: a
+/// finite-difference Jacobian (steps `step`), angles moving at most MAX_ANGLE_STEP a step,
+/// a step that makes the balances worse (or takes the equilibrium where it cannot be found)
+/// halved. Returns the trim, its equilibrium and the iterations taken.
+fn damped_newton(
+    mut x: [f64; 6],
+    unknowns: &[usize],
+    residual: &dyn Fn([f64; 6]) -> Result<(DVector<f64>, Equilibrium), String>,
+    step: &[f64; 6],
+    nonlinear: bool,
+) -> Result<([f64; 6], Equilibrium, usize), String> {
+    let mut iterations = 0;
+    let (mut r, mut found) = residual(x)?;
+    if unknowns.is_empty() {
+        return Ok((x, found, 0));
+    }
+    // The nonlinear solver's residual floor (round-off in its rotations) shows in the
+    // balances as about 1e-11 of the loads; the linear one's does not.
+    let goal = if nonlinear { 1e-9 } else { 1e-11 };
+    // (1e-9 of the weight: within the 1e-8 the balances are held to.)
+    while r.amax() > goal {
+        iterations += 1;
+        if iterations > 30 {
+            return Err(format!(
+                "trim does not converge (residual {:.3e}): the controls may not reach a balance",
+                r.amax()
+            ));
+        }
+        let mut j = DMatrix::zeros(unknowns.len(), unknowns.len());
+        for (c, &i) in unknowns.iter().enumerate() {
+            let mut xp = x;
+            xp[i] += step[i];
+            let rp = residual(xp)?.0;
+            j.set_column(c, &((rp - &r) / step[i]));
+        }
+        let dx = j
+            .lu()
+            .solve(&(-&r))
+            .ok_or("the trim Jacobian is singular: an unknown has no effect on its balance")?;
+        // Damped Newton: angles move at most 3 degrees a step, and a step that makes the
+        // balances worse, or takes the equilibrium where it cannot be found, is halved.
+        let largest_angle = unknowns
+            .iter()
+            .enumerate()
+            .filter(|(_, &i)| i != 2)
+            .map(|(c, _)| dx[c].abs())
+            .fold(0.0, f64::max);
+        let mut t = (MAX_ANGLE_STEP / largest_angle.max(f64::MIN_POSITIVE)).min(1.0);
+        let mut taken = None;
+        for _ in 0..8 {
+            let mut xt = x;
+            for (c, &i) in unknowns.iter().enumerate() {
+                xt[i] += t * dx[c];
+            }
+            match residual(xt) {
+                Ok((rt, et)) if rt.amax() < r.amax() => {
+                    taken = Some((xt, rt, et));
+                    break;
+                }
+                _ => t *= 0.5,
+            }
+        }
+        let Some((xt, rt, et)) = taken else {
+            // The balances' floor: the nonlinear equilibrium's own convergence (its
+            // residual floor, and the warm start's path), relative to air loads that
+            // can be many times the weight. Below 1e-5 of the weight that is a trim,
+            // its residual reported as reached.
+            if nonlinear && r.amax() < 1e-5 {
+                break;
+            }
+            return Err(format!(
+                "trim does not converge (residual {:.3e}): no step along Newton's direction improves the balances",
+                r.amax()
+            ));
+        };
+        x = xt;
+        r = rt;
+        found = et;
+    }
+    Ok((x, found, iterations))
+}
+
 /// Trims the model (see the module's equations).
 pub fn trim(
     model: &BeamModel,
@@ -611,7 +693,7 @@ pub fn trim(
         FlightPath::Fixed(g) => g,
         FlightPath::Free => 0.0,
     };
-    let mut x = [
+    let x = [
         setup.alpha.unwrap_or(0.0),
         setup.delta.unwrap_or(0.0),
         setup.thrust.unwrap_or(0.0),
@@ -644,70 +726,7 @@ pub fn trim(
         1e-6,
         1e-6,
     ];
-    let mut iterations = 0;
-    let (mut r, mut found) = residual(x)?;
-    if !unknowns.is_empty() {
-        // The nonlinear solver's residual floor (round-off in its rotations) shows in the
-        // balances as about 1e-11 of the loads; the linear one's does not.
-        let goal = if setup.nonlinear { 1e-9 } else { 1e-11 };
-        // (1e-9 of the weight: within the 1e-8 the balances are held to.)
-        while r.amax() > goal {
-            iterations += 1;
-            if iterations > 30 {
-                return Err(format!("trim does not converge (residual {:.3e}): the controls may not reach a balance", r.amax()));
-            }
-            let mut j = DMatrix::zeros(unknowns.len(), unknowns.len());
-            for (c, &i) in unknowns.iter().enumerate() {
-                let mut xp = x;
-                xp[i] += step[i];
-                let rp = residual(xp)?.0;
-                j.set_column(c, &((rp - &r) / step[i]));
-            }
-            let dx = j
-                .lu()
-                .solve(&(-&r))
-                .ok_or("the trim Jacobian is singular: an unknown has no effect on its balance")?;
-            // Damped Newton: angles move at most 3 degrees a step, and a step that makes the
-            // balances worse, or takes the equilibrium where it cannot be found, is halved.
-            let largest_angle = unknowns
-                .iter()
-                .enumerate()
-                .filter(|(_, &i)| i != 2)
-                .map(|(c, _)| dx[c].abs())
-                .fold(0.0, f64::max);
-            let mut t = (MAX_ANGLE_STEP / largest_angle.max(f64::MIN_POSITIVE)).min(1.0);
-            let mut taken = None;
-            for _ in 0..8 {
-                let mut xt = x;
-                for (c, &i) in unknowns.iter().enumerate() {
-                    xt[i] += t * dx[c];
-                }
-                match residual(xt) {
-                    Ok((rt, et)) if rt.amax() < r.amax() => {
-                        taken = Some((xt, rt, et));
-                        break;
-                    }
-                    _ => t *= 0.5,
-                }
-            }
-            let Some((xt, rt, et)) = taken else {
-                // The balances' floor: the nonlinear equilibrium's own convergence (its
-                // residual floor, and the warm start's path), relative to air loads that
-                // can be many times the weight. Below 1e-5 of the weight that is a trim,
-                // its residual reported as reached.
-                if setup.nonlinear && r.amax() < 1e-5 {
-                    break;
-                }
-                return Err(format!(
-                    "trim does not converge (residual {:.3e}): no step along Newton's direction improves the balances",
-                    r.amax()
-                ));
-            };
-            x = xt;
-            r = rt;
-            found = et;
-        }
-    }
+    let (x, found, iterations) = damped_newton(x, &unknowns, &residual, &step, setup.nonlinear)?;
     let (s, p, strips) = found;
     let (b, aero_b) = plant.balances(&s, &p, &strips, setup.nonlinear, x);
     let mut enforced = [false; 5];
