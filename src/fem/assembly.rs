@@ -521,15 +521,24 @@ pub fn element_matrices(deck: &Deck, frames: &GridFrames) -> Result<Vec<ElementM
         let ends = scalar_ends(&e.ends, "CELAS2", e.eid)?;
         out.push(scalar_spring(&ends, e.k));
     }
-    for e in &deck.cbush.items {
-        let i = deck.pbush.find(e.pid, |p| p.pid).ok_or_else(|| {
+    out.extend(bush_matrices(&l, frames)?);
+    out.extend(shear_panel_matrices(&l)?);
+    Ok(out)
+}
+
+/// CBUSH springs: the PBUSH stiffness in the element's axes (CID, or x along GA-GB and y
+/// from the orientation vector), at S along GA-GB, rigidly tied to both grids.
+fn bush_matrices(l: &Lookup, frames: &GridFrames) -> Result<Vec<ElementMatrix>, FemError> {
+    let mut out = Vec::new();
+    for e in &l.deck.cbush.items {
+        let i = l.deck.pbush.find(e.pid, |p| p.pid).ok_or_else(|| {
             FemError::card(
                 "CBUSH",
                 e.eid,
                 format!("PBUSH {} is not in the deck", e.pid),
             )
         })?;
-        let k = deck.pbush.items[i].k;
+        let k = l.deck.pbush.items[i].k;
         let ga = l.grid(e.ga, "CBUSH", e.eid)?;
         let gb = match e.gb {
             Some(g) => Some(l.grid(g, "CBUSH", e.eid)?),
@@ -540,14 +549,14 @@ pub fn element_matrices(deck: &Deck, frames: &GridFrames) -> Result<Vec<ElementM
         // Element axes: CID when given; else x along GA-GB and y from the orientation vector
         // (QRG CBUSH); a zero-length bush without CID uses the basic axes.
         let axes: Matrix3<f64> = if let Some(cid) = e.cid {
-            let f = deck.frames.get(cid).ok_or_else(|| {
+            let f = l.deck.frames.get(cid).ok_or_else(|| {
                 FemError::card("CBUSH", e.eid, format!("CID {cid} is not resolved"))
             })?;
             f.axes_at(&xa).transpose()
         } else {
             match (xb, e.orientation) {
                 (Some(xb), Some(o)) if (xb - xa).norm() > 1e-4 => {
-                    let v = orientation(&l, frames, ga, Some(o), None, "CBUSH", e.eid)?;
+                    let v = orientation(l, frames, ga, Some(o), None, "CBUSH", e.eid)?;
                     super::elements::bar::bar_axes(&xa, &xb, &v).ok_or_else(|| {
                         FemError::card(
                             "CBUSH",
@@ -573,15 +582,22 @@ pub fn element_matrices(deck: &Deck, frames: &GridFrames) -> Result<Vec<ElementM
         }
         out.push(m);
     }
-    for e in &deck.cshear.items {
-        let i = deck.pshear.find(e.pid, |p| p.pid).ok_or_else(|| {
+    Ok(out)
+}
+
+/// CSHEAR panels: the shear panel and, where PSHEAR's F1 or F2 make its edges effective in
+/// extension, rods on them.
+fn shear_panel_matrices(l: &Lookup) -> Result<Vec<ElementMatrix>, FemError> {
+    let mut out = Vec::new();
+    for e in &l.deck.cshear.items {
+        let i = l.deck.pshear.find(e.pid, |p| p.pid).ok_or_else(|| {
             FemError::card(
                 "CSHEAR",
                 e.eid,
                 format!("PSHEAR {} is not in the deck", e.pid),
             )
         })?;
-        let p = &deck.pshear.items[i];
+        let p = &l.deck.pshear.items[i];
         let (em, g, _) = l.mat1(p.mid, "PSHEAR", p.pid)?;
         let mut grids = [0usize; 4];
         for (k, &n) in e.nodes.iter().enumerate() {
