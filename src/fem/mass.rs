@@ -427,8 +427,30 @@ fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
     let mut blocks = vec![Matrix6::zeros(); n];
     let mut couplings = Vec::new();
 
+    shell_masses(&ctx, &mut blocks, &mut couplings, coupled)?;
+    bar_masses(&ctx, &mut blocks, &mut couplings, coupled)?;
+    beam_masses(&ctx, &mut blocks, &mut couplings, coupled)?;
+    rod_masses(&ctx, &mut blocks, &mut couplings, coupled)?;
+    let mut scalar = Vec::new();
+    point_masses(&ctx, &mut blocks, &mut couplings, &mut scalar)?;
+    Ok(LumpedMass {
+        blocks,
+        couplings,
+        scalar,
+    })
+}
+
+/// CQUAD4, CTRIA3 and CSHEAR: each shell's consistent mass (its offset along the normal),
+/// lumped or coupled.
+fn shell_masses(
+    ctx: &Ctx,
+    blocks: &mut Vec<Matrix6<f64>>,
+    couplings: &mut Vec<Coupling>,
+    coupled: bool,
+) -> Result<(), FemError> {
+    let deck = ctx.deck;
     for e in &deck.cquad4.items {
-        let (rho, t, nsm) = shell_areal(&ctx, e.pid, "CQUAD4", e.eid)?;
+        let (rho, t, nsm) = shell_areal(ctx, e.pid, "CQUAD4", e.eid)?;
         let g: [usize; 4] = [
             ctx.grid(e.nodes[0], "CQUAD4", e.eid)?,
             ctx.grid(e.nodes[1], "CQUAD4", e.eid)?,
@@ -438,10 +460,10 @@ fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
         let x = g.map(|k| ctx.pos(k));
         let (m, normal) = quad_consistent(&x, rho, &corner_t(t, &e.corners), nsm);
         let off = normal * e.zoffs;
-        add_shell((&mut blocks, &mut couplings), &g, &m, &off, coupled);
+        add_shell((&mut *blocks, &mut *couplings), &g, &m, &off, coupled);
     }
     for e in &deck.ctria3.items {
-        let (rho, t, nsm) = shell_areal(&ctx, e.pid, "CTRIA3", e.eid)?;
+        let (rho, t, nsm) = shell_areal(ctx, e.pid, "CTRIA3", e.eid)?;
         let g: [usize; 3] = [
             ctx.grid(e.nodes[0], "CTRIA3", e.eid)?,
             ctx.grid(e.nodes[1], "CTRIA3", e.eid)?,
@@ -450,7 +472,7 @@ fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
         let x = g.map(|k| ctx.pos(k));
         let (m, normal) = tria_consistent(&x, rho, &corner_t(t, &e.corners), nsm);
         let off = normal * e.zoffs;
-        add_shell((&mut blocks, &mut couplings), &g, &m, &off, coupled);
+        add_shell((&mut *blocks, &mut *couplings), &g, &m, &off, coupled);
     }
     for e in &deck.cshear.items {
         let i = deck.pshear.find(e.pid, |p| p.pid).ok_or_else(|| {
@@ -470,13 +492,25 @@ fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
         ];
         let (m, _) = quad_consistent(&g.map(|k| ctx.pos(k)), rho, &[p.t; 4], p.nsm);
         add_shell(
-            (&mut blocks, &mut couplings),
+            (&mut *blocks, &mut *couplings),
             &g,
             &m,
             &Vector3::zeros(),
             coupled,
         );
     }
+    Ok(())
+}
+
+/// CBAR: the section's mass per length (PBAR or PBARL) and its NSM, at the offset ends,
+/// lumped half and half or coupled.
+fn bar_masses(
+    ctx: &Ctx,
+    blocks: &mut Vec<Matrix6<f64>>,
+    couplings: &mut Vec<Coupling>,
+    coupled: bool,
+) -> Result<(), FemError> {
+    let deck = ctx.deck;
     let bar_pid = deck.baror.as_ref().and_then(|b| b.pid);
     let bar_offt = deck.baror.as_ref().and_then(|b| b.offt.clone());
     for e in &deck.cbar.items {
@@ -500,18 +534,30 @@ fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
             ctx.grid(e.gb, "CBAR", e.eid)?,
         );
         let (fa, fb) = offt_chars(e.offt.as_deref().or(bar_offt.as_deref()));
-        let wa = bar_offset(&ctx, ga, &e.wa, fa, e.eid, "CBAR")?;
-        let wb = bar_offset(&ctx, gb, &e.wb, fb, e.eid, "CBAR")?;
+        let wa = bar_offset(ctx, ga, &e.wa, fa, e.eid, "CBAR")?;
+        let wb = bar_offset(ctx, gb, &e.wb, fb, e.eid, "CBAR")?;
         let length = ((ctx.pos(gb) + wb) - (ctx.pos(ga) + wa)).norm();
         if coupled {
             let (a, b) = (ctx.pos(ga) + wa, ctx.pos(gb) + wb);
-            let mass = (blocks.as_mut_slice(), &mut couplings);
+            let mass = (blocks.as_mut_slice(), &mut *couplings);
             add_line_coupled(mass, ga, gb, &a, &b, &wa, &wb, mu * length, true);
         } else {
-            add_point(&mut blocks, ga, 0.5 * mu * length, &wa);
-            add_point(&mut blocks, gb, 0.5 * mu * length, &wb);
+            add_point(blocks, ga, 0.5 * mu * length, &wa);
+            add_point(blocks, gb, 0.5 * mu * length, &wb);
         }
     }
+    Ok(())
+}
+
+/// CBEAM: the structural and non-structural mass per length (PBEAM, PBEAML or PBAR), each
+/// on its own line of centres off the axis, and NSI about x.
+fn beam_masses(
+    ctx: &Ctx,
+    blocks: &mut Vec<Matrix6<f64>>,
+    couplings: &mut Vec<Coupling>,
+    coupled: bool,
+) -> Result<(), FemError> {
+    let deck = ctx.deck;
     let beam_pid = deck.beamor.as_ref().and_then(|b| b.pid);
     let mut frames = None;
     for e in &deck.cbeam.items {
@@ -549,8 +595,8 @@ fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
             _ => None,
         };
         let (fa, fb) = offt_chars(offt);
-        let wa = bar_offset(&ctx, ga, &e.wa, fa, e.eid, "CBEAM")?;
-        let wb = bar_offset(&ctx, gb, &e.wb, fb, e.eid, "CBEAM")?;
+        let wa = bar_offset(ctx, ga, &e.wa, fa, e.eid, "CBEAM")?;
+        let wb = bar_offset(ctx, gb, &e.wb, fb, e.eid, "CBEAM")?;
         let (a, b) = (ctx.pos(ga) + wa, ctx.pos(gb) + wb);
         let length = (b - a).norm();
         let (sa, sb) = line_end_masses(&layout.structural, length);
@@ -575,12 +621,12 @@ fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
         for (ma, mb, at) in parts {
             let (ra, rb) = (basic(at[0]), basic(at[1]));
             if coupled {
-                let mass = (blocks.as_mut_slice(), &mut couplings);
+                let mass = (blocks.as_mut_slice(), &mut *couplings);
                 let (oa, ob) = (wa + ra, wb + rb);
                 add_line_coupled(mass, ga, gb, &(a + ra), &(b + rb), &oa, &ob, ma + mb, true);
             } else {
-                add_point(&mut blocks, ga, ma, &(wa + ra));
-                add_point(&mut blocks, gb, mb, &(wb + rb));
+                add_point(blocks, ga, ma, &(wa + ra));
+                add_point(blocks, gb, mb, &(wb + rb));
             }
         }
         // NSI turns with the section, about x: lumped by its moments like the mass.
@@ -591,6 +637,17 @@ fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
             r += xx * j;
         }
     }
+    Ok(())
+}
+
+/// CROD and CONROD: the mass per length (and NSM) lumped or coupled.
+fn rod_masses(
+    ctx: &Ctx,
+    blocks: &mut Vec<Matrix6<f64>>,
+    couplings: &mut Vec<Coupling>,
+    coupled: bool,
+) -> Result<(), FemError> {
+    let deck = ctx.deck;
     for e in &deck.crod.items {
         let i = deck.prod.find(e.pid, |p| p.pid).ok_or_else(|| {
             FemError::card("CROD", e.eid, format!("PROD {} is not in the deck", e.pid))
@@ -601,7 +658,7 @@ fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
             ctx.grid(e.nodes[0], "CROD", e.eid)?,
             ctx.grid(e.nodes[1], "CROD", e.eid)?,
         );
-        add_rod(&ctx, (&mut blocks, &mut couplings), ga, gb, mu, coupled);
+        add_rod(ctx, (&mut *blocks, &mut *couplings), ga, gb, mu, coupled);
     }
     for e in &deck.conrod.items {
         let mu = ctx.rho(e.mid, "CONROD", e.eid)? * e.a + e.nsm;
@@ -609,8 +666,20 @@ fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
             ctx.grid(e.nodes[0], "CONROD", e.eid)?,
             ctx.grid(e.nodes[1], "CONROD", e.eid)?,
         );
-        add_rod(&ctx, (&mut blocks, &mut couplings), ga, gb, mu, coupled);
+        add_rod(ctx, (&mut *blocks, &mut *couplings), ga, gb, mu, coupled);
     }
+    Ok(())
+}
+
+/// CONM2, CONM1 and CMASS2: point masses at their offsets, and scalar masses (those on
+/// scalar points into `scalar`).
+fn point_masses(
+    ctx: &Ctx,
+    blocks: &mut [Matrix6<f64>],
+    couplings: &mut Vec<Coupling>,
+    scalar: &mut Vec<(usize, usize, f64)>,
+) -> Result<(), FemError> {
+    let deck = ctx.deck;
     for c in &deck.conm2.items {
         let g = ctx.grid(c.g, "CONM2", c.eid)?;
         let x = Vector3::from(c.x);
@@ -636,19 +705,11 @@ fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
         t.fixed_view_mut::<3, 3>(3, 3).copy_from(&axes);
         blocks[g] += t * local * t.transpose();
     }
-    let mut scalar = Vec::new();
     for c in &deck.cmass2.items {
         if c.ends.iter().flatten().any(|e| e.component == 0) {
             // On a scalar point: straight into the g-set.
             let ends = &c.ends;
-            super::elements::spring::scalar_element(
-                deck,
-                ends,
-                c.mass,
-                "CMASS2",
-                c.eid,
-                &mut scalar,
-            )?;
+            super::elements::spring::scalar_element(deck, ends, c.mass, "CMASS2", c.eid, scalar)?;
             continue;
         }
         // A scalar mass on component C of a grid's CD frame: m v v^T, coupled when two ends.
@@ -670,11 +731,7 @@ fn element_mass(deck: &Deck, coupled: bool) -> Result<LumpedMass, FemError> {
             couplings.push((*ga, *gb, -(va * vb.transpose()) * c.mass));
         }
     }
-    Ok(LumpedMass {
-        blocks,
-        couplings,
-        scalar,
-    })
+    Ok(())
 }
 
 /// The g-set mass triplets in mass units (PARAM WTMASS applied).
