@@ -367,71 +367,7 @@ pub fn distribute(loaded: &Loaded, model: &BeamModel) -> Result<Distribution, St
         body: r.body.clone(),
     };
     let strips = node_strips(model, &aero)?;
-    let position = |id: u32| {
-        model
-            .node(id)
-            .map(|n| Vector3::from(n.position))
-            .expect("a node strip's node is in the model")
-    };
-    let mut nodes = Vec::new();
-    let mut frames = Vec::new();
-    let mut airfoils = Vec::new();
-    let mut warnings = Vec::new();
-    for s in &strips {
-        let rs = &r.surface[s.surface];
-        let stations = &loaded.stations[s.surface];
-        let reynolds = rs.reynolds.as_ref().map(|re| re.at(s.station));
-        let k = stations.partition_point(|a| a.at <= s.station);
-        let picks: Vec<(f64, usize)> = if k == 0 {
-            vec![(1.0, 0)]
-        } else if k == stations.len() {
-            vec![(1.0, k - 1)]
-        } else {
-            let (a, b) = (&stations[k - 1], &stations[k]);
-            let t = (s.station - a.at) / (b.at - a.at);
-            vec![(1.0 - t, k - 1), (t, k)]
-        };
-        let mut parts = Vec::new();
-        for (w, j) in picks {
-            let set = &stations[j].polars;
-            let polar = match reynolds {
-                Some(re) => {
-                    let (p, outside) = set.at_reynolds(re);
-                    if outside {
-                        warnings.push(format!(
-                            "node {}: Re {re:.4e} lies outside the polars {} (the nearest is used)",
-                            s.node, stations[j].source
-                        ));
-                    }
-                    p
-                }
-                None if set.polars.len() == 1 => set.polars[0].clone(),
-                None => {
-                    return Err(format!(
-                        "surface {} station {}: polars at several Reynolds numbers; give the \
-                         surface's reynolds",
-                        rs.member, stations[j].at
-                    ))
-                }
-            };
-            parts.push((w, polar, stations[j].source.clone()));
-        }
-        airfoils.push(NodeAirfoil { parts });
-        nodes.push(NodeSection {
-            node: s.node,
-            member: rs.member.clone(),
-            station: s.station,
-            width: s.width,
-            chord: 2.0 * s.section.semichord,
-            axis: rs.axis.at(s.station),
-            twist_deg: rs.twist.at(s.station),
-            reynolds,
-        });
-        frames.push(StripFrame {
-            position: position(s.node),
-            axes: s.axes,
-        });
-    }
+    let (nodes, frames, airfoils, warnings) = node_sections(loaded, model, &strips)?;
     let reference = r.reference.as_ref();
     // Without reference data, the coefficients are on the strips' own area and mean chord.
     let planform: f64 = nodes.iter().map(|n| n.chord * n.width).sum();
@@ -489,109 +425,14 @@ pub fn distribute(loaded: &Loaded, model: &BeamModel) -> Result<Distribution, St
     };
     let mut angles = Vec::new();
     for &alpha_deg in &r.alpha {
-        let alpha = alpha_deg.to_radians();
-        let v = ac.stream(alpha);
-        let mut local = Vec::new();
-        let mut speed_ratio = Vec::new();
-        let mut polar = Coefficients::default();
-        for (i, n) in nodes.iter().enumerate() {
-            let (a, r, ..) = flow(&frames[i], &v);
-            speed_ratio.push(r);
-            let a_local = a.to_degrees() + n.twist_deg;
-            let c = airfoils[i].coefficients(a_local, n.node)?;
-            local.push(a_local);
-            polar.cl.push(c[0]);
-            polar.cd.push(c[1]);
-            polar.cm.push(c[2]);
-        }
-        let (polar_totals, _) = span.totals(alpha, &polar);
-        let mut before = polar.clone();
-        let (mut vlm_cl, mut vlm_totals, mut vlm_cdi) = (None, None, None);
-        if let Some((members, l)) = &lattice {
-            let reference = Reference {
-                area: ac.area,
-                chord: ac.chord,
-                span: 1.0,
-                point: axes.to_lattice(&ac.point).into(),
-            };
-            let sol = vlm::solve(
-                l,
-                &reference,
-                &Flight {
-                    alpha_deg,
-                    beta_deg: 0.0,
-                },
-            )?;
-            vlm_cdi = Some([sol.cdi, sol.cdi_near]);
-            let forces = beam_lattice::node_forces(members, l, &sol, &axes);
-            let cl: Vec<f64> = forces
-                .iter()
-                .flatten()
-                .zip(nodes.iter().zip(&frames))
-                .map(|(f, (n, fr))| {
-                    let (_, r, ld, _) = flow(fr, &v);
-                    let q = Q * r * r;
-                    if q > 0.0 {
-                        f.dot(&ld) / (q * n.chord)
-                    } else {
-                        0.0
-                    }
-                })
-                .collect();
-            before.cl = cl.clone();
-            vlm_totals = Some(span.totals(alpha, &Coefficients::lift_only(&cl)).0);
-            vlm_cl = Some(cl);
-        }
-        let (before_totals, _) = span.totals(alpha, &before);
-        let reference = loaded
-            .reference
-            .as_ref()
-            .and_then(|rows| reference_at(rows, alpha_deg));
-        let mut after = before.clone();
-        let mut warnings = Vec::new();
-        let mut eta = None;
-        if let Some(target) = reference {
-            if r.lift == LiftSource::Vlm {
-                // Eq. 2.9: eta on the lift the sections carry; the drag's share of the
-                // aircraft's lift (a swept strip's drag is not along the stream) stays.
-                let lift_only = span
-                    .totals(alpha, &Coefficients::lift_only(&before.cl))
-                    .0
-                    .cl;
-                let from_drag = before_totals.cl - lift_only;
-                if lift_only.abs() > 1e-12 {
-                    let e = (target.cl - from_drag) / lift_only;
-                    after.cl.iter_mut().for_each(|c| *c *= e); // eq. 2.11
-                    eta = Some(e);
-                } else {
-                    warnings.push(format!(
-                        "alpha {alpha_deg}: the lattice carries no lift; eta (eq. 2.9) is undefined"
-                    ));
-                }
-            }
-            span.correct_drag(alpha, target.cd, &mut after)
-                .unwrap_or_else(|e| warnings.push(format!("alpha {alpha_deg}: drag: {e}")));
-            span.correct_moment(alpha, target.cm, &mut after)
-                .unwrap_or_else(|e| warnings.push(format!("alpha {alpha_deg}: moment: {e}")));
-        }
-        let (after_totals, _) = span.totals(alpha, &after);
-        angles.push(AngleLoads {
+        angles.push(angle_loads(
+            &span,
+            &airfoils,
+            lattice.as_ref(),
+            &axes,
+            loaded,
             alpha_deg,
-            local_alpha_deg: local,
-            speed_ratio,
-            polar,
-            polar_totals,
-            vlm_cl,
-            vlm_totals,
-            vlm_cdi,
-            before,
-            before_totals,
-            eta,
-            after,
-            after_totals,
-            reference,
-            warnings,
-        });
+        )?);
     }
     let fit = r.fit.unwrap_or([r.alpha[0], r.alpha[r.alpha.len() - 1]]);
     let laws = fit_laws(&nodes, &angles, fit, r.design_alpha)?;
@@ -602,6 +443,208 @@ pub fn distribute(loaded: &Loaded, model: &BeamModel) -> Result<Distribution, St
         design_alpha_deg: r.design_alpha,
         fit_deg: fit,
         lattice_panels: lattice.as_ref().map_or(0, |(_, l)| l.panels.len()),
+        warnings,
+    })
+}
+
+/// Each node strip's section (chord, axis, twist, Reynolds number), frame and airfoil: the
+/// polars of the stations either side of it, weighted by where it stands between them, each
+/// at the node's Reynolds number (a warning where that lies outside the polars).
+#[allow(clippy::type_complexity)]
+fn node_sections(
+    loaded: &Loaded,
+    model: &BeamModel,
+    strips: &[NodeStrip],
+) -> Result<
+    (
+        Vec<NodeSection>,
+        Vec<StripFrame>,
+        Vec<NodeAirfoil>,
+        Vec<String>,
+    ),
+    String,
+> {
+    let r = &loaded.recipe;
+    let position = |id: u32| {
+        model
+            .node(id)
+            .map(|n| Vector3::from(n.position))
+            .expect("a node strip's node is in the model")
+    };
+    let mut nodes = Vec::new();
+    let mut frames = Vec::new();
+    let mut airfoils = Vec::new();
+    let mut warnings = Vec::new();
+    for s in strips {
+        let rs = &r.surface[s.surface];
+        let stations = &loaded.stations[s.surface];
+        let reynolds = rs.reynolds.as_ref().map(|re| re.at(s.station));
+        let k = stations.partition_point(|a| a.at <= s.station);
+        let picks: Vec<(f64, usize)> = if k == 0 {
+            vec![(1.0, 0)]
+        } else if k == stations.len() {
+            vec![(1.0, k - 1)]
+        } else {
+            let (a, b) = (&stations[k - 1], &stations[k]);
+            let t = (s.station - a.at) / (b.at - a.at);
+            vec![(1.0 - t, k - 1), (t, k)]
+        };
+        let mut parts = Vec::new();
+        for (w, j) in picks {
+            let set = &stations[j].polars;
+            let polar = match reynolds {
+                Some(re) => {
+                    let (p, outside) = set.at_reynolds(re);
+                    if outside {
+                        warnings.push(format!(
+                            "node {}: Re {re:.4e} lies outside the polars {} (the nearest is used)",
+                            s.node, stations[j].source
+                        ));
+                    }
+                    p
+                }
+                None if set.polars.len() == 1 => set.polars[0].clone(),
+                None => {
+                    return Err(format!(
+                        "surface {} station {}: polars at several Reynolds numbers; give the \
+                         surface's reynolds",
+                        rs.member, stations[j].at
+                    ))
+                }
+            };
+            parts.push((w, polar, stations[j].source.clone()));
+        }
+        airfoils.push(NodeAirfoil { parts });
+        nodes.push(NodeSection {
+            node: s.node,
+            member: rs.member.clone(),
+            station: s.station,
+            width: s.width,
+            chord: 2.0 * s.section.semichord,
+            axis: rs.axis.at(s.station),
+            twist_deg: rs.twist.at(s.station),
+            reynolds,
+        });
+        frames.push(StripFrame {
+            position: position(s.node),
+            axes: s.axes,
+        });
+    }
+    Ok((nodes, frames, airfoils, warnings))
+}
+
+/// The loads at one angle of attack: the polars' at each node's local angle, the lattice's
+/// lift where it is the source, and the regional corrections to the reference data
+/// (eqs. 2.9-2.11) where there are any.
+fn angle_loads(
+    span: &Span,
+    airfoils: &[NodeAirfoil],
+    lattice: Option<&(Vec<MemberSections>, vlm::Lattice)>,
+    axes: &LatticeAxes,
+    loaded: &Loaded,
+    alpha_deg: f64,
+) -> Result<AngleLoads, String> {
+    let alpha = alpha_deg.to_radians();
+    let v = span.ac.stream(alpha);
+    let mut local = Vec::new();
+    let mut speed_ratio = Vec::new();
+    let mut polar = Coefficients::default();
+    for (i, n) in span.nodes.iter().enumerate() {
+        let (a, r, ..) = flow(&span.frames[i], &v);
+        speed_ratio.push(r);
+        let a_local = a.to_degrees() + n.twist_deg;
+        let c = airfoils[i].coefficients(a_local, n.node)?;
+        local.push(a_local);
+        polar.cl.push(c[0]);
+        polar.cd.push(c[1]);
+        polar.cm.push(c[2]);
+    }
+    let (polar_totals, _) = span.totals(alpha, &polar);
+    let mut before = polar.clone();
+    let (mut vlm_cl, mut vlm_totals, mut vlm_cdi) = (None, None, None);
+    if let Some((members, l)) = lattice {
+        let reference = Reference {
+            area: span.ac.area,
+            chord: span.ac.chord,
+            span: 1.0,
+            point: axes.to_lattice(&span.ac.point).into(),
+        };
+        let sol = vlm::solve(
+            l,
+            &reference,
+            &Flight {
+                alpha_deg,
+                beta_deg: 0.0,
+            },
+        )?;
+        vlm_cdi = Some([sol.cdi, sol.cdi_near]);
+        let forces = beam_lattice::node_forces(members, l, &sol, axes);
+        let cl: Vec<f64> = forces
+            .iter()
+            .flatten()
+            .zip(span.nodes.iter().zip(span.frames))
+            .map(|(f, (n, fr))| {
+                let (_, r, ld, _) = flow(fr, &v);
+                let q = Q * r * r;
+                if q > 0.0 {
+                    f.dot(&ld) / (q * n.chord)
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        before.cl = cl.clone();
+        vlm_totals = Some(span.totals(alpha, &Coefficients::lift_only(&cl)).0);
+        vlm_cl = Some(cl);
+    }
+    let (before_totals, _) = span.totals(alpha, &before);
+    let reference = loaded
+        .reference
+        .as_ref()
+        .and_then(|rows| reference_at(rows, alpha_deg));
+    let mut after = before.clone();
+    let mut warnings = Vec::new();
+    let mut eta = None;
+    if let Some(target) = reference {
+        if loaded.recipe.lift == LiftSource::Vlm {
+            // Eq. 2.9: eta on the lift the sections carry; the drag's share of the
+            // aircraft's lift (a swept strip's drag is not along the stream) stays.
+            let lift_only = span
+                .totals(alpha, &Coefficients::lift_only(&before.cl))
+                .0
+                .cl;
+            let from_drag = before_totals.cl - lift_only;
+            if lift_only.abs() > 1e-12 {
+                let e = (target.cl - from_drag) / lift_only;
+                after.cl.iter_mut().for_each(|c| *c *= e); // eq. 2.11
+                eta = Some(e);
+            } else {
+                warnings.push(format!(
+                    "alpha {alpha_deg}: the lattice carries no lift; eta (eq. 2.9) is undefined"
+                ));
+            }
+        }
+        span.correct_drag(alpha, target.cd, &mut after)
+            .unwrap_or_else(|e| warnings.push(format!("alpha {alpha_deg}: drag: {e}")));
+        span.correct_moment(alpha, target.cm, &mut after)
+            .unwrap_or_else(|e| warnings.push(format!("alpha {alpha_deg}: moment: {e}")));
+    }
+    let (after_totals, _) = span.totals(alpha, &after);
+    Ok(AngleLoads {
+        alpha_deg,
+        local_alpha_deg: local,
+        speed_ratio,
+        polar,
+        polar_totals,
+        vlm_cl,
+        vlm_totals,
+        vlm_cdi,
+        before,
+        before_totals,
+        eta,
+        after,
+        after_totals,
+        reference,
         warnings,
     })
 }
