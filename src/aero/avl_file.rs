@@ -154,8 +154,173 @@ fn count(v: f64, what: &str, file: &str, line: usize) -> Result<usize, String> {
 
 /// Parses AVL geometry text; `file` names it in messages, `base` is where AFILE looks.
 pub fn parse(text: &str, file: &str, base: &Path) -> Result<AvlGeometry, String> {
-    let lines: Vec<Line> = text
-        .lines()
+    let mut it = data_lines(text).into_iter().peekable();
+    let Header {
+        title,
+        mach,
+        reference,
+        iysym,
+        mut notes,
+        mut warnings,
+    } = read_header(&mut it, file)?;
+    let mut surfaces = Vec::new();
+    // Each surface's component key: COMPONENT's index, or the SURFACE's own count.
+    let mut keys: Vec<(bool, i64)> = Vec::new();
+    let mut current: Option<Building> = None;
+    let mut counted = 0i64;
+    let mut finish = |b: Building, out: &mut Vec<Surface>, warnings: &mut Vec<String>| {
+        counted += 1;
+        let key = b.component.map_or((false, counted), |c| (true, c));
+        surface_of(b, iysym == 1, file, warnings).map(|s| {
+            keys.extend(std::iter::repeat_n(key, s.len()));
+            out.extend(s)
+        })
+    };
+    let mut skipping = false;
+    while let Some(l) = it.next() {
+        let text = strip(l.text);
+        if text.is_empty() {
+            continue;
+        }
+        let Some(key) = keyword(text) else {
+            if skipping {
+                continue;
+            }
+            return Err(format!(
+                "{file}:{}: '{text}': a keyword was expected here",
+                l.number
+            ));
+        };
+        let at = l.number;
+        let in_surface = |c: &Option<Building>| {
+            c.is_some()
+                .then_some(())
+                .ok_or_else(|| format!("{file}:{}: {key} outside a SURFACE", l.number))
+        };
+        skipping = false;
+        match key.as_str() {
+            "SURF" => {
+                if let Some(b) = current.take() {
+                    finish(b, &mut surfaces, &mut warnings)?;
+                }
+                current = Some(surface_start(&mut it, file, l.number)?);
+            }
+            "SECT" => {
+                in_surface(&current)?;
+                let b = current.as_mut().expect("checked");
+                b.sections.push(section_line(&mut it, file, at)?);
+            }
+            "NACA" | "AIRF" | "AFIL" => {
+                in_surface(&current)?;
+                let mean = camber_of(&key, &mut it, file, base, at)?;
+                set_camber(&mut current, mean, file, l.number)?;
+            }
+            "YDUP" | "SCAL" | "TRAN" | "ANGL" | "COMP" | "INDE" => {
+                in_surface(&current)?;
+                let b = current.as_mut().expect("checked");
+                surface_attribute(&key, b, &mut it, file, at)?;
+            }
+            "CONT" | "DESI" | "CDCL" | "CLAF" => {
+                let d = data_line(&mut it, &key, file, at)?;
+                let (list, why) = unmodelled(&key);
+                list_of(&mut notes, &mut warnings, list)
+                    .push(format!("{file}:{}: {why}", d.number));
+            }
+            "BODY" | "BFIL" => {
+                warnings.push(format!(
+                    "{file}:{}: {key} not modelled (fem2beam has no slender bodies): the body's effect on AVL's answer is missing",
+                    l.number
+                ));
+                if let Some(b) = current.take() {
+                    finish(b, &mut surfaces, &mut warnings)?;
+                }
+                if key == "BODY" {
+                    it.next();
+                }
+                skipping = true;
+            }
+            "NOWA" | "NOAL" | "NOLO" => {
+                return Err(format!(
+                    "{file}:{}: {text}: not modelled; without it every surface sheds a wake, follows alpha and beta and carries load",
+                    l.number
+                ));
+            }
+            _ => {
+                return Err(format!(
+                    "{file}:{}: '{text}': not an AVL keyword fem2beam reads",
+                    l.number
+                ));
+            }
+        }
+    }
+    if let Some(b) = current.take() {
+        finish(b, &mut surfaces, &mut warnings)?;
+    }
+    if surfaces.is_empty() {
+        return Err(format!("{file}: no SURFACE"));
+    }
+    let components = component_indices(&keys);
+    Ok(AvlGeometry {
+        title,
+        mach,
+        reference,
+        surfaces,
+        components,
+        notes,
+        warnings,
+    })
+}
+
+/// Whether a keyword fem2beam reads past goes to the notes (the induced answer is AVL's) or
+/// the warnings (it is not), and why.
+#[derive(Clone, Copy)]
+enum Said {
+    Note,
+    Warning,
+}
+
+fn unmodelled(key: &str) -> (Said, String) {
+    if key == "CLAF" {
+        (
+            Said::Warning,
+            "CLAF not modelled: the control points stay at CLAF 1, so this section's lift differs from AVL's".into(),
+        )
+    } else {
+        (
+            Said::Note,
+            format!("{key} not modelled (no deflection, no viscous polar: the induced answer is the same)"),
+        )
+    }
+}
+
+fn list_of<'a>(
+    notes: &'a mut Vec<String>,
+    warnings: &'a mut Vec<String>,
+    s: Said,
+) -> &'a mut Vec<String> {
+    match s {
+        Said::Note => notes,
+        Said::Warning => warnings,
+    }
+}
+
+/// Each surface's component, numbered in the order the keys first appear (COMPONENT's
+/// index, or the SURFACE's own count where it names none).
+fn component_indices(keys: &[(bool, i64)]) -> Vec<usize> {
+    let mut distinct: Vec<(bool, i64)> = Vec::new();
+    keys.iter()
+        .map(|k| {
+            distinct.iter().position(|d| d == k).unwrap_or_else(|| {
+                distinct.push(*k);
+                distinct.len() - 1
+            })
+        })
+        .collect()
+}
+
+/// The file's lines that hold data (not blank, not comments), numbered as in the file.
+fn data_lines(text: &str) -> Vec<Line<'_>> {
+    text.lines()
         .enumerate()
         .map(|(i, raw)| Line {
             number: i + 1,
@@ -165,12 +330,22 @@ pub fn parse(text: &str, file: &str, base: &Path) -> Result<AvlGeometry, String>
             let t = l.text.trim_start();
             !t.is_empty() && !t.starts_with('#') && !t.starts_with('!')
         })
-        .map(|l| Line {
-            number: l.number,
-            text: l.text,
-        })
-        .collect();
-    let mut it = lines.into_iter().peekable();
+        .collect()
+}
+
+/// What the lines before the first SURFACE say.
+struct Header {
+    title: String,
+    mach: f64,
+    reference: Reference,
+    /// 1 where the geometry is mirrored about y = 0 (iYsym).
+    iysym: i64,
+    notes: Vec<String>,
+    warnings: Vec<String>,
+}
+
+/// The title, Mach, symmetry, reference and moment-point lines, and an optional CDp line.
+fn read_header(it: &mut Lines, file: &str) -> Result<Header, String> {
     let mut next = |what: &str| {
         it.next()
             .ok_or_else(|| format!("{file}: the file ends before its {what}"))
@@ -253,256 +428,173 @@ pub fn parse(text: &str, file: &str, base: &Path) -> Result<AvlGeometry, String>
             ));
         }
     }
-    let mut surfaces = Vec::new();
-    // Each surface's component key: COMPONENT's index, or the SURFACE's own count.
-    let mut keys: Vec<(bool, i64)> = Vec::new();
-    let mut current: Option<Building> = None;
-    let mut counted = 0i64;
-    let mut finish = |b: Building, out: &mut Vec<Surface>, warnings: &mut Vec<String>| {
-        counted += 1;
-        let key = b.component.map_or((false, counted), |c| (true, c));
-        surface_of(b, iysym == 1, file, warnings).map(|s| {
-            keys.extend(std::iter::repeat_n(key, s.len()));
-            out.extend(s)
-        })
-    };
-    let mut skipping = false;
-    while let Some(l) = it.next() {
-        let text = strip(l.text);
-        if text.is_empty() {
-            continue;
-        }
-        let Some(key) = keyword(text) else {
-            if skipping {
-                continue;
-            }
-            return Err(format!(
-                "{file}:{}: '{text}': a keyword was expected here",
-                l.number
-            ));
-        };
-        let at = l.number;
-        let in_surface = |c: &Option<Building>| {
-            c.is_some()
-                .then_some(())
-                .ok_or_else(|| format!("{file}:{}: {key} outside a SURFACE", l.number))
-        };
-        skipping = false;
-        match key.as_str() {
-            "SURF" => {
-                if let Some(b) = current.take() {
-                    finish(b, &mut surfaces, &mut warnings)?;
-                }
-                let name = it
-                    .next()
-                    .map(|n| n.text.trim().to_string())
-                    .ok_or_else(|| format!("{file}:{}: SURFACE: the file ends", l.number))?;
-                let d = data_line(&mut it, "Nchord Cspace", file, at)?;
-                let v = numbers(&d, "Nchord Cspace [Nspan Sspace]", file)?;
-                if v.len() < 2 {
-                    return Err(format!(
-                        "{file}:{}: SURFACE {name}: Nchord and Cspace expected",
-                        d.number
-                    ));
-                }
-                let span = if v.len() >= 4 {
-                    Some((
-                        count(v[2], "Nspan", file, d.number)?,
-                        spacing(v[3], file, d.number)?,
-                    ))
-                } else {
-                    None
-                };
-                current = Some(Building {
-                    name,
-                    line: l.number,
-                    chord_panels: count(v[0], "Nchord", file, d.number)?,
-                    chord_spacing: spacing(v[1], file, d.number)?,
-                    span,
-                    mirror: false,
-                    component: None,
-                    scale: [1.0; 3],
-                    translate: [0.0; 3],
-                    angle: 0.0,
-                    sections: Vec::new(),
-                });
-            }
-            "SECT" => {
-                in_surface(&current)?;
-                let d = data_line(&mut it, "Xle Yle Zle Chord Ainc", file, at)?;
-                let v = numbers(&d, "Xle Yle Zle Chord Ainc [Nspan Sspace]", file)?;
-                if v.len() < 5 {
-                    return Err(format!(
-                        "{file}:{}: SECTION: Xle Yle Zle Chord Ainc expected",
-                        d.number
-                    ));
-                }
-                if v[3].is_nan() || v[3] <= 0.0 {
-                    return Err(format!(
-                        "{file}:{}: SECTION: the chord {} must be positive",
-                        d.number, v[3]
-                    ));
-                }
-                let span = if v.len() >= 7 {
-                    Some((
-                        count(v[5], "Nspan", file, d.number)?,
-                        spacing(v[6], file, d.number)?,
-                    ))
-                } else {
-                    None
-                };
-                let b = current.as_mut().expect("checked");
-                b.sections.push((
-                    Section {
-                        leading_edge: [v[0], v[1], v[2]],
-                        chord: v[3],
-                        incidence_deg: v[4],
-                    },
-                    span,
-                    CamberLine::flat(),
-                ));
-            }
-            "NACA" => {
-                in_surface(&current)?;
-                let d = data_line(&mut it, "NACA digits", file, at)?;
-                let digits = d.text.split_whitespace().next().unwrap_or("");
-                let mean = naca4_mean_line(digits, 400)
-                    .map_err(|e| format!("{file}:{}: NACA {digits}: {e}", d.number))?;
-                set_camber(&mut current, mean, file, l.number)?;
-            }
-            "AIRF" => {
-                in_surface(&current)?;
-                let mut body = String::new();
-                while let Some(p) = it.peek() {
-                    if keyword(strip(p.text)).is_some() {
-                        break;
-                    }
-                    body.push_str(strip(p.text));
-                    body.push('\n');
-                    it.next();
-                }
-                let mean =
-                    mean_line(&body).map_err(|e| format!("{file}:{}: AIRFOIL: {e}", l.number))?;
-                set_camber(&mut current, mean, file, l.number)?;
-            }
-            "AFIL" => {
-                in_surface(&current)?;
-                let d = data_line(&mut it, "AFILE name", file, at)?;
-                let name: PathBuf = base.join(d.text.trim().trim_matches('"'));
-                let text = std::fs::read_to_string(&name)
-                    .map_err(|e| format!("{file}:{}: AFILE {}: {e}", d.number, name.display()))?;
-                let mean = mean_line(&text)
-                    .map_err(|e| format!("{file}:{}: AFILE {}: {e}", d.number, name.display()))?;
-                set_camber(&mut current, mean, file, l.number)?;
-            }
-            "YDUP" => {
-                in_surface(&current)?;
-                let d = data_line(&mut it, "YDUPLICATE y", file, at)?;
-                let v = numbers(&d, "YDUPLICATE", file)?;
-                if v.first().copied().unwrap_or(0.0) != 0.0 {
-                    return Err(format!(
-                        "{file}:{}: YDUPLICATE {}: only the plane y = 0 is modelled",
-                        d.number, v[0]
-                    ));
-                }
-                current.as_mut().expect("checked").mirror = true;
-            }
-            "SCAL" | "TRAN" => {
-                in_surface(&current)?;
-                let d = data_line(&mut it, &key, file, at)?;
-                let v = numbers(&d, &key, file)?;
-                if v.len() < 3 {
-                    return Err(format!(
-                        "{file}:{}: {key}: three numbers expected",
-                        d.number
-                    ));
-                }
-                let b = current.as_mut().expect("checked");
-                if key == "SCAL" {
-                    b.scale = [v[0], v[1], v[2]];
-                } else {
-                    b.translate = [v[0], v[1], v[2]];
-                }
-            }
-            "ANGL" => {
-                in_surface(&current)?;
-                let d = data_line(&mut it, "ANGLE", file, at)?;
-                let v = numbers(&d, "ANGLE", file)?;
-                current.as_mut().expect("checked").angle = v.first().copied().unwrap_or(0.0);
-            }
-            "COMP" | "INDE" => {
-                in_surface(&current)?;
-                let d = data_line(&mut it, &key, file, at)?;
-                let v = numbers(&d, &key, file)?;
-                current.as_mut().expect("checked").component =
-                    Some(v.first().copied().unwrap_or(0.0).round() as i64);
-            }
-            "CONT" | "DESI" | "CDCL" => {
-                let d = data_line(&mut it, &key, file, at)?;
-                notes.push(format!(
-                    "{file}:{}: {key} not modelled (no deflection, no viscous polar: the induced answer is the same)",
-                    d.number
-                ));
-            }
-            "CLAF" => {
-                let d = data_line(&mut it, "CLAF", file, at)?;
-                warnings.push(format!(
-                    "{file}:{}: CLAF not modelled: the control points stay at CLAF 1, so this section's lift differs from AVL's",
-                    d.number
-                ));
-            }
-            "BODY" | "BFIL" => {
-                warnings.push(format!(
-                    "{file}:{}: {key} not modelled (fem2beam has no slender bodies): the body's effect on AVL's answer is missing",
-                    l.number
-                ));
-                if let Some(b) = current.take() {
-                    finish(b, &mut surfaces, &mut warnings)?;
-                }
-                if key == "BODY" {
-                    it.next();
-                }
-                skipping = true;
-            }
-            "NOWA" | "NOAL" | "NOLO" => {
-                return Err(format!(
-                    "{file}:{}: {text}: not modelled; without it every surface sheds a wake, follows alpha and beta and carries load",
-                    l.number
-                ));
-            }
-            _ => {
-                return Err(format!(
-                    "{file}:{}: '{text}': not an AVL keyword fem2beam reads",
-                    l.number
-                ));
-            }
-        }
-    }
-    if let Some(b) = current.take() {
-        finish(b, &mut surfaces, &mut warnings)?;
-    }
-    if surfaces.is_empty() {
-        return Err(format!("{file}: no SURFACE"));
-    }
-    let mut distinct: Vec<(bool, i64)> = Vec::new();
-    let components = keys
-        .iter()
-        .map(|k| {
-            distinct.iter().position(|d| d == k).unwrap_or_else(|| {
-                distinct.push(*k);
-                distinct.len() - 1
-            })
-        })
-        .collect();
-    Ok(AvlGeometry {
+    Ok(Header {
         title,
         mach,
         reference,
-        surfaces,
-        components,
+        iysym,
         notes,
         warnings,
     })
+}
+
+/// A SURFACE's name and its Nchord Cspace [Nspan Sspace] line, at line `at`.
+fn surface_start(it: &mut Lines, file: &str, at: usize) -> Result<Building, String> {
+    let name = it
+        .next()
+        .map(|n| n.text.trim().to_string())
+        .ok_or_else(|| format!("{file}:{at}: SURFACE: the file ends"))?;
+    let d = data_line(it, "Nchord Cspace", file, at)?;
+    let v = numbers(&d, "Nchord Cspace [Nspan Sspace]", file)?;
+    if v.len() < 2 {
+        return Err(format!(
+            "{file}:{}: SURFACE {name}: Nchord and Cspace expected",
+            d.number
+        ));
+    }
+    let span = if v.len() >= 4 {
+        Some((
+            count(v[2], "Nspan", file, d.number)?,
+            spacing(v[3], file, d.number)?,
+        ))
+    } else {
+        None
+    };
+    Ok(Building {
+        name,
+        line: at,
+        chord_panels: count(v[0], "Nchord", file, d.number)?,
+        chord_spacing: spacing(v[1], file, d.number)?,
+        span,
+        mirror: false,
+        component: None,
+        scale: [1.0; 3],
+        translate: [0.0; 3],
+        angle: 0.0,
+        sections: Vec::new(),
+    })
+}
+
+/// A SECTION's Xle Yle Zle Chord Ainc [Nspan Sspace] line, flat until a camber is given.
+fn section_line(it: &mut Lines, file: &str, at: usize) -> Result<SectionRead, String> {
+    let d = data_line(it, "Xle Yle Zle Chord Ainc", file, at)?;
+    let v = numbers(&d, "Xle Yle Zle Chord Ainc [Nspan Sspace]", file)?;
+    if v.len() < 5 {
+        return Err(format!(
+            "{file}:{}: SECTION: Xle Yle Zle Chord Ainc expected",
+            d.number
+        ));
+    }
+    if v[3].is_nan() || v[3] <= 0.0 {
+        return Err(format!(
+            "{file}:{}: SECTION: the chord {} must be positive",
+            d.number, v[3]
+        ));
+    }
+    let span = if v.len() >= 7 {
+        Some((
+            count(v[5], "Nspan", file, d.number)?,
+            spacing(v[6], file, d.number)?,
+        ))
+    } else {
+        None
+    };
+    Ok((
+        Section {
+            leading_edge: [v[0], v[1], v[2]],
+            chord: v[3],
+            incidence_deg: v[4],
+        },
+        span,
+        CamberLine::flat(),
+    ))
+}
+
+/// The mean line a NACA, AIRFOIL or AFILE keyword at line `at` gives: NACA's four digits,
+/// AIRFOIL's coordinates up to the next keyword, AFILE's file beside the AVL file.
+fn camber_of(
+    key: &str,
+    it: &mut Lines,
+    file: &str,
+    base: &Path,
+    at: usize,
+) -> Result<CamberLine, String> {
+    match key {
+        "NACA" => {
+            let d = data_line(it, "NACA digits", file, at)?;
+            let digits = d.text.split_whitespace().next().unwrap_or("");
+            naca4_mean_line(digits, 400)
+                .map_err(|e| format!("{file}:{}: NACA {digits}: {e}", d.number))
+        }
+        "AIRF" => {
+            let mut body = String::new();
+            while let Some(p) = it.peek() {
+                if keyword(strip(p.text)).is_some() {
+                    break;
+                }
+                body.push_str(strip(p.text));
+                body.push('\n');
+                it.next();
+            }
+            mean_line(&body).map_err(|e| format!("{file}:{at}: AIRFOIL: {e}"))
+        }
+        _ => {
+            let d = data_line(it, "AFILE name", file, at)?;
+            let name: PathBuf = base.join(d.text.trim().trim_matches('"'));
+            let text = std::fs::read_to_string(&name)
+                .map_err(|e| format!("{file}:{}: AFILE {}: {e}", d.number, name.display()))?;
+            mean_line(&text)
+                .map_err(|e| format!("{file}:{}: AFILE {}: {e}", d.number, name.display()))
+        }
+    }
+}
+
+/// A surface-wide keyword's line: YDUPLICATE (about y = 0 only), SCALE, TRANSLATE, ANGLE,
+/// COMPONENT (or INDEX).
+fn surface_attribute(
+    key: &str,
+    b: &mut Building,
+    it: &mut Lines,
+    file: &str,
+    at: usize,
+) -> Result<(), String> {
+    let name = match key {
+        "YDUP" => "YDUPLICATE",
+        "SCAL" => "SCALE",
+        "TRAN" => "TRANSLATE",
+        "ANGL" => "ANGLE",
+        "COMP" => "COMPONENT",
+        _ => "INDEX",
+    };
+    let d = data_line(it, name, file, at)?;
+    let v = numbers(&d, name, file)?;
+    match key {
+        "YDUP" => {
+            if v.first().copied().unwrap_or(0.0) != 0.0 {
+                return Err(format!(
+                    "{file}:{}: YDUPLICATE {}: only the plane y = 0 is modelled",
+                    d.number, v[0]
+                ));
+            }
+            b.mirror = true;
+        }
+        "SCAL" | "TRAN" => {
+            if v.len() < 3 {
+                return Err(format!(
+                    "{file}:{}: {name}: three numbers expected",
+                    d.number
+                ));
+            }
+            if key == "SCAL" {
+                b.scale = [v[0], v[1], v[2]];
+            } else {
+                b.translate = [v[0], v[1], v[2]];
+            }
+        }
+        "ANGL" => b.angle = v.first().copied().unwrap_or(0.0),
+        _ => b.component = Some(v.first().copied().unwrap_or(0.0).round() as i64),
+    }
+    Ok(())
 }
 
 /// The last section read takes the mean line.
