@@ -586,6 +586,23 @@ fn the_export_command_writes_the_case_and_its_script() {
     let case = SharpyCase::from_json(&std::fs::read_to_string(&out).unwrap()).unwrap();
     assert_eq!(case.case, "swept");
     assert_eq!(case.aero.as_ref().unwrap().surface_m.len(), 2);
+    // With --wtmass, the masses SHARPy takes: the model's (weights) times WTMASS.
+    let heavy = dir.path().join("swept_wtmass.json");
+    let run = std::process::Command::new(env!("CARGO_BIN_EXE_fem2beam"))
+        .args([
+            "export",
+            &format!("{root}/tests/data/golden/swept_wing/beam_40-7.json"),
+        ])
+        .args(["--to", "sharpy", "--wtmass", "0.25", "--out"])
+        .arg(&heavy)
+        .output()
+        .unwrap();
+    assert!(run.status.success());
+    assert!(String::from_utf8_lossy(&run.stdout).contains("multiplied by WTMASS 0.25"));
+    let scaled = SharpyCase::from_json(&std::fs::read_to_string(&heavy).unwrap()).unwrap();
+    for (a, b) in scaled.fem.lumped_mass.iter().zip(&case.fem.lumped_mass) {
+        assert!(close(*a, 0.25 * b, 1e-12), "{a} against {b}");
+    }
     let script = std::fs::read_to_string(dir.path().join("fem2beam_sharpy_h5.py")).unwrap();
     assert!(script.starts_with("#!/usr/bin/env python3"));
     // Where a Python with h5py is named, the script makes the two files SHARPy reads.

@@ -134,6 +134,19 @@ impl std::fmt::Display for CaseError {
 
 impl std::error::Error for CaseError {}
 
+impl SharpyFem {
+    /// Every mass and inertia times `w` (a model in weight units, PARAM WTMASS).
+    pub fn scale_mass(&mut self, w: f64) {
+        for m in self.mass_db.iter_mut().flatten().flatten() {
+            *m *= w;
+        }
+        self.lumped_mass.iter_mut().for_each(|m| *m *= w);
+        for j in self.lumped_mass_inertia.iter_mut().flatten().flatten() {
+            *j *= w;
+        }
+    }
+}
+
 impl SharpyCase {
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).expect("a SHARPy case serialises")

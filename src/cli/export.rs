@@ -51,7 +51,7 @@ pub struct ExportArgs {
     #[arg(long, default_value_t = 10, value_parser = super::options::at_least_one)]
     pub modes: usize,
     /// PARAM WTMASS for the deck, where the model's masses are weights (as the deck it came
-    /// from had them).
+    /// from had them); sharpy: the masses are multiplied by it.
     #[arg(long, value_parser = super::options::mass_factor)]
     pub wtmass: Option<f64>,
     /// avl, sharpy: the aero file whose surfaces are written.
@@ -319,6 +319,14 @@ fn sharpy(a: &ExportArgs, model: &BeamModel) -> Result<ExitCode, String> {
         Ok(m) => m,
         Err(e) => return fail(format!("the case does not read back: {e}")),
     };
+    // SHARPy has no WTMASS: masses in weight units are written as masses.
+    let mut case = case;
+    if let Some(w) = a.wtmass {
+        case.fem.scale_mass(w);
+        notes.push(format!(
+            "masses and inertias multiplied by WTMASS {w} (SHARPy takes masses)"
+        ));
+    }
     let script = out.with_file_name("fem2beam_sharpy_h5.py");
     fem2beam::report::atomic::write_atomic(&out, case.to_json().as_bytes())
         .map_err(|e| format!("cannot write {}: {e}", out.display()))?;
