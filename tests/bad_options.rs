@@ -321,6 +321,10 @@ fn a_missing_deck_and_a_byte_order_mark() {
         &["reduce", p.to_str().unwrap()],
         "nowhere.bdf, which is not a file (no such file: paths are relative to the recipe)",
     );
+    // A deck given straight that is not there is the file's error, not an INCLUDE's.
+    let missing = dir.path().join("nowhere.bdf");
+    refused(&["check", missing.to_str().unwrap()], "FILE: cannot read");
+    refused(&["solve", missing.to_str().unwrap()], "FILE: cannot read");
     // The box-beam recipe, its deck and one of its beam models, each led by a BOM.
     let bom = |text: &str| format!("\u{feff}{text}");
     let deck = std::fs::read_to_string(common::sample("box_beam/box_beam.bdf")).unwrap();

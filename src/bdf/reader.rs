@@ -242,6 +242,8 @@ impl Reader {
             );
             return;
         }
+        // The deck itself is no INCLUDE: its own errors are the file's.
+        let card = if from.is_none() { "FILE" } else { "INCLUDE" };
         // Only a regular file is a deck: a FIFO would block the read forever and a device
         // (/dev/zero) would fill memory before any check.
         match std::fs::metadata(path) {
@@ -256,7 +258,7 @@ impl Reader {
                     shown.display(),
                     self.included_by()
                 );
-                self.error(from, "INCLUDE", msg);
+                self.error(from, card, msg);
                 return;
             }
             _ => {}
@@ -269,7 +271,7 @@ impl Reader {
                     shown.display(),
                     self.included_by()
                 );
-                self.error(from, "INCLUDE", msg);
+                self.error(from, card, msg);
                 return;
             }
         };
