@@ -149,7 +149,9 @@ pub fn run(a: SolveArgs) -> Result<ExitCode, String> {
 /// The deck's mass properties, its subcases' statics and its modes, said and written.
 fn solve(deck: &Deck, a: &SolveArgs) -> Result<(), Halt> {
     let mut out = json!({ "schema": "fem2beam-solve/1", "units": "as in the deck" });
-    out["mass"] = mass_properties(deck)?;
+    if let Some(mass) = mass_properties(deck)? {
+        out["mass"] = mass;
+    }
     let cases: Vec<u32> = deck
         .case
         .cases()
@@ -215,12 +217,15 @@ fn solve(deck: &Deck, a: &SolveArgs) -> Result<(), Halt> {
     Ok(())
 }
 
-/// The grids' mass, centre of gravity and inertia (GPWG), said, as the JSON's `mass`.
-fn mass_properties(deck: &Deck) -> Result<serde_json::Value, Halt> {
+/// The grids' mass, centre of gravity and inertia (GPWG), said, as the JSON's `mass`
+/// (none where the mass cannot be formed; the error is said).
+fn mass_properties(deck: &Deck) -> Result<Option<serde_json::Value>, Halt> {
     match lumped_mass(deck) {
         Ok(m) if grid_point_weight(deck, &m).total() == 0.0 => {
             say!("mass 0 at the grids: no centre of gravity");
-            Ok(json!({ "total": 0.0, "cg": null, "wtmass": deck.wtmass() }))
+            Ok(Some(
+                json!({ "total": 0.0, "cg": null, "wtmass": deck.wtmass() }),
+            ))
         }
         Ok(m) => {
             let mp = grid_point_weight(deck, &m);
@@ -235,14 +240,14 @@ fn mass_properties(deck: &Deck) -> Result<serde_json::Value, Halt> {
                 mp.cg[1],
                 mp.cg[2]
             );
-            Ok(
+            Ok(Some(
                 json!({ "total": mp.total(), "cg": mp.cg, "inertia_cg": mp.inertia_cg,
                 "reference_point": mp.reference_point, "inertia_reference": mp.inertia_reference, "wtmass": mp.wtmass }),
-            )
+            ))
         }
         Err(e) => {
             say!("mass properties: {e}");
-            Ok(serde_json::Value::Null)
+            Ok(None)
         }
     }
 }
