@@ -447,6 +447,14 @@ fn our_samples_survive_and_the_unholdable_is_named() {
     let mut m = model(true);
     m.constraints[0] = Constraint::Clamped { node: 5555 };
     assert!(sharpy_structure(&m).is_err());
+    // A negative mass per length is an error, not a massless element.
+    let mut case = case_of(&model(true));
+    case.fem.mass_db[1][0][0] = -1.0;
+    let e = model_of_case(&case).unwrap_err().to_string();
+    assert!(
+        e.contains("element 1: its mass per length is negative"),
+        "{e}"
+    );
     // A file whose arrays disagree with its counts is not read.
     let mut case = case_of(&model(true));
     case.fem.beam_number.pop();

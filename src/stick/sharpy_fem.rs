@@ -699,6 +699,11 @@ fn element_of(f: &SharpyFem, k: usize, a: u32, b: u32, l: f64) -> Result<Element
     .ok_or_else(|| bad("its section's 4x4 is singular"))?;
     let mm = Matrix6::from_fn(|r, c| f.mass_db[f.elem_mass[k]][r][c]);
     let m = mm[(0, 0)];
+    if m.is_nan() || m < 0.0 || (m == 0.0 && mm.iter().any(|v| *v != 0.0)) {
+        return Err(bad(
+            "its mass per length is negative or not a number, or it has inertia without mass",
+        ));
+    }
     let mut inertia = Vec::new();
     if m > 0.0 {
         let s = mm.fixed_view::<3, 3>(3, 0);
