@@ -178,6 +178,11 @@ fn the_unmutated_model_solves_and_bad_numbers_are_named() {
     bad.members[0].elements[0].length = 0.0;
     let e = statics::solve(&bad, &[]).unwrap_err();
     assert!(e.contains("member a") && e.contains("element 1-2"), "{e}");
+    // A constraint on a node the model does not have: named before any writer uses it.
+    let mut bad = m.clone();
+    bad.constraints.push(Constraint::Clamped { node: 5555 });
+    let e = fem2beam::beam::check::check_model(&bad).unwrap_err();
+    assert!(e.contains("node 5555 is not in the model"), "{e}");
     let mut bad = m.clone();
     bad.members[1].nodes[0].frame[0][0] = 2.0;
     assert!(statics::solve(&bad, &[]).unwrap_err().contains("node 11"));

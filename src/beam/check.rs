@@ -12,7 +12,7 @@ fn finite(v: &[f64]) -> bool {
 /// e3, right-handed, to 1e-6), positive finite element lengths, finite stiffness with a
 /// positive diagonal, positive shear stiffness where given, finite non-negative masses at
 /// nodes of their own member and on elements within them, a node id once per member and,
-/// shared by two members, at one place.
+/// shared by two members, at one place, and constraints on nodes of the model.
 pub fn check_model(model: &BeamModel) -> Result<(), String> {
     node_ids(model)?;
     for m in &model.members {
@@ -23,7 +23,26 @@ pub fn check_model(model: &BeamModel) -> Result<(), String> {
         }
         inertia_is_sound(m).map_err(at)?;
     }
+    constraints_name_nodes(model)?;
     springs_are_sound(model)
+}
+
+/// Every constraint's node, and the node it ties to, is a node of the model: a writer must
+/// not put a hold on a grid no deck has.
+fn constraints_name_nodes(model: &BeamModel) -> Result<(), String> {
+    for c in &model.constraints {
+        let (node, to, _) = c.parts();
+        if let Some(id) = std::iter::once(node)
+            .chain(to)
+            .find(|&id| model.node(id).is_none())
+        {
+            return Err(format!(
+                "{}: node {id} is not in the model",
+                super::constraints::describe(c)
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// A node id names one node of the model: in two members it joins them there, so it must
