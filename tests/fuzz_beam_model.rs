@@ -105,26 +105,13 @@ fn exercise(text: &str) {
     let _ = fem2beam::stick::sharpy_fem::sharpy_structure(&free);
 }
 
-fn replacement() -> impl Strategy<Value = String> {
-    prop_oneof![
-        Just("0".to_string()),
-        Just("-1".to_string()),
-        Just("1e308".to_string()),
-        Just("-1e308".to_string()),
-        Just("\"x\"".to_string()),
-        Just("null".to_string()),
-        (-1e9f64..1e9).prop_map(|v| format!("{v:e}")),
-        (0u32..30).prop_map(|v| v.to_string()),
-    ]
-}
-
 #[test]
 fn one_number_changed_never_panics() {
     property(
         file!(),
         "beam model: one number changed",
         300,
-        (0usize..900, replacement()),
+        (0usize..900, fuzz::json_replacement(30)),
         |(which, with)| {
             let text = valid();
             // The `which`-th number in the text (digits after a ':' , '[' or ',').

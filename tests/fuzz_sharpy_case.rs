@@ -59,18 +59,6 @@ fn exercise(text: &str) {
     }
 }
 
-fn replacement() -> impl Strategy<Value = String> {
-    prop_oneof![
-        Just("0".to_string()),
-        Just("-1".to_string()),
-        Just("1e308".to_string()),
-        Just("\"x\"".to_string()),
-        Just("null".to_string()),
-        (-1e9f64..1e9).prop_map(|v| format!("{v:e}")),
-        (0u32..40).prop_map(|v| v.to_string()),
-    ]
-}
-
 #[test]
 fn one_number_changed_or_line_dropped_never_panics() {
     let text = valid();
@@ -78,7 +66,7 @@ fn one_number_changed_or_line_dropped_never_panics() {
         file!(),
         "sharpy case: one number changed or a line dropped",
         300,
-        (0usize..100_000, replacement()),
+        (0usize..100_000, fuzz::json_replacement(40)),
         |(which, with)| {
             exercise(&with_number_replaced(&text, which, &with));
             exercise(&with_line_dropped(&text, which));

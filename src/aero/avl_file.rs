@@ -222,9 +222,11 @@ pub fn parse(text: &str, file: &str, base: &Path) -> Result<AvlGeometry, String>
             }
             "CONT" | "DESI" | "CDCL" | "CLAF" => {
                 let d = data_line(&mut it, &key, file, at)?;
-                let (list, why) = unmodelled(&key);
-                list_of(&mut notes, &mut warnings, list)
-                    .push(format!("{file}:{}: {why}", d.number));
+                if key == "CLAF" {
+                    warnings.push(format!("{file}:{}: CLAF not modelled: the control points stay at CLAF 1, so this section's lift differs from AVL's", d.number));
+                } else {
+                    notes.push(format!("{file}:{}: {key} not modelled (no deflection, no viscous polar: the induced answer is the same)", d.number));
+                }
             }
             "BODY" | "BFIL" => {
                 warnings.push(format!(
@@ -269,39 +271,6 @@ pub fn parse(text: &str, file: &str, base: &Path) -> Result<AvlGeometry, String>
         notes,
         warnings,
     })
-}
-
-/// Whether a keyword fem2beam reads past goes to the notes (the induced answer is AVL's) or
-/// the warnings (it is not), and why.
-#[derive(Clone, Copy)]
-enum Said {
-    Note,
-    Warning,
-}
-
-fn unmodelled(key: &str) -> (Said, String) {
-    if key == "CLAF" {
-        (
-            Said::Warning,
-            "CLAF not modelled: the control points stay at CLAF 1, so this section's lift differs from AVL's".into(),
-        )
-    } else {
-        (
-            Said::Note,
-            format!("{key} not modelled (no deflection, no viscous polar: the induced answer is the same)"),
-        )
-    }
-}
-
-fn list_of<'a>(
-    notes: &'a mut Vec<String>,
-    warnings: &'a mut Vec<String>,
-    s: Said,
-) -> &'a mut Vec<String> {
-    match s {
-        Said::Note => notes,
-        Said::Warning => warnings,
-    }
 }
 
 /// Each surface's component, numbered in the order the keys first appear (COMPONENT's

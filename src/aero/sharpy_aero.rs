@@ -79,15 +79,15 @@ pub fn sharpy_aero(
             -1.0
         };
         for (j, &st) in stations.iter().enumerate() {
-            let chord = a.chord.at(st);
-            if chord <= 0.0 {
+            let (chord, axis, twist) = (a.chord.at(st), a.axis.at(st), a.twist.at(st));
+            if chord.is_nan() || chord <= 0.0 || !axis.is_finite() || !twist.is_finite() {
                 return Err(format!(
-                    "surface {name}: the chord at station {st} is not positive"
+                    "surface {name}: at station {st} the chord is not positive or the axis or twist is not a finite number"
                 ));
             }
             out.chord[k][j] = chord;
-            out.elastic_axis[k][j] = a.axis.at(st);
-            out.twist[k][j] = sense * a.twist.at(st).to_radians();
+            out.elastic_axis[k][j] = axis;
+            out.twist[k][j] = sense * twist.to_radians();
         }
         out.surface_distribution[k] = index as i64;
         for &n in &s.fem.connectivities[k] {

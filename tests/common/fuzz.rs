@@ -2,6 +2,22 @@
 //! line dropped, and [`property`], which runs a property for a count of cases or for a time.
 #![allow(dead_code)]
 
+/// What a JSON fuzzer puts in a number's place: zero, -1, huge values, a string, null, any
+/// number, or an id below `ids`.
+pub fn json_replacement(ids: u32) -> impl proptest::strategy::Strategy<Value = String> {
+    use proptest::prelude::*;
+    prop_oneof![
+        Just("0".to_string()),
+        Just("-1".to_string()),
+        Just("1e308".to_string()),
+        Just("-1e308".to_string()),
+        Just("\"x\"".to_string()),
+        Just("null".to_string()),
+        (-1e9f64..1e9).prop_map(|v| format!("{v:e}")),
+        (0u32..ids).prop_map(|v| v.to_string()),
+    ]
+}
+
 /// The byte ranges of the numbers in `text` (a leading minus included), for replacing one.
 pub fn numbers(text: &str) -> Vec<(usize, usize)> {
     let b = text.as_bytes();
